@@ -1,0 +1,3 @@
+//! wearsim: finite-element frictional contact with tool wear for sheet-metal forming.
+
+pub mod material;
