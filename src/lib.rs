@@ -1,3 +1,4 @@
 //! wearsim: finite-element frictional contact with tool wear for sheet-metal forming.
 
 pub mod material;
+pub mod fe;

@@ -1,0 +1,237 @@
+//! Plane-strain Q4 solid element: a plain function of the element's reference geometry, nodal
+//! displacements and committed history (Ferrite-style), returning residual, tangent and the
+//! trial stress updates at its Gauss points.
+//!
+//! `MixedQ1P0` is the Simo–Taylor–Pister u–θ–p element with discontinuous constant θ and p
+//! condensed at element level. For the condensed problem θ = v/V (the mean dilatation) and the
+//! element is the total-Lagrangian functional ∫ P(F̄) : δF̄ dV with F̄ = (θ/J)^{1/2}·F in plane
+//! strain (the in-plane area change equals the volume change because F33 = 1). The isochoric
+//! plastic flow then constrains one θ per element instead of one J per Gauss point: no locking.
+//! `Standard` is the displacement Q4 (F̄ = F), kept to show what locking looks like.
+
+use nalgebra::{Matrix2, SMatrix, SVector};
+use serde::{Deserialize, Serialize};
+
+use super::quadrature::Q4Geometry;
+use crate::material::{J2Plasticity, MaterialError, PlasticState, StressUpdate};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Formulation {
+    /// Plain displacement Q4 with 2x2 Gauss points (locks when nearly incompressible).
+    Standard,
+    /// Mixed u–θ–p Q1/P0 (mean dilatation).
+    #[default]
+    MixedQ1P0,
+}
+
+pub type Vector8 = SVector<f64, 8>;
+pub type Matrix8 = SMatrix<f64, 8, 8>;
+
+#[derive(Clone, Debug)]
+pub struct SolidElementOutput {
+    /// Internal force vector ∂Π/∂u (per unit thickness), dof order [u1x, u1y, u2x, ...].
+    pub residual: Vector8,
+    /// d residual / d u (zero when not requested).
+    pub tangent: Matrix8,
+    pub points: [StressUpdate; 4],
+}
+
+fn deformation_gradient(geo: &Q4Geometry, g: usize, u: &Vector8) -> Matrix2<f64> {
+    let mut f = Matrix2::identity();
+    for a in 0..4 {
+        let ga = geo.grad_n[g][a];
+        for i in 0..2 {
+            f[(i, 0)] += u[2 * a + i] * ga.x;
+            f[(i, 1)] += u[2 * a + i] * ga.y;
+        }
+    }
+    f
+}
+
+/// dJ/du_m for m = 2a + k: cof(F)_kJ · dN_a/dX_J.
+fn jacobian_gradient(f: &Matrix2<f64>, geo: &Q4Geometry, g: usize) -> Vector8 {
+    let cof = Matrix2::new(f[(1, 1)], -f[(1, 0)], -f[(0, 1)], f[(0, 0)]);
+    let mut dj = Vector8::zeros();
+    for a in 0..4 {
+        let ga = geo.grad_n[g][a];
+        for k in 0..2 {
+            dj[2 * a + k] = cof[(k, 0)] * ga.x + cof[(k, 1)] * ga.y;
+        }
+    }
+    dj
+}
+
+/// d²J/du_m du_n: J is bilinear in F, so this is constant: ±(∇N_a × ∇N_b) for (k, l) = (x, y) / (y, x).
+fn jacobian_hessian(geo: &Q4Geometry, g: usize) -> Matrix8 {
+    let mut h = Matrix8::zeros();
+    for a in 0..4 {
+        for b in 0..4 {
+            let (ga, gb) = (geo.grad_n[g][a], geo.grad_n[g][b]);
+            let cross = ga.x * gb.y - ga.y * gb.x;
+            h[(2 * a, 2 * b + 1)] = cross;
+            h[(2 * a + 1, 2 * b)] = -cross;
+        }
+    }
+    h
+}
+
+/// Residual (and tangent if `with_tangent`) of one element from the committed `history`.
+pub fn solid_q4(
+    formulation: Formulation,
+    material: &J2Plasticity,
+    geo: &Q4Geometry,
+    u: &Vector8,
+    history: &[PlasticState; 4],
+    with_tangent: bool,
+) -> Result<SolidElementOutput, MaterialError> {
+    let f: [Matrix2<f64>; 4] = std::array::from_fn(|g| deformation_gradient(geo, g, u));
+    let jac: [f64; 4] = f.map(|fg| fg.determinant());
+    if let Some(bad) = jac.iter().find(|j| !(**j > 0.0)) {
+        return Err(MaterialError::NonPositiveJacobian(*bad));
+    }
+    let dj: [Vector8; 4] = std::array::from_fn(|g| jacobian_gradient(&f[g], geo, g));
+
+    // Element dilatation θ = v/V and its derivatives (mixed only).
+    let mixed = formulation == Formulation::MixedQ1P0;
+    let vol0 = geo.volume();
+    let (mut theta, mut dtheta, mut d2theta) = (1.0, Vector8::zeros(), Matrix8::zeros());
+    if mixed {
+        theta = (0..4).map(|g| jac[g] * geo.dvol[g]).sum::<f64>() / vol0;
+        for g in 0..4 {
+            dtheta += dj[g] * (geo.dvol[g] / vol0);
+            if with_tangent {
+                d2theta += jacobian_hessian(geo, g) * (geo.dvol[g] / vol0);
+            }
+        }
+    }
+
+    let mut residual = Vector8::zeros();
+    let mut tangent = Matrix8::zeros();
+    let mut points = Vec::with_capacity(4);
+    for g in 0..4 {
+        // F̄ = s·F with s = (θ/J)^{1/2}; ds/du = ½ s (dθ/θ − dJ/J).
+        let (s, w) = if mixed {
+            let s = (theta / jac[g]).sqrt();
+            (s, dtheta / theta - dj[g] / jac[g])
+        } else {
+            (1.0, Vector8::zeros())
+        };
+        let ds = w * (0.5 * s);
+        let fbar = f[g] * s;
+        let update = material.update(&fbar, &history[g])?;
+        let p = update.first_piola;
+        let dvol = geo.dvol[g];
+
+        // dF̄/du as a 4 x 8 matrix, rows (i, J) -> 2i + J.
+        let mut b = SMatrix::<f64, 4, 8>::zeros();
+        // P̄ : dF/du_m (dF/du_m has row k = ∇N_a).
+        let mut p_df = Vector8::zeros();
+        for a in 0..4 {
+            let ga = geo.grad_n[g][a];
+            for k in 0..2 {
+                let m = 2 * a + k;
+                b[(2 * k, m)] += s * ga.x;
+                b[(2 * k + 1, m)] += s * ga.y;
+                p_df[m] = p[(k, 0)] * ga.x + p[(k, 1)] * ga.y;
+            }
+        }
+        let p_f = p.component_mul(&f[g]).sum();
+        if mixed {
+            for m in 0..8 {
+                for r in 0..4 {
+                    b[(r, m)] += ds[m] * f[g][(r / 2, r % 2)];
+                }
+            }
+        }
+        residual += (p_df * s + ds * p_f) * dvol;
+
+        if with_tangent {
+            tangent += b.transpose() * update.tangent * b * dvol;
+            if mixed {
+                // P̄ : d²F̄ = ds_n P̄:F_m + ds_m P̄:F_n + d²s_mn P̄:F.
+                let d2j = jacobian_hessian(geo, g);
+                let j = jac[g];
+                let d2s = (ds * w.transpose()
+                    + (d2theta / theta - dtheta * dtheta.transpose() / (theta * theta) - d2j / j
+                        + dj[g] * dj[g].transpose() / (j * j))
+                        * s)
+                    * 0.5;
+                tangent += (p_df * ds.transpose() + ds * p_df.transpose() + d2s * p_f) * dvol;
+            }
+        }
+        points.push(update);
+    }
+    Ok(SolidElementOutput { residual, tangent, points: points.try_into().expect("four Gauss points") })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector2;
+
+    fn element() -> Q4Geometry {
+        Q4Geometry::new(&[Vector2::new(0.0, 0.0), Vector2::new(1.2, 0.1), Vector2::new(1.0, 0.9), Vector2::new(-0.1, 1.1)]).unwrap()
+    }
+
+    /// Relative error of the element tangent against central differences of the residual.
+    fn tangent_error(form: Formulation, u: &Vector8, hist: &[PlasticState; 4], expect_plastic: bool) -> f64 {
+        let m = J2Plasticity::default();
+        let geo = element();
+        let out = solid_q4(form, &m, &geo, u, hist, true).unwrap();
+        assert_eq!(out.points.iter().any(|p| p.plastic), expect_plastic);
+        let h = 1e-8;
+        let mut fd = Matrix8::zeros();
+        for n in 0..8 {
+            let mut du = Vector8::zeros();
+            du[n] = h;
+            let rp = solid_q4(form, &m, &geo, &(u + du), hist, false).unwrap().residual;
+            let rm = solid_q4(form, &m, &geo, &(u - du), hist, false).unwrap().residual;
+            fd.set_column(n, &((rp - rm) / (2.0 * h)));
+        }
+        (out.tangent - fd).norm() / out.tangent.norm()
+    }
+
+    // Tolerance 1e-6 relative (the acceptance); h = 1e-8 mm on a 1 mm element gives
+    // truncation ~1e-12 and round-off ~1e-16·|r|/h relative, both well below it.
+    #[test]
+    fn element_tangent_matches_central_difference_elastic() {
+        let u = Vector8::from_row_slice(&[0.0, 0.0, 1e-4, 2e-5, 5e-5, -1e-4, -2e-5, -3e-5]);
+        for form in [Formulation::MixedQ1P0, Formulation::Standard] {
+            let e = tangent_error(form, &u, &[PlasticState::default(); 4], false);
+            assert!(e < 1e-6, "{form:?}: {e}");
+        }
+    }
+
+    #[test]
+    fn element_tangent_matches_central_difference_plastic_large_strain() {
+        let m = J2Plasticity::default();
+        let geo = element();
+        let target = Vector8::from_row_slice(&[0.0, 0.0, 0.45, 0.05, 0.5, -0.25, 0.05, -0.3]);
+        for form in [Formulation::MixedQ1P0, Formulation::Standard] {
+            // Build a plastic history in a few steps, then check the tangent beyond it.
+            let mut hist = [PlasticState::default(); 4];
+            for i in 1..=4 {
+                let out = solid_q4(form, &m, &geo, &(target * (i as f64 / 5.0)), &hist, false).unwrap();
+                hist = out.points.map(|p| p.state);
+            }
+            let e = tangent_error(form, &target, &hist, true);
+            assert!(e < 1e-6, "{form:?}: {e}");
+        }
+    }
+
+    #[test]
+    fn rigid_rotation_gives_zero_residual() {
+        let geo = element();
+        let x = [Vector2::new(0.0, 0.0), Vector2::new(1.2, 0.1), Vector2::new(1.0, 0.9), Vector2::new(-0.1, 1.1)];
+        let rot = nalgebra::Rotation2::new(0.7);
+        let mut u = Vector8::zeros();
+        for a in 0..4 {
+            let d = rot * x[a] - x[a];
+            u[2 * a] = d.x;
+            u[2 * a + 1] = d.y;
+        }
+        let out = solid_q4(Formulation::MixedQ1P0, &J2Plasticity::default(), &geo, &u, &[PlasticState::default(); 4], false).unwrap();
+        assert!(out.residual.norm() < 1e-9, "{}", out.residual.norm());
+    }
+}
