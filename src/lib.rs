@@ -2,3 +2,5 @@
 
 pub mod material;
 pub mod fe;
+pub mod solver;
+pub mod model;

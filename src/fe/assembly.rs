@@ -3,68 +3,68 @@
 
 use faer::sparse::{SymbolicSparseColMat, SymbolicSparseColMatRef};
 
-/// Two displacement dofs per node (dof = 2·node + component); constrained dofs have no
-/// equation number, free ones are numbered 0..n_free.
+/// Two displacement dofs per node (dof = 2·node + component). Every dof is an unknown of the
+/// linear system; a constrained dof's equation is u_d = prescribed value, so its row holds only
+/// the diagonal while its column keeps the coupling to the free rows. The first Newton
+/// correction of an increment then carries the prescribed increment into the free dofs through
+/// the tangent (the consistent predictor), instead of distorting one layer of elements.
 #[derive(Clone, Debug, PartialEq)]
 pub struct DofMap {
-    equation: Vec<Option<usize>>,
-    n_free: usize,
+    constrained: Vec<bool>,
 }
 
 impl DofMap {
     pub fn new(n_nodes: usize, constrained: impl IntoIterator<Item = usize>) -> Self {
-        let mut fixed = vec![false; 2 * n_nodes];
+        let mut mask = vec![false; 2 * n_nodes];
         for d in constrained {
-            fixed[d] = true;
+            mask[d] = true;
         }
-        let mut n_free = 0;
-        let equation = fixed
-            .iter()
-            .map(|&f| {
-                (!f).then(|| {
-                    n_free += 1;
-                    n_free - 1
-                })
-            })
-            .collect();
-        DofMap { equation, n_free }
+        DofMap { constrained: mask }
     }
 
     pub fn n_dofs(&self) -> usize {
-        self.equation.len()
+        self.constrained.len()
     }
 
-    pub fn n_free(&self) -> usize {
-        self.n_free
+    pub fn is_constrained(&self, dof: usize) -> bool {
+        self.constrained[dof]
     }
 
-    pub fn equation(&self, dof: usize) -> Option<usize> {
-        self.equation[dof]
+    /// Row index of dof's equilibrium equation in element blocks (none when constrained).
+    pub fn row(&self, dof: usize) -> Option<usize> {
+        (!self.constrained[dof]).then_some(dof)
     }
 
-    pub fn equations(&self) -> &[Option<usize>] {
-        &self.equation
+    pub fn constrained_dofs(&self) -> impl Iterator<Item = usize> + '_ {
+        self.constrained.iter().enumerate().filter(|(_, c)| **c).map(|(d, _)| d)
     }
 }
 
-/// Sparsity of the free-free block of the tangent plus, for every assembly block (an element
-/// or a contact pair), the position in the value array of each of its local entries.
+/// One assembly block: the rows it contributes to (`None`: skipped) and its columns.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Block {
+    pub rows: Vec<Option<usize>>,
+    pub cols: Vec<usize>,
+}
+
+/// Sparsity of the tangent plus, for every assembly block (an element, a load, a contact pair,
+/// a constraint row), the position in the value array of each of its local entries.
 #[derive(Clone, Debug)]
 pub struct SparsityPattern {
     symbolic: SymbolicSparseColMat<usize>,
-    /// For block b: `positions[offsets[b]..offsets[b + 1]]`, row-major over its local dofs,
-    /// `usize::MAX` where the row or column is constrained.
+    /// For block b: `positions[offsets[b]..offsets[b + 1]]`, row-major over its local entries,
+    /// `usize::MAX` where the row is skipped.
     positions: Vec<usize>,
     offsets: Vec<usize>,
 }
 
 impl SparsityPattern {
-    /// Pattern of an `n` x `n` matrix from blocks given as lists of equation numbers.
-    pub fn from_blocks<'a>(n: usize, blocks: impl Iterator<Item = &'a [Option<usize>]> + Clone) -> Self {
+    /// Pattern of an `n` x `n` matrix from its blocks.
+    pub fn from_blocks(n: usize, blocks: &[Block]) -> Self {
         let mut columns: Vec<Vec<usize>> = vec![Vec::new(); n];
-        for eqs in blocks.clone() {
-            for c in eqs.iter().flatten() {
-                columns[*c].extend(eqs.iter().flatten());
+        for b in blocks {
+            for c in &b.cols {
+                columns[*c].extend(b.rows.iter().flatten());
             }
         }
         let mut col_ptr = Vec::with_capacity(n + 1);
@@ -78,15 +78,15 @@ impl SparsityPattern {
         }
         let mut positions = Vec::new();
         let mut offsets = vec![0];
-        for eqs in blocks {
-            for r in eqs {
-                for c in eqs {
-                    positions.push(match (r, c) {
-                        (Some(r), Some(c)) => {
+        for b in blocks {
+            for r in &b.rows {
+                for c in &b.cols {
+                    positions.push(match r {
+                        Some(r) => {
                             let range = col_ptr[*c]..col_ptr[*c + 1];
                             range.start + row_idx[range].binary_search(r).expect("entry in pattern")
                         }
-                        _ => usize::MAX,
+                        None => usize::MAX,
                     });
                 }
             }
@@ -131,22 +131,25 @@ mod tests {
     use super::*;
 
     #[test]
-    fn blocks_assemble_into_the_pattern_and_skip_constrained_dofs() {
-        // Two 2-dof "springs" 0-1 and 1-2 with dof 0 constrained.
-        let map = DofMap::new(2, [0]);
-        assert_eq!(map.n_free(), 3);
-        let b1 = [map.equation(0), map.equation(1)];
-        let b2 = [map.equation(1), map.equation(2)];
-        let blocks: Vec<&[Option<usize>]> = vec![&b1, &b2];
-        let pat = SparsityPattern::from_blocks(3, blocks.iter().copied());
-        let mut vals = vec![0.0; pat.nnz()];
+    fn blocks_assemble_into_the_pattern_and_skip_constrained_rows() {
+        // Two springs 0-1 and 1-2 (1 dof per "node" here), dof 0 constrained: its row is the
+        // identity, its column keeps the coupling of row 1.
         let k = [1.0, -1.0, -1.0, 1.0];
+        let blocks = vec![
+            Block { rows: vec![None, Some(1)], cols: vec![0, 1] },
+            Block { rows: vec![Some(1), Some(2)], cols: vec![1, 2] },
+            Block { rows: vec![Some(0)], cols: vec![0] },
+        ];
+        let pat = SparsityPattern::from_blocks(3, &blocks);
+        let mut vals = vec![0.0; pat.nnz()];
         pat.add_block(0, &k, &mut vals);
         pat.add_block(1, &k, &mut vals);
-        assert_eq!(pat.get(&vals, 0, 0), 2.0);
-        assert_eq!(pat.get(&vals, 0, 1), -1.0);
-        assert_eq!(pat.get(&vals, 1, 1), 1.0);
-        assert_eq!(pat.get(&vals, 2, 0), 0.0);
-        assert_eq!(pat.nnz(), 4);
+        pat.add_block(2, &[1.0], &mut vals);
+        assert_eq!(pat.get(&vals, 0, 0), 1.0);
+        assert_eq!(pat.get(&vals, 0, 1), 0.0);
+        assert_eq!(pat.get(&vals, 1, 0), -1.0);
+        assert_eq!(pat.get(&vals, 1, 1), 2.0);
+        assert_eq!(pat.get(&vals, 2, 1), -1.0);
+        assert_eq!(pat.nnz(), 6);
     }
 }

@@ -1,0 +1,297 @@
+//! A deformable body in plane strain with its boundary conditions, loads and history, presented
+//! to the solver as an `IncrementalProblem`. Committed state (time, displacements, history) and
+//! trial state are kept apart: only `commit` changes the former.
+
+use nalgebra::Vector2;
+
+use super::loads::{edge_pressure_forces, Dirichlet, EdgePressure, NodalLoad};
+use crate::fe::assembly::Block;
+use crate::fe::{solid_q4, DofMap, Formulation, Mesh, Q4Geometry, SparsityPattern};
+use crate::fe::solid::Vector8;
+use crate::material::{J2Plasticity, PlasticState};
+use crate::solver::{Evaluation, IncrementalProblem, NonlinearProblem, ProblemError, TangentRef};
+
+/// Per Gauss point results kept for output.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PointResult {
+    /// Cauchy stress [σxx, σyy, σzz, σxy] (MPa).
+    pub cauchy: [f64; 4],
+    pub von_mises: f64,
+    pub eps_p: f64,
+}
+
+/// The committed state: everything needed to restart from this point, bit for bit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SolidState {
+    pub time: f64,
+    /// Nodal displacements, dof = 2·node + component.
+    pub displacement: Vec<f64>,
+    pub history: Vec<[PlasticState; 4]>,
+    /// Internal minus external force on every dof: the reactions on the constrained ones.
+    pub residual: Vec<f64>,
+    /// Stresses at the Gauss points, for output.
+    pub points: Vec<[PointResult; 4]>,
+}
+
+#[derive(Clone, Debug)]
+pub struct SolidModel {
+    pub mesh: Mesh,
+    pub material: J2Plasticity,
+    pub formulation: Formulation,
+    dirichlet: Vec<Dirichlet>,
+    nodal_loads: Vec<NodalLoad>,
+    pressures: Vec<EdgePressure>,
+    geometry: Vec<Q4Geometry>,
+    dofs: DofMap,
+    pattern: SparsityPattern,
+    /// Element blocks first, then one block per pressure edge, then one per constrained dof.
+    pressure_block_start: usize,
+    constraint_block_start: usize,
+    /// Scale of the constraint rows k·(u − ū), so that their residual is a force [N/mm].
+    constraint_stiffness: f64,
+    tangent_values: Vec<f64>,
+
+    committed: SolidState,
+
+    trial_time: f64,
+    trial_u: Vec<f64>,
+    /// Prescribed values at the trial time (meaningful on constrained dofs only).
+    prescribed: Vec<f64>,
+    trial_history: Vec<[PlasticState; 4]>,
+    trial_points: Vec<[PointResult; 4]>,
+    trial_residual: Vec<f64>,
+}
+
+impl SolidModel {
+    pub fn new(
+        mesh: Mesh,
+        material: J2Plasticity,
+        formulation: Formulation,
+        dirichlet: Vec<Dirichlet>,
+        nodal_loads: Vec<NodalLoad>,
+        pressures: Vec<EdgePressure>,
+    ) -> Result<Self, ProblemError> {
+        material.validate()?;
+        let n_nodes = mesh.nodes.len();
+        let mut geometry = Vec::with_capacity(mesh.elements.len());
+        for e in 0..mesh.elements.len() {
+            geometry.push(Q4Geometry::new(&mesh.element_coordinates(e)).ok_or_else(|| ProblemError::Other(format!("element {e} is inverted or degenerate")))?);
+        }
+        let in_range = |n: &usize| *n < n_nodes;
+        for d in &dirichlet {
+            if d.component > 1 || !d.nodes.iter().all(in_range) || !d.value.is_finite() {
+                return Err(ProblemError::Other(format!("invalid prescribed displacement {d:?}")));
+            }
+            d.amplitude.validate().map_err(ProblemError::Other)?;
+        }
+        for l in &nodal_loads {
+            if l.component > 1 || !l.nodes.iter().all(in_range) || !l.value.is_finite() {
+                return Err(ProblemError::Other(format!("invalid nodal load {l:?}")));
+            }
+            l.amplitude.validate().map_err(ProblemError::Other)?;
+        }
+        for p in &pressures {
+            if !p.edges.iter().flatten().all(in_range) || !p.pressure.is_finite() {
+                return Err(ProblemError::Other("invalid edge pressure".into()));
+            }
+            p.amplitude.validate().map_err(ProblemError::Other)?;
+        }
+        let dofs = DofMap::new(n_nodes, dirichlet.iter().flat_map(|d| d.nodes.iter().map(move |n| 2 * n + d.component)));
+        let block = |nodes: &[usize]| {
+            let cols: Vec<usize> = nodes.iter().flat_map(|n| [2 * n, 2 * n + 1]).collect();
+            Block { rows: cols.iter().map(|d| dofs.row(*d)).collect(), cols }
+        };
+        let mut blocks: Vec<Block> = mesh.elements.iter().map(|e| block(e)).collect();
+        let pressure_block_start = blocks.len();
+        blocks.extend(pressures.iter().flat_map(|p| p.edges.iter().map(|e| block(e))));
+        let constraint_block_start = blocks.len();
+        blocks.extend(dofs.constrained_dofs().map(|d| Block { rows: vec![Some(d)], cols: vec![d] }));
+        let pattern = SparsityPattern::from_blocks(dofs.n_dofs(), &blocks);
+        let n_el = mesh.elements.len();
+        let committed = SolidState {
+            time: 0.0,
+            displacement: vec![0.0; 2 * n_nodes],
+            history: vec![[PlasticState::default(); 4]; n_el],
+            residual: vec![0.0; 2 * n_nodes],
+            points: vec![[PointResult::default(); 4]; n_el],
+        };
+        Ok(SolidModel {
+            tangent_values: vec![0.0; pattern.nnz()],
+            trial_time: 0.0,
+            trial_u: committed.displacement.clone(),
+            prescribed: committed.displacement.clone(),
+            constraint_block_start,
+            constraint_stiffness: material.young,
+            trial_history: committed.history.clone(),
+            trial_points: vec![[PointResult::default(); 4]; n_el],
+            trial_residual: vec![0.0; 2 * n_nodes],
+            committed,
+            mesh,
+            material,
+            formulation,
+            dirichlet,
+            nodal_loads,
+            pressures,
+            geometry,
+            dofs,
+            pattern,
+            pressure_block_start,
+        })
+    }
+
+    pub fn state(&self) -> &SolidState {
+        &self.committed
+    }
+
+    /// Restores a state taken from `state()` of this model.
+    pub fn restore(&mut self, state: SolidState) -> Result<(), ProblemError> {
+        let c = &self.committed;
+        let fits = state.displacement.len() == c.displacement.len()
+            && state.residual.len() == c.residual.len()
+            && state.history.len() == c.history.len()
+            && state.points.len() == c.points.len();
+        if !fits {
+            return Err(ProblemError::Other("state does not fit this model".into()));
+        }
+        self.committed = state;
+        Ok(())
+    }
+
+    pub fn dofs(&self) -> &DofMap {
+        &self.dofs
+    }
+
+    pub fn pattern(&self) -> &SparsityPattern {
+        &self.pattern
+    }
+
+    pub fn displacement(&self, node: usize) -> Vector2<f64> {
+        Vector2::new(self.committed.displacement[2 * node], self.committed.displacement[2 * node + 1])
+    }
+
+    pub fn current_position(&self, node: usize) -> Vector2<f64> {
+        self.mesh.nodes[node] + self.displacement(node)
+    }
+
+    /// Sum of the reaction forces (internal minus external) on `nodes` in `component`.
+    pub fn reaction(&self, nodes: &[usize], component: usize) -> f64 {
+        nodes.iter().map(|n| self.committed.residual[2 * n + component]).sum()
+    }
+
+    pub fn points(&self) -> &[[PointResult; 4]] {
+        &self.committed.points
+    }
+
+    fn element_displacement(&self, e: usize) -> Vector8 {
+        let mut u = Vector8::zeros();
+        for (a, n) in self.mesh.elements[e].iter().enumerate() {
+            u[2 * a] = self.trial_u[2 * n];
+            u[2 * a + 1] = self.trial_u[2 * n + 1];
+        }
+        u
+    }
+}
+
+impl NonlinearProblem for SolidModel {
+    fn size(&self) -> usize {
+        self.dofs.n_dofs()
+    }
+
+    fn evaluate(&mut self, x: &[f64], residual: &mut [f64], with_tangent: bool) -> Result<Evaluation, ProblemError> {
+        self.trial_u.copy_from_slice(x);
+        self.trial_residual.iter_mut().for_each(|v| *v = 0.0);
+        if with_tangent {
+            self.tangent_values.iter_mut().for_each(|v| *v = 0.0);
+        }
+        let mut internal_sq = 0.0;
+        for e in 0..self.mesh.elements.len() {
+            let u = self.element_displacement(e);
+            let out = solid_q4(self.formulation, &self.material, &self.geometry[e], &u, &self.committed.history[e], with_tangent)
+                .map_err(|source| ProblemError::Element { element: e, source })?;
+            for (a, n) in self.mesh.elements[e].iter().enumerate() {
+                self.trial_residual[2 * n] += out.residual[2 * a];
+                self.trial_residual[2 * n + 1] += out.residual[2 * a + 1];
+            }
+            internal_sq += out.residual.norm_squared();
+            if with_tangent {
+                // nalgebra is column-major; the pattern expects row-major blocks.
+                self.pattern.add_block(e, out.tangent.transpose().as_slice(), &mut self.tangent_values);
+            }
+            self.trial_history[e] = out.points.map(|p| p.state);
+            self.trial_points[e] = out.points.map(|p| PointResult { cauchy: p.cauchy(), von_mises: p.von_mises(), eps_p: p.state.eps_p });
+        }
+
+        let t = self.trial_time;
+        let mut external_sq = 0.0;
+        for l in &self.nodal_loads {
+            let f = l.value * l.amplitude.at(t);
+            for n in &l.nodes {
+                self.trial_residual[2 * n + l.component] -= f;
+                external_sq += f * f;
+            }
+        }
+        let mut block = self.pressure_block_start;
+        for p in &self.pressures {
+            let pr = p.pressure * p.amplitude.at(t);
+            for [a, b] in &p.edges {
+                let pos = |n: usize| [self.mesh.nodes[n].x + self.trial_u[2 * n], self.mesh.nodes[n].y + self.trial_u[2 * n + 1]];
+                let (f, df) = edge_pressure_forces(pr, pos(*a), pos(*b));
+                for (i, n) in [a, a, b, b].iter().enumerate() {
+                    self.trial_residual[2 * **n + i % 2] -= f[i];
+                    external_sq += f[i] * f[i];
+                }
+                if with_tangent {
+                    // residual = f_int − f_ext, so the load adds −df to the tangent.
+                    let local: Vec<f64> = df.iter().flatten().map(|v| -v).collect();
+                    self.pattern.add_block(block, &local, &mut self.tangent_values);
+                }
+                block += 1;
+            }
+        }
+
+        let k = self.constraint_stiffness;
+        for (d, r) in residual.iter_mut().enumerate() {
+            *r = if self.dofs.is_constrained(d) { k * (x[d] - self.prescribed[d]) } else { self.trial_residual[d] };
+        }
+        if with_tangent {
+            for (i, _) in self.dofs.constrained_dofs().enumerate() {
+                self.pattern.add_block(self.constraint_block_start + i, &[k], &mut self.tangent_values);
+            }
+        }
+        Ok(Evaluation { force_scale: internal_sq.sqrt().max(external_sq.sqrt()) })
+    }
+
+    fn tangent(&self) -> TangentRef<'_> {
+        TangentRef { version: 0, symbolic: self.pattern.symbolic(), values: &self.tangent_values }
+    }
+}
+
+impl IncrementalProblem for SolidModel {
+    fn time(&self) -> f64 {
+        self.committed.time
+    }
+
+    fn begin_increment(&mut self, time: f64, x: &mut Vec<f64>) -> Result<(), ProblemError> {
+        if !time.is_finite() {
+            return Err(ProblemError::Other(format!("non-finite target time {time}")));
+        }
+        self.trial_time = time;
+        for d in &self.dirichlet {
+            let v = d.value * d.amplitude.at(time);
+            for n in &d.nodes {
+                self.prescribed[2 * n + d.component] = v;
+            }
+        }
+        x.clone_from(&self.committed.displacement);
+        Ok(())
+    }
+
+    fn commit(&mut self, x: &[f64]) {
+        debug_assert_eq!(x, self.trial_u.as_slice());
+        self.committed.time = self.trial_time;
+        self.committed.displacement.clone_from(&self.trial_u);
+        self.committed.history.clone_from(&self.trial_history);
+        self.committed.residual.clone_from(&self.trial_residual);
+        self.committed.points.clone_from(&self.trial_points);
+    }
+}

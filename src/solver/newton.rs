@@ -1,0 +1,231 @@
+//! Newton–Raphson with an energy line search (Crisfield's safeguarded secant on G(s) = Δx·r(x+sΔx)).
+
+use std::time::{Duration, Instant};
+
+use serde::{Deserialize, Serialize};
+
+use super::linear::{LinearSolverError, SparseLu};
+use super::problem::{NonlinearProblem, ProblemError};
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct NewtonSettings {
+    pub max_iterations: usize,
+    /// Converged when |r| <= residual_tolerance · force scale ...
+    pub residual_tolerance: f64,
+    /// ... and |Δx·r| <= energy_tolerance · (the first iteration's |Δx·r|).
+    pub energy_tolerance: f64,
+    pub line_search: bool,
+    /// Line search runs when |G(1)| > ratio · |G(0)|.
+    pub line_search_ratio: f64,
+    pub line_search_max_steps: usize,
+}
+
+impl Default for NewtonSettings {
+    fn default() -> Self {
+        NewtonSettings {
+            max_iterations: 25,
+            residual_tolerance: 1e-8,
+            energy_tolerance: 1e-16,
+            line_search: true,
+            line_search_ratio: 0.8,
+            line_search_max_steps: 6,
+        }
+    }
+}
+
+impl NewtonSettings {
+    pub fn validate(&self) -> Result<(), String> {
+        let ok = self.max_iterations >= 1
+            && self.residual_tolerance > 0.0
+            && self.residual_tolerance < 1.0
+            && self.energy_tolerance > 0.0
+            && self.energy_tolerance < 1.0
+            && self.line_search_ratio > 0.0
+            && self.line_search_ratio < 1.0;
+        if ok {
+            Ok(())
+        } else {
+            Err(format!("invalid Newton settings: {self:?}"))
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SolverError {
+    #[error("Newton did not converge in {iterations} iterations (last residual {residual:e}, scale {scale:e})")]
+    NotConverged { iterations: usize, residual: f64, scale: f64 },
+    #[error("non-finite residual in Newton iteration {0}")]
+    NonFinite(usize),
+    #[error("linear solver: {0}")]
+    Linear(#[from] LinearSolverError),
+    #[error("model evaluation failed: {0}")]
+    Problem(#[from] ProblemError),
+    #[error("increment could not be completed: step {dt:e} below the minimum at time {time} ({last})")]
+    StepTooSmall { time: f64, dt: f64, last: Box<SolverError> },
+    #[error("invalid solver settings: {0}")]
+    Settings(String),
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct NewtonReport {
+    pub iterations: usize,
+    /// |r| at each iterate, starting with the initial guess.
+    pub residual_norms: Vec<f64>,
+    /// |r| / force scale at each iterate: the quantity the tolerance applies to.
+    pub relative_residuals: Vec<f64>,
+    pub line_search_steps: usize,
+}
+
+/// Wall-clock split, accumulated over the solver's life (read by the benchmark).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SolverTimings {
+    pub assembly: Duration,
+    pub linear: Duration,
+    pub iterations: usize,
+    pub evaluations: usize,
+}
+
+/// Newton solver with its work vectors and LU, reused over increments.
+#[derive(Default)]
+pub struct NewtonSolver {
+    pub settings: NewtonSettings,
+    pub lu: SparseLu,
+    pub timings: SolverTimings,
+    r: Vec<f64>,
+    dx: Vec<f64>,
+    x_trial: Vec<f64>,
+    r_trial: Vec<f64>,
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn norm(a: &[f64]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+impl NewtonSolver {
+    pub fn new(settings: NewtonSettings) -> Self {
+        NewtonSolver { settings, ..Default::default() }
+    }
+
+    fn evaluate<P: NonlinearProblem + ?Sized>(&mut self, p: &mut P, trial: bool, with_tangent: bool) -> Result<f64, ProblemError> {
+        let t0 = Instant::now();
+        let (x, r) = if trial { (&self.x_trial, &mut self.r_trial) } else { (&self.x_trial, &mut self.r) };
+        let out = p.evaluate(x, r, with_tangent);
+        self.timings.assembly += t0.elapsed();
+        self.timings.evaluations += 1;
+        out.map(|e| e.force_scale)
+    }
+
+    /// Solves r(x) = 0 from the initial guess in `x`. On success `x` holds the solution and the
+    /// problem's last evaluation was at it; on failure `x` is unspecified.
+    pub fn solve<P: NonlinearProblem + ?Sized>(&mut self, p: &mut P, x: &mut Vec<f64>) -> Result<NewtonReport, SolverError> {
+        self.settings.validate().map_err(SolverError::Settings)?;
+        let n = p.size();
+        for v in [&mut self.r, &mut self.dx, &mut self.r_trial] {
+            v.resize(n, 0.0);
+        }
+        self.x_trial.clone_from(x);
+        let s = self.settings.clone();
+        let mut scale = self.evaluate(p, false, true)?;
+        let r0 = norm(&self.r);
+        let mut report = NewtonReport { residual_norms: vec![r0], relative_residuals: vec![r0 / scale], ..Default::default() };
+        let converged_residual = |r: f64, scale: f64| r <= s.residual_tolerance * scale;
+        if !report.residual_norms[0].is_finite() {
+            return Err(SolverError::NonFinite(0));
+        }
+        if converged_residual(report.residual_norms[0], scale) {
+            return Ok(report);
+        }
+        let mut energy0 = None;
+        for it in 1..=s.max_iterations {
+            let t0 = Instant::now();
+            let tan = p.tangent();
+            self.lu.factorize(tan.version, tan.symbolic, tan.values)?;
+            for (d, r) in self.dx.iter_mut().zip(&self.r) {
+                *d = -r;
+            }
+            self.lu.solve_in_place(&mut self.dx)?;
+            self.timings.linear += t0.elapsed();
+            self.timings.iterations += 1;
+
+            let g0 = dot(&self.dx, &self.r);
+            let energy = g0.abs();
+            let e0 = *energy0.get_or_insert(energy);
+
+            // Full step, then line search on G(s) if it does not reduce |G| enough.
+            let mut step = 1.0;
+            self.set_trial(x, step);
+            let mut full = self.evaluate(p, true, true);
+            let g1 = full.as_ref().ok().map(|_| dot(&self.dx, &self.r_trial));
+            let needs_search = s.line_search && g1.map_or(true, |g| !g.is_finite() || g.abs() > s.line_search_ratio * g0.abs());
+            if needs_search {
+                let (mut s_prev, mut g_prev) = (0.0, g0);
+                let mut best: Option<(f64, f64)> = g1.filter(|g| g.is_finite()).map(|g| (1.0, g));
+                let (mut s_cur, mut g_cur) = (1.0, g1.unwrap_or(f64::NAN));
+                for _ in 0..s.line_search_max_steps {
+                    // Secant (regula falsi) toward G(s) = 0; halve where the model failed.
+                    let mut next = if g_cur.is_finite() && (g_cur - g_prev).abs() > 0.0 {
+                        s_cur - g_cur * (s_cur - s_prev) / (g_cur - g_prev)
+                    } else {
+                        0.5 * s_cur
+                    };
+                    if !next.is_finite() {
+                        next = 0.5 * s_cur;
+                    }
+                    next = next.clamp(0.1, 1.0);
+                    self.set_trial(x, next);
+                    report.line_search_steps += 1;
+                    let g_next = match self.evaluate(p, true, false) {
+                        Ok(_) => dot(&self.dx, &self.r_trial),
+                        Err(_) => f64::NAN,
+                    };
+                    if g_next.is_finite() && best.map_or(true, |(_, gb)| g_next.abs() < gb.abs()) {
+                        best = Some((next, g_next));
+                    }
+                    if g_next.is_finite() && g_next.abs() <= s.line_search_ratio * g0.abs() {
+                        break;
+                    }
+                    if g_next.is_finite() && g_cur.is_finite() && g_next.signum() != g_cur.signum() {
+                        (s_prev, g_prev) = (s_cur, g_cur);
+                    }
+                    (s_cur, g_cur) = (next, g_next);
+                }
+                step = best.map_or(0.5, |(sb, _)| sb);
+                if step != 1.0 || full.is_err() {
+                    self.set_trial(x, step);
+                    full = self.evaluate(p, true, true);
+                }
+            }
+            scale = full?;
+            x.clone_from(&self.x_trial);
+            std::mem::swap(&mut self.r, &mut self.r_trial);
+            let rnorm = norm(&self.r);
+            report.residual_norms.push(rnorm);
+            report.relative_residuals.push(rnorm / scale);
+            report.iterations = it;
+            if !rnorm.is_finite() {
+                return Err(SolverError::NonFinite(it));
+            }
+            // The energy test can sit at round-off once the residual is far below its
+            // tolerance; then the residual alone decides.
+            if converged_residual(rnorm, scale) && (energy <= s.energy_tolerance * e0 || rnorm <= 1e-3 * s.residual_tolerance * scale) {
+                return Ok(report);
+            }
+        }
+        Err(SolverError::NotConverged {
+            iterations: s.max_iterations,
+            residual: *report.residual_norms.last().unwrap(),
+            scale,
+        })
+    }
+
+    fn set_trial(&mut self, x: &[f64], step: f64) {
+        for ((t, xi), d) in self.x_trial.iter_mut().zip(x).zip(&self.dx) {
+            *t = xi + step * d;
+        }
+    }
+}

@@ -1,0 +1,48 @@
+//! What the nonlinear solver sees of a model: unknowns, residual, tangent, increments.
+
+use faer::sparse::SymbolicSparseColMatRef;
+
+use crate::material::MaterialError;
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ProblemError {
+    #[error("{0}")]
+    Material(#[from] MaterialError),
+    #[error("element {element}: {source}")]
+    Element { element: usize, source: MaterialError },
+    #[error("{0}")]
+    Other(String),
+}
+
+/// Borrowed view of the assembled tangent: pattern (with a version that changes whenever the
+/// pattern does, so that the symbolic factorization can be reused) and values.
+pub struct TangentRef<'a> {
+    pub version: u64,
+    pub symbolic: SymbolicSparseColMatRef<'a, usize>,
+    pub values: &'a [f64],
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Evaluation {
+    /// Size of the forces in play (internal and external), the scale of the relative residual.
+    pub force_scale: f64,
+}
+
+pub trait NonlinearProblem {
+    fn size(&self) -> usize;
+    /// Residual at `x` into `residual`; if `with_tangent`, the tangent is assembled too.
+    fn evaluate(&mut self, x: &[f64], residual: &mut [f64], with_tangent: bool) -> Result<Evaluation, ProblemError>;
+    /// The tangent of the last evaluation with `with_tangent`.
+    fn tangent(&self) -> TangentRef<'_>;
+}
+
+/// A problem advanced in increments of a load parameter ("time"). History is committed only by
+/// `commit`; an increment that is abandoned needs no undo.
+pub trait IncrementalProblem: NonlinearProblem {
+    /// Time of the committed state.
+    fn time(&self) -> f64;
+    /// Sets up the increment to `time` (prescribed values, loads) and writes the initial guess.
+    fn begin_increment(&mut self, time: f64, x: &mut Vec<f64>) -> Result<(), ProblemError>;
+    /// Makes the last evaluation, which the solver made at the converged `x`, the committed state.
+    fn commit(&mut self, x: &[f64]);
+}
