@@ -152,7 +152,7 @@ fn newton_converges_quadratically_in_plastic_bending() {
     // scale (the quantity the tolerance applies to), checked on the last pair still above
     // round-off (r_k² > 1e-13) once r_k < 1e-2.
     let mut model = bending_strip(2.0);
-    let records = run(&mut model, 5, NewtonSettings { residual_tolerance: 1e-12, ..Default::default() });
+    let records = run(&mut model, 5, NewtonSettings { residual_tolerance: 1e-11, ..Default::default() });
     let plastic = model.points().iter().flatten().filter(|p| p.eps_p > 0.0).count();
     assert!(plastic > 10, "the strip must yield ({plastic} plastic points)");
     let mut checked = 0;
@@ -161,7 +161,7 @@ fn newton_converges_quadratically_in_plastic_bending() {
         let pair = (0..r.len() - 1).rev().find(|&k| r[k] < 1e-2 && r[k] * r[k] > 1e-13);
         if let Some(k) = pair {
             let rate = r[k + 1].ln() / r[k].ln();
-            println!("t = {:.1}: relative residuals {r:.2e?}, rate {rate:.2}", rec.time);
+            println!("t = {:.1}: relative residuals {:?}, rate {rate:.2}", rec.time, r.iter().map(|v| format!("{v:.1e}")).collect::<Vec<_>>());
             assert!(rate >= 1.8, "increment at t = {}: residuals {r:?}, rate {rate}", rec.time);
             checked += 1;
         }

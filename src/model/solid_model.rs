@@ -47,7 +47,9 @@ pub struct SolidModel {
     /// Element blocks first, then one block per pressure edge, then one per constrained dof.
     pressure_block_start: usize,
     constraint_block_start: usize,
-    /// Scale of the constraint rows k·(u − ū), so that their residual is a force [N/mm].
+    /// Scale of the constraint rows k·(u − ū), k = E·(1 mm): their residual is then a force
+    /// of the size of the element forces, which keeps the line-search energy G(s) = Δu·r
+    /// balanced between prescribed and free dofs.
     constraint_stiffness: f64,
     tangent_values: Vec<f64>,
 
