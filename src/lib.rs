@@ -4,3 +4,5 @@ pub mod material;
 pub mod fe;
 pub mod solver;
 pub mod model;
+pub mod output;
+pub mod scenarios;

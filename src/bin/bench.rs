@@ -1,0 +1,47 @@
+//! Benchmarks (numbers, never assertions): `cargo run --release --bin bench -- solid`.
+
+use std::time::Instant;
+
+use wearsim::scenarios::strip_bending::{self, StripBending};
+use wearsim::solver::{NewtonSettings, NewtonSolver, StepControl, Stepper};
+
+/// Peak resident set size of this process [MiB], from /proc (Linux).
+fn peak_memory_mib() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib / 1024.0)
+}
+
+fn solid() {
+    let params = StripBending::default();
+    let (mut model, _) = strip_bending::build(&params).expect("model");
+    let n_dofs = model.dofs().n_dofs();
+    let nnz = model.pattern().nnz();
+    let mut solver = NewtonSolver::new(NewtonSettings::default());
+    let increments = 20;
+    let mut stepper = Stepper::new(StepControl { initial_increment: 1.0 / increments as f64, max_increment: 1.0 / increments as f64, ..Default::default() });
+    let t0 = Instant::now();
+    let records = stepper.advance(&mut model, &mut solver, 1.0, |_, _| {}).expect("bending converges");
+    let wall = t0.elapsed();
+    let t = solver.timings;
+    let iters = t.iterations.max(1) as f64;
+    let plastic = model.points().iter().flatten().filter(|p| p.eps_p > 0.0).count();
+    println!("solid: strip {} x {} elements ({} dofs, {} nonzeros), {} increments, {} plastic Gauss points at the end", params.elements_along, params.elements_through, n_dofs, nnz, records.len(), plastic);
+    println!("  wall time                 {:8.3} s", wall.as_secs_f64());
+    println!("  Newton iterations         {:8}   ({:.2} per increment)", t.iterations, iters / records.len() as f64);
+    println!("  residual evaluations      {:8}   (line search included)", t.evaluations);
+    println!("  assembly per iteration    {:8.3} ms (residual + tangent, all evaluations / iterations)", t.assembly.as_secs_f64() * 1e3 / iters);
+    println!("  factorize+solve per iter. {:8.3} ms (symbolic analyses: {})", t.linear.as_secs_f64() * 1e3 / iters, solver.lu.symbolic_count);
+    if let Some(m) = peak_memory_mib() {
+        println!("  peak memory (VmHWM)       {m:8.1} MiB");
+    }
+}
+
+fn main() {
+    let which: Vec<String> = std::env::args().skip(1).collect();
+    let all = which.is_empty();
+    if all || which.iter().any(|w| w == "solid") {
+        solid();
+    }
+}
