@@ -6,3 +6,4 @@ pub mod solver;
 pub mod model;
 pub mod output;
 pub mod scenarios;
+pub mod contact;
