@@ -4,7 +4,7 @@
 use nalgebra::Vector2;
 use wearsim::fe::{Formulation, Mesh, Spacing};
 use wearsim::material::{Hardening, J2Plasticity};
-use wearsim::model::{Amplitude, Dirichlet, EdgePressure, SolidModel};
+use wearsim::model::{Amplitude, Dirichlet, EdgePressure, Model};
 use wearsim::solver::{IncrementalProblem, NewtonSettings, NewtonSolver, SolverError, StepControl, Stepper};
 
 fn fixed_steps(n: usize) -> StepControl {
@@ -12,7 +12,7 @@ fn fixed_steps(n: usize) -> StepControl {
     StepControl { initial_increment: dt, min_increment: dt * 1e-3, max_increment: dt, ..Default::default() }
 }
 
-fn run(model: &mut SolidModel, steps: usize, newton: NewtonSettings) -> Vec<wearsim::solver::IncrementRecord> {
+fn run(model: &mut Model, steps: usize, newton: NewtonSettings) -> Vec<wearsim::solver::IncrementRecord> {
     let mut solver = NewtonSolver::new(newton);
     Stepper::new(fixed_steps(steps)).advance(model, &mut solver, 1.0, |_, _| {}).expect("analysis converges")
 }
@@ -42,7 +42,7 @@ fn patch_test_distorted_mesh_reproduces_linear_field_to_machine_precision() {
             .flat_map(|&n| (0..2).map(move |i| (n, i)))
             .map(|(n, i)| Dirichlet { nodes: vec![n], component: i, value: lin(mesh.nodes[n], i), amplitude: Amplitude::Ramp })
             .collect();
-        let mut model = SolidModel::new(mesh.clone(), J2Plasticity::default(), form, bcs, vec![], vec![]).unwrap();
+        let mut model = Model::new(mesh.clone(), J2Plasticity::default(), form, bcs, vec![], vec![]).unwrap();
         run(&mut model, 1, NewtonSettings { residual_tolerance: 1e-11, ..Default::default() });
         let u = model.displacement(4);
         let exact = Vector2::new(lin(mesh.nodes[4], 0), lin(mesh.nodes[4], 1));
@@ -74,7 +74,7 @@ fn plane_strain_compression_to_half_height_follows_two_over_root_three_sigma_y()
     ];
     let top = mesh.node_set("top").unwrap().to_vec();
     let right = mesh.node_set("right").unwrap()[0];
-    let mut model = SolidModel::new(mesh, mat.clone(), Formulation::MixedQ1P0, bcs, vec![], vec![]).unwrap();
+    let mut model = Model::new(mesh, mat.clone(), Formulation::MixedQ1P0, bcs, vec![], vec![]).unwrap();
     let mut checked = 0;
     let mut solver = NewtonSolver::new(NewtonSettings::default());
     Stepper::new(fixed_steps(25))
@@ -114,7 +114,7 @@ fn lame_cylinder(form: Formulation, nu: f64, nr: usize, nt: usize) -> (f64, f64)
     let pressure = EdgePressure { edges: mesh.edge_set("inner").unwrap().to_vec(), pressure: p, amplitude: Amplitude::Ramp };
     let inner = mesh.node_set("inner").unwrap()[0];
     let mat = J2Plasticity { young: e, poisson: nu, hardening: Hardening::default() };
-    let mut model = SolidModel::new(mesh, mat, form, bcs, vec![], vec![pressure]).unwrap();
+    let mut model = Model::new(mesh, mat, form, bcs, vec![], vec![pressure]).unwrap();
     run(&mut model, 1, NewtonSettings::default());
     (model.displacement(inner).x, exact)
 }
@@ -137,13 +137,13 @@ fn lame_cylinder_nearly_incompressible_q1p0_does_not_lock_and_q4_does() {
     assert!((u3 - exact3).abs() / exact3 < 0.02);
 }
 
-fn bending_strip(steps_to_tip: f64) -> SolidModel {
+fn bending_strip(steps_to_tip: f64) -> Model {
     // Cantilever strip 20 x 2 mm, clamped left, right edge pushed down: plastic bending.
     let mesh = Mesh::rectangle(Vector2::zeros(), 20.0, 2.0, 20, 4, Spacing::Uniform, Spacing::Uniform).unwrap();
     let left = mesh.node_set("left").unwrap().to_vec();
     let right = mesh.node_set("right").unwrap().to_vec();
     let bcs = vec![Dirichlet::fixed(&left, 0), Dirichlet::fixed(&left, 1), Dirichlet::ramp(&right, 1, -steps_to_tip)];
-    SolidModel::new(mesh, J2Plasticity::default(), Formulation::MixedQ1P0, bcs, vec![], vec![]).unwrap()
+    Model::new(mesh, J2Plasticity::default(), Formulation::MixedQ1P0, bcs, vec![], vec![]).unwrap()
 }
 
 #[test]

@@ -2,8 +2,15 @@
 //! return mapping of the report, Archard wear on the slave nodes.
 
 pub mod friction;
+pub mod node_to_segment;
+pub mod pair;
+pub mod rigid;
+pub mod surface;
 
 pub use friction::{FrictionError, FrictionLaw, FrictionUpdate};
+pub use pair::{ContactContribution, ContactPair, ContactParameters, ContactPointState, ContactStatus, SlaveNode};
+pub use rigid::{ProfilePiece, RigidMotion, RigidTool};
+pub use surface::{MasterSurface, NodeRef};
 
 /// Scalars the contact kinematics are written for: f64, or dual numbers whose derivative part
 /// carries the exact linearization (num-dual) used for the contact tangent.

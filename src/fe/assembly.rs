@@ -119,6 +119,19 @@ impl SparsityPattern {
         }
     }
 
+    pub fn contains(&self, row: usize, col: usize) -> bool {
+        let (cp, ri) = (self.symbolic.col_ptr(), self.symbolic.row_idx());
+        ri[cp[col]..cp[col + 1]].binary_search(&row).is_ok()
+    }
+
+    /// Adds `v` at (row, col), which must be in the pattern (blocks whose entries change every
+    /// evaluation, such as contact, are added this way).
+    pub fn add_entry(&self, row: usize, col: usize, v: f64, values: &mut [f64]) {
+        let (cp, ri) = (self.symbolic.col_ptr(), self.symbolic.row_idx());
+        let k = ri[cp[col]..cp[col + 1]].binary_search(&row).expect("entry in pattern");
+        values[cp[col] + k] += v;
+    }
+
     /// Entry (row, col) of the assembled matrix, 0 outside the pattern (for tests and output).
     pub fn get(&self, values: &[f64], row: usize, col: usize) -> f64 {
         let (cp, ri) = (self.symbolic.col_ptr(), self.symbolic.row_idx());

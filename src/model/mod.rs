@@ -1,7 +1,7 @@
 //! Models assembled from the FE parts: bodies, boundary conditions, loads and their state.
 
 pub mod loads;
-pub mod solid_model;
+pub mod fe_model;
 
 pub use loads::{Amplitude, Dirichlet, EdgePressure, NodalLoad};
-pub use solid_model::{PointResult, SolidModel, SolidState};
+pub use fe_model::{PointResult, Model, ModelState};

@@ -10,7 +10,7 @@ use vtkio::model::{
     VertexNumbers, Vtk,
 };
 
-use crate::model::SolidModel;
+use crate::model::Model;
 
 #[derive(Debug, thiserror::Error)]
 pub enum OutputError {
@@ -30,7 +30,7 @@ pub struct NodalField<'a> {
 /// Writes the current state of `model` as an unstructured grid in the reference configuration
 /// with the displacement as a vector field (use ParaView's "Warp By Vector" to deform).
 /// Cell fields are Gauss-point averages.
-pub fn write_vtu(path: &Path, model: &SolidModel, extra: &[NodalField<'_>]) -> Result<(), OutputError> {
+pub fn write_vtu(path: &Path, model: &Model, extra: &[NodalField<'_>]) -> Result<(), OutputError> {
     let mesh = &model.mesh;
     let n_nodes = mesh.nodes.len();
     let points: Vec<f64> = mesh.nodes.iter().flat_map(|p| [p.x, p.y, 0.0]).collect();
@@ -89,7 +89,7 @@ impl PvdSeries {
     }
 
     /// Writes the step file and rewrites the PVD so that it is valid after every step.
-    pub fn write_step(&mut self, time: f64, model: &SolidModel, extra: &[NodalField<'_>]) -> Result<PathBuf, OutputError> {
+    pub fn write_step(&mut self, time: f64, model: &Model, extra: &[NodalField<'_>]) -> Result<PathBuf, OutputError> {
         let name = format!("{}_{:05}.vtu", self.stem, self.entries.len());
         let path = self.dir.join(&name);
         write_vtu(&path, model, extra)?;

@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::fe::{Formulation, Mesh, Spacing};
 use crate::material::J2Plasticity;
-use crate::model::{Dirichlet, SolidModel};
+use crate::model::{Dirichlet, Model};
 use crate::solver::ProblemError;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -37,12 +37,12 @@ impl Default for StripBending {
 }
 
 /// The model and the node set of the loaded end (for the reaction).
-pub fn build(p: &StripBending) -> Result<(SolidModel, Vec<usize>), ProblemError> {
+pub fn build(p: &StripBending) -> Result<(Model, Vec<usize>), ProblemError> {
     let mesh = Mesh::rectangle(Vector2::zeros(), p.length, p.thickness, p.elements_along, p.elements_through, Spacing::Uniform, Spacing::Uniform)
         .map_err(|e| ProblemError::Other(e.to_string()))?;
     let left = mesh.node_sets["left"].clone();
     let right = mesh.node_sets["right"].clone();
     let bcs = vec![Dirichlet::fixed(&left, 0), Dirichlet::fixed(&left, 1), Dirichlet::ramp(&right, 1, -p.tip_displacement)];
-    let model = SolidModel::new(mesh, p.material.clone(), p.formulation, bcs, vec![], vec![])?;
+    let model = Model::new(mesh, p.material.clone(), p.formulation, bcs, vec![], vec![])?;
     Ok((model, right))
 }

@@ -5,7 +5,10 @@ use std::time::{Duration, Instant};
 use serde::{Deserialize, Serialize};
 
 use super::linear::{LinearSolverError, SparseLu};
-use super::problem::{NonlinearProblem, ProblemError};
+use super::problem::{Evaluation, NonlinearProblem, ProblemError};
+
+/// A residual within this factor of the problem's round-off noise counts as converged.
+const NOISE_FACTOR: f64 = 4.0;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -111,13 +114,13 @@ impl NewtonSolver {
         NewtonSolver { settings, ..Default::default() }
     }
 
-    fn evaluate<P: NonlinearProblem + ?Sized>(&mut self, p: &mut P, trial: bool, with_tangent: bool) -> Result<f64, ProblemError> {
+    fn evaluate<P: NonlinearProblem + ?Sized>(&mut self, p: &mut P, trial: bool, with_tangent: bool) -> Result<Evaluation, ProblemError> {
         let t0 = Instant::now();
         let (x, r) = if trial { (&self.x_trial, &mut self.r_trial) } else { (&self.x_trial, &mut self.r) };
         let out = p.evaluate(x, r, with_tangent);
         self.timings.assembly += t0.elapsed();
         self.timings.evaluations += 1;
-        out.map(|e| e.force_scale)
+        out
     }
 
     /// Solves r(x) = 0 from the initial guess in `x`. On success `x` holds the solution and the
@@ -130,14 +133,14 @@ impl NewtonSolver {
         }
         self.x_trial.clone_from(x);
         let s = self.settings.clone();
-        let mut scale = self.evaluate(p, false, true)?;
+        let mut eval = self.evaluate(p, false, true)?;
         let r0 = norm(&self.r);
-        let mut report = NewtonReport { residual_norms: vec![r0], relative_residuals: vec![r0 / scale], ..Default::default() };
-        let converged_residual = |r: f64, scale: f64| r <= s.residual_tolerance * scale;
+        let mut report = NewtonReport { residual_norms: vec![r0], relative_residuals: vec![r0 / eval.force_scale], ..Default::default() };
+        let converged_residual = |r: f64, e: &Evaluation| r <= (s.residual_tolerance * e.force_scale).max(NOISE_FACTOR * e.noise);
         if !report.residual_norms[0].is_finite() {
             return Err(SolverError::NonFinite(0));
         }
-        if converged_residual(report.residual_norms[0], scale) {
+        if converged_residual(report.residual_norms[0], &eval) {
             return Ok(report);
         }
         let mut energy0 = None;
@@ -200,26 +203,27 @@ impl NewtonSolver {
                     full = self.evaluate(p, true, true);
                 }
             }
-            scale = full?;
+            eval = full?;
             x.clone_from(&self.x_trial);
             std::mem::swap(&mut self.r, &mut self.r_trial);
             let rnorm = norm(&self.r);
             report.residual_norms.push(rnorm);
-            report.relative_residuals.push(rnorm / scale);
+            report.relative_residuals.push(rnorm / eval.force_scale);
             report.iterations = it;
             if !rnorm.is_finite() {
                 return Err(SolverError::NonFinite(it));
             }
             // The energy test can sit at round-off once the residual is far below its
             // tolerance; then the residual alone decides.
-            if converged_residual(rnorm, scale) && (energy <= s.energy_tolerance * e0 || rnorm <= 1e-3 * s.residual_tolerance * scale) {
+            let at_noise = rnorm <= (1e-3 * s.residual_tolerance * eval.force_scale).max(NOISE_FACTOR * eval.noise);
+            if converged_residual(rnorm, &eval) && (energy <= s.energy_tolerance * e0 || at_noise) {
                 return Ok(report);
             }
         }
         Err(SolverError::NotConverged {
             iterations: s.max_iterations,
             residual: *report.residual_norms.last().unwrap(),
-            scale,
+            scale: eval.force_scale,
         })
     }
 

@@ -26,6 +26,9 @@ pub struct TangentRef<'a> {
 pub struct Evaluation {
     /// Size of the forces in play (internal and external), the scale of the relative residual.
     pub force_scale: f64,
+    /// Round-off level of the residual (e.g. penalty × |coordinates| × machine epsilon): a
+    /// residual below a few times this cannot be reduced further.
+    pub noise: f64,
 }
 
 pub trait NonlinearProblem {

@@ -1,12 +1,14 @@
-//! A deformable body in plane strain with its boundary conditions, loads and history, presented
-//! to the solver as an `IncrementalProblem`. Committed state (time, displacements, history) and
-//! trial state are kept apart: only `commit` changes the former.
+//! The finite-element model: deformable bodies in plane strain (one mesh), rigid tools, contact
+//! pairs, boundary conditions and loads, presented to the solver as an `IncrementalProblem`.
+//! Committed state (time, displacements, plastic and contact history) and trial state are kept
+//! apart: only `commit` changes the former, so an abandoned increment needs no undo.
 
 use nalgebra::Vector2;
 
 use super::loads::{edge_pressure_forces, Dirichlet, EdgePressure, NodalLoad};
 use crate::fe::assembly::Block;
 use crate::fe::{solid_q4, DofMap, Formulation, Mesh, Q4Geometry, SparsityPattern};
+use crate::contact::{ContactContribution, ContactPair, ContactPointState, NodeRef, RigidTool};
 use crate::fe::solid::Vector8;
 use crate::material::{J2Plasticity, PlasticState};
 use crate::solver::{Evaluation, IncrementalProblem, NonlinearProblem, ProblemError, TangentRef};
@@ -22,7 +24,7 @@ pub struct PointResult {
 
 /// The committed state: everything needed to restart from this point, bit for bit.
 #[derive(Clone, Debug, PartialEq)]
-pub struct SolidState {
+pub struct ModelState {
     pub time: f64,
     /// Nodal displacements, dof = 2·node + component.
     pub displacement: Vec<f64>,
@@ -31,10 +33,16 @@ pub struct SolidState {
     pub residual: Vec<f64>,
     /// Stresses at the Gauss points, for output.
     pub points: Vec<[PointResult; 4]>,
+    /// Per contact pair: the slave nodes' history and the committed master segment lengths.
+    pub contact: Vec<(Vec<ContactPointState>, Vec<f64>)>,
+    /// Resultant contact force on each rigid tool [N/mm].
+    pub tool_forces: Vec<Vector2<f64>>,
+    /// Largest penetration over all slave nodes [mm].
+    pub max_penetration: f64,
 }
 
 #[derive(Clone, Debug)]
-pub struct SolidModel {
+pub struct Model {
     pub mesh: Mesh,
     pub material: J2Plasticity,
     pub formulation: Formulation,
@@ -42,8 +50,15 @@ pub struct SolidModel {
     nodal_loads: Vec<NodalLoad>,
     pressures: Vec<EdgePressure>,
     geometry: Vec<Q4Geometry>,
+    pub rigid_tools: Vec<RigidTool>,
+    contacts: Vec<ContactPair>,
     dofs: DofMap,
+    /// Static blocks (elements, pressure edges, constraint rows) followed by the contact
+    /// couplings met so far; the pattern only grows, so its version changes rarely.
+    blocks: Vec<Block>,
     pattern: SparsityPattern,
+    pattern_version: u64,
+    contact_buffer: Vec<ContactContribution>,
     /// Element blocks first, then one block per pressure edge, then one per constrained dof.
     pressure_block_start: usize,
     constraint_block_start: usize,
@@ -53,7 +68,7 @@ pub struct SolidModel {
     constraint_stiffness: f64,
     tangent_values: Vec<f64>,
 
-    committed: SolidState,
+    committed: ModelState,
 
     trial_time: f64,
     trial_u: Vec<f64>,
@@ -62,9 +77,11 @@ pub struct SolidModel {
     trial_history: Vec<[PlasticState; 4]>,
     trial_points: Vec<[PointResult; 4]>,
     trial_residual: Vec<f64>,
+    trial_tool_forces: Vec<Vector2<f64>>,
+    trial_max_penetration: f64,
 }
 
-impl SolidModel {
+impl Model {
     pub fn new(
         mesh: Mesh,
         material: J2Plasticity,
@@ -110,14 +127,17 @@ impl SolidModel {
         blocks.extend(dofs.constrained_dofs().map(|d| Block { rows: vec![Some(d)], cols: vec![d] }));
         let pattern = SparsityPattern::from_blocks(dofs.n_dofs(), &blocks);
         let n_el = mesh.elements.len();
-        let committed = SolidState {
+        let committed = ModelState {
             time: 0.0,
             displacement: vec![0.0; 2 * n_nodes],
             history: vec![[PlasticState::default(); 4]; n_el],
             residual: vec![0.0; 2 * n_nodes],
             points: vec![[PointResult::default(); 4]; n_el],
+            contact: Vec::new(),
+            tool_forces: Vec::new(),
+            max_penetration: 0.0,
         };
-        Ok(SolidModel {
+        Ok(Model {
             tangent_values: vec![0.0; pattern.nnz()],
             trial_time: 0.0,
             trial_u: committed.displacement.clone(),
@@ -136,24 +156,74 @@ impl SolidModel {
             pressures,
             geometry,
             dofs,
+            blocks,
             pattern,
+            pattern_version: 0,
             pressure_block_start,
+            rigid_tools: Vec::new(),
+            contacts: Vec::new(),
+            contact_buffer: Vec::new(),
+            trial_tool_forces: Vec::new(),
+            trial_max_penetration: 0.0,
         })
     }
 
-    pub fn state(&self) -> &SolidState {
+    /// Adds a rigid tool; returns its index for `NodeRef::Rigid`.
+    pub fn add_rigid_tool(&mut self, tool: RigidTool) -> usize {
+        self.rigid_tools.push(tool);
+        self.committed.tool_forces.push(Vector2::zeros());
+        self.trial_tool_forces.push(Vector2::zeros());
+        self.rigid_tools.len() - 1
+    }
+
+    pub fn add_contact(&mut self, pair: ContactPair) -> Result<usize, ProblemError> {
+        let valid = |n: &NodeRef| match *n {
+            NodeRef::Mesh(i) => i < self.mesh.nodes.len(),
+            NodeRef::Rigid { tool, node } => tool < self.rigid_tools.len() && node < self.rigid_tools[tool].nodes.len(),
+        };
+        if !pair.slaves.iter().all(|s| valid(&s.node)) || !pair.master.nodes().all(|n| valid(&n)) {
+            return Err(ProblemError::Other(format!("contact pair '{}' refers to unknown nodes", pair.name)));
+        }
+        self.committed.contact.push((pair.states().to_vec(), pair.committed_lengths().to_vec()));
+        self.contacts.push(pair);
+        Ok(self.contacts.len() - 1)
+    }
+
+    pub fn contacts(&self) -> &[ContactPair] {
+        &self.contacts
+    }
+
+    /// Committed position of a contact node.
+    pub fn node_position(&self, n: NodeRef) -> Vector2<f64> {
+        match n {
+            NodeRef::Mesh(i) => self.current_position(i),
+            NodeRef::Rigid { tool, node } => self.rigid_tools[tool].position(node, self.committed.time),
+        }
+    }
+
+    /// Committed contact history of pair `k`, one entry per slave node.
+    pub fn contact_states(&self, k: usize) -> &[ContactPointState] {
+        &self.committed.contact[k].0
+    }
+
+    pub fn state(&self) -> &ModelState {
         &self.committed
     }
 
     /// Restores a state taken from `state()` of this model.
-    pub fn restore(&mut self, state: SolidState) -> Result<(), ProblemError> {
+    pub fn restore(&mut self, state: ModelState) -> Result<(), ProblemError> {
         let c = &self.committed;
         let fits = state.displacement.len() == c.displacement.len()
             && state.residual.len() == c.residual.len()
             && state.history.len() == c.history.len()
-            && state.points.len() == c.points.len();
+            && state.points.len() == c.points.len()
+            && state.contact.len() == c.contact.len()
+            && state.tool_forces.len() == c.tool_forces.len();
         if !fits {
             return Err(ProblemError::Other("state does not fit this model".into()));
+        }
+        for (pair, (states, lengths)) in self.contacts.iter_mut().zip(&state.contact) {
+            pair.set_states(states.clone(), lengths.clone()).map_err(ProblemError::Other)?;
         }
         self.committed = state;
         Ok(())
@@ -194,13 +264,15 @@ impl SolidModel {
     }
 }
 
-impl NonlinearProblem for SolidModel {
+impl NonlinearProblem for Model {
     fn size(&self) -> usize {
         self.dofs.n_dofs()
     }
 
     fn evaluate(&mut self, x: &[f64], residual: &mut [f64], with_tangent: bool) -> Result<Evaluation, ProblemError> {
         self.trial_u.copy_from_slice(x);
+        // Contact first: its couplings may have to join the pattern before assembly.
+        let noise = self.evaluate_contact(with_tangent)?;
         self.trial_residual.iter_mut().for_each(|v| *v = 0.0);
         if with_tangent {
             self.tangent_values.iter_mut().for_each(|v| *v = 0.0);
@@ -251,6 +323,26 @@ impl NonlinearProblem for SolidModel {
             }
         }
 
+        for c in &self.contact_buffer {
+            let dofs = contact_dofs(&c.nodes);
+            for (i, d) in dofs.iter().enumerate() {
+                if let Some(d) = d {
+                    self.trial_residual[*d] -= c.forces[i];
+                }
+                external_sq += c.forces[i] * c.forces[i];
+            }
+            if with_tangent {
+                for (i, r) in dofs.iter().enumerate() {
+                    let Some(r) = r.filter(|r| !self.dofs.is_constrained(*r)) else { continue };
+                    for (j, col) in dofs.iter().enumerate() {
+                        if let Some(col) = col {
+                            self.pattern.add_entry(r, *col, -c.jacobian[i][j], &mut self.tangent_values);
+                        }
+                    }
+                }
+            }
+        }
+
         let k = self.constraint_stiffness;
         for (d, r) in residual.iter_mut().enumerate() {
             *r = if self.dofs.is_constrained(d) { k * (x[d] - self.prescribed[d]) } else { self.trial_residual[d] };
@@ -260,15 +352,88 @@ impl NonlinearProblem for SolidModel {
                 self.pattern.add_block(self.constraint_block_start + i, &[k], &mut self.tangent_values);
             }
         }
-        Ok(Evaluation { force_scale: internal_sq.sqrt().max(external_sq.sqrt()) })
+        Ok(Evaluation { force_scale: internal_sq.sqrt().max(external_sq.sqrt()), noise })
     }
 
     fn tangent(&self) -> TangentRef<'_> {
-        TangentRef { version: 0, symbolic: self.pattern.symbolic(), values: &self.tangent_values }
+        TangentRef { version: self.pattern_version, symbolic: self.pattern.symbolic(), values: &self.tangent_values }
     }
 }
 
-impl IncrementalProblem for SolidModel {
+/// Global dofs of the six coordinates of a contact element (none for rigid-tool nodes).
+fn contact_dofs(nodes: &[NodeRef; 3]) -> [Option<usize>; 6] {
+    let mut d = [None; 6];
+    for (k, n) in nodes.iter().enumerate() {
+        if let NodeRef::Mesh(i) = n {
+            d[2 * k] = Some(2 * i);
+            d[2 * k + 1] = Some(2 * i + 1);
+        }
+    }
+    d
+}
+
+impl Model {
+    fn trial_position(&self, n: NodeRef) -> Vector2<f64> {
+        match n {
+            NodeRef::Mesh(i) => self.mesh.nodes[i] + Vector2::new(self.trial_u[2 * i], self.trial_u[2 * i + 1]),
+            NodeRef::Rigid { tool, node } => self.rigid_tools[tool].position(node, self.trial_time),
+        }
+    }
+
+    /// Evaluates every contact pair at the trial state into `contact_buffer`, grows the pattern
+    /// when a coupling is new, and sums the forces on the rigid tools. Returns the round-off
+    /// noise of the contact forces.
+    fn evaluate_contact(&mut self, with_tangent: bool) -> Result<f64, ProblemError> {
+        let mut buffer = std::mem::take(&mut self.contact_buffer);
+        buffer.clear();
+        let mut contacts = std::mem::take(&mut self.contacts);
+        let mut noise_sq = 0.0;
+        let mut result = Ok(());
+        for pair in contacts.iter_mut() {
+            match pair.evaluate(|n| self.trial_position(n), with_tangent, &mut buffer) {
+                Ok(n) => noise_sq += n * n,
+                Err(e) => {
+                    result = Err(ProblemError::Other(format!("contact pair '{}': {e}", pair.name)));
+                    break;
+                }
+            }
+        }
+        self.trial_max_penetration = contacts.iter().flat_map(|p| p.trial_states()).map(|s| s.penetration).fold(0.0, f64::max);
+        self.contacts = contacts;
+        result?;
+
+        for f in self.trial_tool_forces.iter_mut() {
+            *f = Vector2::zeros();
+        }
+        let mut grow = false;
+        for c in &buffer {
+            for (k, n) in c.nodes.iter().enumerate() {
+                if let NodeRef::Rigid { tool, .. } = n {
+                    self.trial_tool_forces[*tool] += Vector2::new(c.forces[2 * k], c.forces[2 * k + 1]);
+                }
+            }
+            if with_tangent {
+                let dofs = contact_dofs(&c.nodes);
+                let cols: Vec<usize> = dofs.iter().flatten().copied().collect();
+                let rows: Vec<Option<usize>> = cols.iter().map(|d| self.dofs.row(*d)).collect();
+                let missing = rows.iter().flatten().any(|r| cols.iter().any(|col| !self.pattern.contains(*r, *col)));
+                if missing {
+                    self.blocks.push(crate::fe::assembly::Block { rows, cols });
+                    grow = true;
+                }
+            }
+        }
+        if grow {
+            self.pattern = SparsityPattern::from_blocks(self.dofs.n_dofs(), &self.blocks);
+            self.tangent_values.resize(self.pattern.nnz(), 0.0);
+            self.pattern_version += 1;
+        }
+        self.contact_buffer = buffer;
+        Ok(noise_sq.sqrt())
+    }
+}
+
+impl IncrementalProblem for Model {
     fn time(&self) -> f64 {
         self.committed.time
     }
@@ -295,5 +460,12 @@ impl IncrementalProblem for SolidModel {
         self.committed.history.clone_from(&self.trial_history);
         self.committed.residual.clone_from(&self.trial_residual);
         self.committed.points.clone_from(&self.trial_points);
+        for (pair, slot) in self.contacts.iter_mut().zip(self.committed.contact.iter_mut()) {
+            pair.commit();
+            slot.0.clone_from(&pair.states().to_vec());
+            slot.1.clone_from(&pair.committed_lengths().to_vec());
+        }
+        self.committed.tool_forces.clone_from(&self.trial_tool_forces);
+        self.committed.max_penetration = self.trial_max_penetration;
     }
 }

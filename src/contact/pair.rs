@@ -1,0 +1,246 @@
+//! A contact pair: slave nodes (with tributary lengths) against a master surface, the per-node
+//! contact history (committed only after convergence) and Archard wear.
+
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+use super::friction::{FrictionError, FrictionLaw};
+use super::node_to_segment::{nts_element, nts_element_with_tangent, NtsParameters, SlipOrigin};
+use super::surface::{MasterSurface, NodeRef, SegmentGrid};
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ContactParameters {
+    /// Penalties [N/mm³ = MPa/mm].
+    pub penalty_normal: f64,
+    pub penalty_tangential: f64,
+    pub friction: FrictionLaw,
+    /// Archard K/H [1/MPa]; 1 gives the report's wear_i = z_i·H/K [N/mm = MPa·mm].
+    pub wear_coefficient: f64,
+    /// Slave nodes farther than this from every master segment are not tracked [mm].
+    pub search_radius: f64,
+}
+
+impl Default for ContactParameters {
+    fn default() -> Self {
+        ContactParameters { penalty_normal: 1e11, penalty_tangential: 1e11, friction: FrictionLaw::default(), wear_coefficient: 1.0, search_radius: 1.0 }
+    }
+}
+
+impl ContactParameters {
+    pub fn validate(&self) -> Result<(), FrictionError> {
+        let ok = self.penalty_normal.is_finite()
+            && self.penalty_normal > 0.0
+            && self.penalty_tangential.is_finite()
+            && self.penalty_tangential > 0.0
+            && self.wear_coefficient.is_finite()
+            && self.wear_coefficient >= 0.0
+            && self.search_radius.is_finite()
+            && self.search_radius > 0.0;
+        if !ok {
+            return Err(FrictionError::InvalidParameter(format!("penalties and search radius must be > 0, wear coefficient >= 0: {self:?}")));
+        }
+        self.friction.validate()
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ContactStatus {
+    #[default]
+    Open,
+    Stick,
+    Slip,
+}
+
+impl ContactStatus {
+    /// 0 open, 1 stick, 2 slip (for output arrays).
+    pub fn code(self) -> f64 {
+        match self {
+            ContactStatus::Open => 0.0,
+            ContactStatus::Stick => 1.0,
+            ContactStatus::Slip => 2.0,
+        }
+    }
+}
+
+/// History and results at one slave node.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct ContactPointState {
+    /// Master point (segment, ξ) the node was at: the origin of the next increment's slip.
+    pub reference: Option<(usize, f64)>,
+    pub status: ContactStatus,
+    pub penetration: f64,
+    /// Normal and (signed) tangential traction [MPa].
+    pub t_n: f64,
+    pub t_t: f64,
+    /// Internal variable of mu(alpha).
+    pub alpha: f64,
+    pub mu: f64,
+    /// Accumulated frictional slip Σγ [mm].
+    pub slip: f64,
+    /// Accumulated frictional work density Σ|t_T|·γ [N/mm].
+    pub work: f64,
+    /// Archard wear depth z = (K/H)·Σ t_N·γ [mm].
+    pub wear: f64,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct SlaveNode {
+    pub node: NodeRef,
+    /// Tributary length [mm] (reference configuration).
+    pub area: f64,
+}
+
+/// Forces of one active slave node on [slave, master node 1, master node 2] and their Jacobian.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContactContribution {
+    pub nodes: [NodeRef; 3],
+    pub forces: [f64; 6],
+    pub jacobian: [[f64; 6]; 6],
+}
+
+#[derive(Clone, Debug)]
+pub struct ContactPair {
+    pub name: String,
+    pub slaves: Vec<SlaveNode>,
+    pub master: MasterSurface,
+    pub params: ContactParameters,
+    committed: Vec<ContactPointState>,
+    trial: Vec<ContactPointState>,
+    /// Segment lengths at the committed state (arc lengths for slip across segment ends).
+    committed_lengths: Vec<f64>,
+    grid: SegmentGrid,
+    ends: Vec<[Vector2<f64>; 2]>,
+}
+
+impl ContactPair {
+    pub fn new(name: &str, slaves: Vec<SlaveNode>, master: MasterSurface, params: ContactParameters, pos: impl Fn(NodeRef) -> Vector2<f64>) -> Result<Self, FrictionError> {
+        params.validate()?;
+        if slaves.iter().any(|s| !(s.area.is_finite() && s.area > 0.0)) {
+            return Err(FrictionError::InvalidParameter(format!("contact pair '{name}': every slave node needs a positive tributary length")));
+        }
+        let committed_lengths = master.segments.iter().map(|[a, b]| (pos(*b) - pos(*a)).norm()).collect();
+        let n = slaves.len();
+        Ok(ContactPair {
+            name: name.into(),
+            slaves,
+            master,
+            params,
+            committed: vec![ContactPointState::default(); n],
+            trial: vec![ContactPointState::default(); n],
+            committed_lengths,
+            grid: SegmentGrid::default(),
+            ends: Vec::new(),
+        })
+    }
+
+    pub fn states(&self) -> &[ContactPointState] {
+        &self.committed
+    }
+
+    pub fn set_states(&mut self, states: Vec<ContactPointState>, lengths: Vec<f64>) -> Result<(), String> {
+        if states.len() != self.committed.len() || lengths.len() != self.committed_lengths.len() {
+            return Err(format!("contact state does not fit pair '{}'", self.name));
+        }
+        self.committed = states;
+        self.committed_lengths = lengths;
+        Ok(())
+    }
+
+    /// The history of the last evaluation (not yet committed).
+    pub fn trial_states(&self) -> &[ContactPointState] {
+        &self.trial
+    }
+
+    pub fn committed_lengths(&self) -> &[f64] {
+        &self.committed_lengths
+    }
+
+    /// Where the slip of this increment starts, seen from segment `k`.
+    fn slip_origin(&self, reference: Option<(usize, f64)>, k: usize) -> SlipOrigin {
+        let Some((k_n, xi_n)) = reference else { return SlipOrigin::None };
+        if k == k_n {
+            return SlipOrigin::SameSegment { xi_n };
+        }
+        let l = &self.committed_lengths;
+        let hops = self.master.segments.len();
+        let (mut s, mut offset) = (k_n, (1.0 - xi_n) * l[k_n]);
+        for _ in 0..hops {
+            match self.master.next(s) {
+                Some(j) if j == k => return SlipOrigin::BeforeNode1 { offset },
+                Some(j) => {
+                    offset += l[j];
+                    s = j;
+                }
+                None => break,
+            }
+        }
+        let (mut s, mut offset) = (k_n, xi_n * l[k_n]);
+        for _ in 0..hops {
+            match self.master.prev(s) {
+                Some(j) if j == k => return SlipOrigin::AfterNode2 { offset },
+                Some(j) => {
+                    offset += l[j];
+                    s = j;
+                }
+                None => break,
+            }
+        }
+        SlipOrigin::None
+    }
+
+    /// Contact forces at the positions `pos`, appended to `out` for active slave nodes; the
+    /// trial history is updated. Returns the round-off noise of the forces (see `noise`).
+    pub fn evaluate(&mut self, pos: impl Fn(NodeRef) -> Vector2<f64>, with_tangent: bool, out: &mut Vec<ContactContribution>) -> Result<f64, FrictionError> {
+        self.ends.clear();
+        self.ends.extend(self.master.segments.iter().map(|[a, b]| [pos(*a), pos(*b)]));
+        let radius = self.params.search_radius;
+        self.grid.rebuild(&self.ends, radius);
+        let mut noise_sq = 0.0;
+        for (i, slave) in self.slaves.iter().enumerate() {
+            let xs = pos(slave.node);
+            let old = self.committed[i];
+            let mut st = ContactPointState { reference: None, status: ContactStatus::Open, penetration: 0.0, t_n: 0.0, t_t: 0.0, mu: self.params.friction.mu(old.alpha), ..old };
+            if let Some(c) = self.grid.closest(&xs, &self.ends, radius) {
+                let [a, b] = self.master.segments[c.segment];
+                let [pa, pb] = self.ends[c.segment];
+                st.reference = Some((c.segment, c.xi));
+                let origin = self.slip_origin(old.reference, c.segment);
+                let p = NtsParameters { penalty_normal: self.params.penalty_normal, penalty_tangential: self.params.penalty_tangential, friction: &self.params.friction, area: slave.area };
+                let x = [xs.x, xs.y, pa.x, pa.y, pb.x, pb.y];
+                let result = if with_tangent {
+                    nts_element_with_tangent(x, origin, old.t_t, old.alpha, &p)?
+                } else {
+                    nts_element(x, origin, old.t_t, old.alpha, &p)?.map(|r| (r, [[0.0; 6]; 6]))
+                };
+                if let Some((r, jacobian)) = result {
+                    st.status = if r.slip { ContactStatus::Slip } else { ContactStatus::Stick };
+                    st.penetration = r.penetration;
+                    st.t_n = r.t_n;
+                    st.t_t = r.t_t;
+                    st.alpha = r.alpha;
+                    st.mu = self.params.friction.mu(r.alpha);
+                    st.slip = old.slip + r.gamma;
+                    st.work = old.work + r.t_t.abs() * r.gamma;
+                    st.wear = old.wear + self.params.wear_coefficient * r.t_n * r.gamma;
+                    // Forces carry the round-off of eps·|x|·penalty·area per coordinate.
+                    let scale = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                    let n = f64::EPSILON * scale * (self.params.penalty_normal + self.params.penalty_tangential) * slave.area;
+                    noise_sq += n * n;
+                    out.push(ContactContribution { nodes: [slave.node, a, b], forces: r.forces, jacobian });
+                }
+            }
+            self.trial[i] = st;
+        }
+        Ok(noise_sq.sqrt())
+    }
+
+    /// Makes the last evaluation the committed contact state (history, wear, lengths).
+    pub fn commit(&mut self) {
+        self.committed.clone_from(&self.trial);
+        for (l, [a, b]) in self.committed_lengths.iter_mut().zip(&self.ends) {
+            *l = (b - a).norm();
+        }
+    }
+}
