@@ -135,10 +135,20 @@ impl FrictionLaw {
     /// normal traction `t_n` >= 0. Generic over dual numbers: the converged γ is corrected by
     /// one Newton step in T, which carries the exact (implicit-function) derivatives of γ with
     /// respect to the trial and normal tractions into the returned traction.
-    pub fn update<T: Real>(&self, t_trial: T, t_n: T, alpha_n: f64, eps_t: f64) -> Result<FrictionUpdate<T>, FrictionError> {
+    ///
+    /// On the slip surface itself (Φ_trial = 0, as at the start of every increment of a node
+    /// that was slipping) both branches give the same traction; the slip branch is taken when
+    /// the node `was_slipping` or when mu·t_N = 0, so that the tangent is the one of the motion
+    /// that continues rather than a stick spring of stiffness eps_T. "On the surface" means
+    /// within `round_off` [MPa] of it: with eps_T ~ 1e11 the trial traction recomputed at the
+    /// committed position carries eps_T·(round-off of the coordinates).
+    pub fn update<T: Real>(&self, t_trial: T, t_n: T, alpha_n: f64, eps_t: f64, was_slipping: bool, round_off: f64) -> Result<FrictionUpdate<T>, FrictionError> {
         let t_abs = t_trial.abs();
-        let phi_trial = t_abs.re() - self.mu(alpha_n) * t_n.re();
-        if phi_trial <= 0.0 {
+        let capacity = self.mu(alpha_n) * t_n.re();
+        let phi_trial = t_abs.re() - capacity;
+        let on_surface = phi_trial >= -(1e-12 * capacity).max(round_off);
+        let slip = phi_trial > 0.0 || (on_surface && (was_slipping || capacity == 0.0));
+        if !slip {
             return Ok(FrictionUpdate { traction: t_trial, gamma: 0.0, alpha: alpha_n, slip: false, iterations: 0 });
         }
         let (gamma, iterations) = self.gamma_form(t_abs.re(), t_n.re(), alpha_n, eps_t)?;
@@ -186,7 +196,7 @@ mod tests {
         let (gamma, _) = law.gamma_form(t_trial, t_n, alpha_n, eps_t).unwrap();
         assert!((gamma - exact).abs() <= 1e-12 * exact.abs(), "{gamma} vs {exact}");
         // The returned traction lies on the slip surface: |t_T| = mu(alpha)·t_N.
-        let up = law.update(t_trial, t_n, alpha_n, eps_t).unwrap();
+        let up = law.update(t_trial, t_n, alpha_n, eps_t, false, 0.0).unwrap();
         assert!(up.slip && (up.traction - law.mu(up.alpha) * t_n).abs() < 1e-12);
         assert!((up.alpha - (alpha_n + exact * (t_trial - eps_t * exact))).abs() < 1e-9);
     }
@@ -194,9 +204,9 @@ mod tests {
     #[test]
     fn nonpositive_trial_slip_function_sticks() {
         let law = FrictionLaw::default();
-        let up = law.update(1.9, 20.0, 0.0, 1e11).unwrap();
+        let up = law.update(1.9, 20.0, 0.0, 1e11, false, 0.0).unwrap();
         assert!(!up.slip && up.gamma == 0.0 && up.traction == 1.9);
-        let up = law.update(-2.0, 20.0, 0.0, 1e11).unwrap();
+        let up = law.update(-2.0, 20.0, 0.0, 1e11, false, 0.0).unwrap();
         assert!(!up.slip && up.traction == -2.0);
     }
 
@@ -216,9 +226,9 @@ mod tests {
         for omega in [0.0, 1.0] {
             let law = FrictionLaw { mu0: 0.12, alpha_coefficients: [-2e-3, 1e-5, 0.0, 0.0, 0.0], omega, ..Default::default() };
             let (t0, n0, alpha_n, eps_t) = (-5.0, 20.0, 3.0, 500.0);
-            let d_t = law.update(Dual64::new(t0, 1.0), Dual64::from(n0), alpha_n, eps_t).unwrap().traction.eps;
-            let d_n = law.update(Dual64::from(t0), Dual64::new(n0, 1.0), alpha_n, eps_t).unwrap().traction.eps;
-            let f = |t: f64, n: f64| law.update(t, n, alpha_n, eps_t).unwrap().traction;
+            let d_t = law.update(Dual64::new(t0, 1.0), Dual64::from(n0), alpha_n, eps_t, false, 0.0).unwrap().traction.eps;
+            let d_n = law.update(Dual64::from(t0), Dual64::new(n0, 1.0), alpha_n, eps_t, false, 0.0).unwrap().traction.eps;
+            let f = |t: f64, n: f64| law.update(t, n, alpha_n, eps_t, false, 0.0).unwrap().traction;
             let h = 1e-4;
             let fd_t = (f(t0 + h, n0) - f(t0 - h, n0)) / (2.0 * h);
             let fd_n = (f(t0, n0 + h) - f(t0, n0 - h)) / (2.0 * h);

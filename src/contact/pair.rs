@@ -209,10 +209,11 @@ impl ContactPair {
                 let origin = self.slip_origin(old.reference, c.segment);
                 let p = NtsParameters { penalty_normal: self.params.penalty_normal, penalty_tangential: self.params.penalty_tangential, friction: &self.params.friction, area: slave.area };
                 let x = [xs.x, xs.y, pa.x, pa.y, pb.x, pb.y];
+                let was_slipping = old.status == ContactStatus::Slip;
                 let result = if with_tangent {
-                    nts_element_with_tangent(x, origin, old.t_t, old.alpha, &p)?
+                    nts_element_with_tangent(x, origin, old.t_t, old.alpha, was_slipping, &p)?
                 } else {
-                    nts_element(x, origin, old.t_t, old.alpha, &p)?.map(|r| (r, [[0.0; 6]; 6]))
+                    nts_element(x, origin, old.t_t, old.alpha, was_slipping, &p)?.map(|r| (r, [[0.0; 6]; 6]))
                 };
                 if let Some((r, jacobian)) = result {
                     st.status = if r.slip { ContactStatus::Slip } else { ContactStatus::Stick };

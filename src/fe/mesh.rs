@@ -154,6 +154,30 @@ impl Mesh {
         Ok(m)
     }
 
+    /// Appends `other` as a separate body (no node is shared), prefixing its set names.
+    pub fn append(&mut self, other: &Mesh, prefix: &str) {
+        let offset = self.nodes.len();
+        self.nodes.extend_from_slice(&other.nodes);
+        self.elements.extend(other.elements.iter().map(|e| e.map(|n| n + offset)));
+        for (name, nodes) in &other.node_sets {
+            self.node_sets.entry(format!("{prefix}{name}")).or_default().extend(nodes.iter().map(|n| n + offset));
+        }
+        for (name, edges) in &other.edge_sets {
+            self.edge_sets.entry(format!("{prefix}{name}")).or_default().extend(edges.iter().map(|e| e.map(|n| n + offset)));
+        }
+    }
+
+    /// Tributary length of each node of an edge set: half the length of its adjacent edges.
+    pub fn tributary_lengths(&self, edges: &[[usize; 2]]) -> Vec<(usize, f64)> {
+        let mut acc: BTreeMap<usize, f64> = BTreeMap::new();
+        for [a, b] in edges {
+            let l = (self.nodes[*b] - self.nodes[*a]).norm();
+            *acc.entry(*a).or_default() += 0.5 * l;
+            *acc.entry(*b).or_default() += 0.5 * l;
+        }
+        acc.into_iter().collect()
+    }
+
     /// Appends `other`, prefixing its set names with `prefix`, and merges nodes that coincide
     /// within `tol` (hash-grid lookup, so the cost is linear in the node count). Sets of the same
     /// name after prefixing are concatenated.

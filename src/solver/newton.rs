@@ -9,6 +9,9 @@ use super::problem::{Evaluation, NonlinearProblem, ProblemError};
 
 /// A residual within this factor of the problem's round-off noise counts as converged.
 const NOISE_FACTOR: f64 = 4.0;
+/// Residual growth (against the larger of the first residual and the force scale) that ends
+/// the iterations as diverged.
+const DIVERGENCE_FACTOR: f64 = 1e4;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -60,6 +63,8 @@ pub enum SolverError {
     NotConverged { iterations: usize, residual: f64, scale: f64 },
     #[error("non-finite residual in Newton iteration {0}")]
     NonFinite(usize),
+    #[error("Newton diverged in iteration {iteration}: residual {residual:e} against {initial:e} at the start")]
+    Diverged { iteration: usize, residual: f64, initial: f64 },
     #[error("linear solver: {0}")]
     Linear(#[from] LinearSolverError),
     #[error("model evaluation failed: {0}")]
@@ -212,6 +217,11 @@ impl NewtonSolver {
             report.iterations = it;
             if !rnorm.is_finite() {
                 return Err(SolverError::NonFinite(it));
+            }
+            // Growth by orders of magnitude means a cutback will do better than more iterations.
+            let reference = r0.max(eval.force_scale);
+            if rnorm > DIVERGENCE_FACTOR * reference {
+                return Err(SolverError::Diverged { iteration: it, residual: rnorm, initial: reference });
             }
             // The energy test can sit at round-off once the residual is far below its
             // tolerance; then the residual alone decides.
