@@ -12,7 +12,7 @@ fn resource_config() -> SlidingBlockConfig {
 fn run(cfg: &SlidingBlockConfig) -> Vec<(SlidingBlockOutputs, IncrementRecord)> {
     let mut sb = sliding_block::build(cfg).unwrap();
     let mut out = Vec::new();
-    sb.run(|o, rec| out.push((o, rec.clone()))).expect("the sliding block runs to the end");
+    sb.run(|_, o, rec| out.push((o, rec.clone()))).expect("the sliding block runs to the end");
     out
 }
 

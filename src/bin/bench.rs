@@ -38,10 +38,26 @@ fn solid() {
     }
 }
 
+fn sliding() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/sliding_block.json")).expect("resource");
+    let config = wearsim::scenarios::sliding_block::SlidingBlockConfig::from_json(&text).expect("config");
+    let mut sb = wearsim::scenarios::sliding_block::build(&config).expect("model");
+    let t0 = Instant::now();
+    let mut iterations = 0;
+    let records = sb.run(|_, _, rec| iterations += rec.newton.iterations).expect("sliding block runs");
+    let wall = t0.elapsed();
+    let cutbacks: usize = records.iter().map(|r| r.cutbacks).sum();
+    println!("sliding block (report 3.1, default resources): {} increments, {} Newton iterations in converged increments, {} cutbacks", records.len(), iterations, cutbacks);
+    println!("  wall time                 {:8.3} s", wall.as_secs_f64());
+}
+
 fn main() {
     let which: Vec<String> = std::env::args().skip(1).collect();
     let all = which.is_empty();
     if all || which.iter().any(|w| w == "solid") {
         solid();
+    }
+    if all || which.iter().any(|w| w == "sliding") {
+        sliding();
     }
 }

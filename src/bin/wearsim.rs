@@ -6,6 +6,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use wearsim::output::plot::{line_plot, Series};
 use wearsim::output::{CsvHistory, PvdSeries};
+use wearsim::output::NodalField;
+use wearsim::scenarios::sliding_block::{self, SlidingBlockConfig};
 use wearsim::scenarios::strip_bending::{self, StripBending};
 use wearsim::solver::{NewtonSettings, NewtonSolver, StepControl, Stepper};
 
@@ -29,7 +31,10 @@ enum Command {
     },
 }
 
-const SCENARIOS: &[(&str, &str)] = &[("strip-bending", "cantilever strip 100 x 10 mm in plastic bending (solid solver demo)")];
+const SCENARIOS: &[(&str, &str)] = &[
+    ("sliding-block", "report 3.1: block pressed on a rigid plane and pulled 90 mm (resources/sliding_block.json)"),
+    ("strip-bending", "cantilever strip 100 x 10 mm in plastic bending (solid solver demo)"),
+];
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -42,6 +47,7 @@ fn main() -> ExitCode {
         }
         Command::Run { scenario, out } => match scenario.as_str() {
             "strip-bending" => run_strip_bending(&out.join("strip-bending")),
+            "sliding-block" => run_sliding_block(&out.join("sliding-block")),
             other => Err(format!("unknown scenario '{other}' (see `wearsim list`)")),
         },
     };
@@ -87,5 +93,64 @@ fn run_strip_bending(dir: &std::path::Path) -> Result<(), String> {
     line_plot(&png, "Cantilever strip, plastic bending", "tip displacement [mm]", "reaction [N/mm]", &[Series { label: "wearsim Q1/P0", points: &curve }], (800, 600))
         .map_err(|e| e.to_string())?;
     println!("wrote {}, {} and {}", dir.join("history.csv").display(), pvd.pvd_path().display(), png.display());
+    Ok(())
+}
+
+fn run_sliding_block(dir: &std::path::Path) -> Result<(), String> {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources/sliding_block.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let config = SlidingBlockConfig::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut sb = sliding_block::build(&config).map_err(|e| e.to_string())?;
+    let n_slave = sb.layout.slave_nodes.len();
+    let mut header: Vec<String> = ["time", "pull_displacement_mm", "pulling_reaction_N_per_mm", "normal_reaction_N_per_mm", "mu_avg", "max_penetration_mm", "newton_iterations"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    for field in ["alpha", "slip", "wear", "status"] {
+        header.extend((1..=n_slave).map(|i| format!("{field}[{i}]")));
+    }
+    let header_refs: Vec<&str> = header.iter().map(|s| s.as_str()).collect();
+    let mut pvd = PvdSeries::new(dir, "sliding_block").map_err(|e| e.to_string())?;
+    let mut csv = CsvHistory::create(&dir.join("history.csv"), &header_refs).map_err(|e| e.to_string())?;
+    let mut rows = Vec::new();
+    let slave_nodes = sb.layout.slave_nodes.clone();
+    let mut failure = None;
+    sb.run(|m, o, rec| {
+        // Contact fields on the slave nodes, zero elsewhere.
+        let n_nodes = m.mesh.nodes.len();
+        let mut fields = vec![vec![0.0; n_nodes]; 5];
+        for (st, n) in o.nodes.iter().zip(&slave_nodes) {
+            for (f, v) in fields.iter_mut().zip([st.t_n, st.alpha, st.slip, st.wear, st.status.code()]) {
+                f[*n] = v;
+            }
+        }
+        let names = ["contact_pressure", "alpha", "slip", "wear", "contact_status"];
+        let extra: Vec<NodalField> = names.iter().zip(&fields).map(|(name, v)| NodalField { name, components: 1, values: v }).collect();
+        if let Err(e) = pvd.write_step(o.time, m, &extra) {
+            failure.get_or_insert(e.to_string());
+        }
+        let mut row = vec![o.time, o.pull_displacement, o.pulling_reaction, o.normal_reaction, o.mu_avg, o.max_penetration, rec.newton.iterations as f64];
+        row.extend(o.nodes.iter().map(|n| n.alpha));
+        row.extend(o.nodes.iter().map(|n| n.slip));
+        row.extend(o.nodes.iter().map(|n| n.wear));
+        row.extend(o.nodes.iter().map(|n| n.status.code()));
+        rows.push(row);
+        println!("t = {:.4}  pull {:7.3} mm  F = {:8.4} N/mm  mu_avg {:.5}  {} Newton iterations", o.time, o.pull_displacement, o.pulling_reaction, o.mu_avg, rec.newton.iterations);
+    })
+    .map_err(|e| e.to_string())?;
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    for row in &rows {
+        csv.push(row).map_err(|e| e.to_string())?;
+    }
+    let curve = |col: usize| rows.iter().filter(|r| r[0] >= 1.0).map(|r| (r[1], r[col])).collect::<Vec<_>>();
+    let png = dir.join("pulling_reaction.png");
+    line_plot(&png, "Sliding block: pulling reaction", "pull displacement [mm]", "pulling reaction [N/mm]", &[Series { label: "wearsim", points: &curve(2) }], (800, 600))
+        .map_err(|e| e.to_string())?;
+    let png_mu = dir.join("mu_avg.png");
+    line_plot(&png_mu, "Sliding block: average friction coefficient", "pull displacement [mm]", "mu_avg [-]", &[Series { label: "wearsim", points: &curve(4) }], (800, 600))
+        .map_err(|e| e.to_string())?;
+    println!("wrote {}, {}, {} and {}", dir.join("history.csv").display(), pvd.pvd_path().display(), png.display(), png_mu.display());
     Ok(())
 }

@@ -198,13 +198,13 @@ impl BlockLayout {
 impl SlidingBlock {
     /// Runs the load program (phase 1 in `load_steps`, phase 2 in `slide_steps` increments, the
     /// solver cutting back where it must), calling `observe` after every committed increment.
-    pub fn run(&mut self, mut observe: impl FnMut(SlidingBlockOutputs, &IncrementRecord)) -> Result<Vec<IncrementRecord>, SolverError> {
+    pub fn run(&mut self, mut observe: impl FnMut(&Model, SlidingBlockOutputs, &IncrementRecord)) -> Result<Vec<IncrementRecord>, SolverError> {
         let mut solver = NewtonSolver::new(self.layout.config.newton.clone());
         let mut records = Vec::new();
         for (t_end, steps) in [(1.0, self.layout.config.load_steps), (2.0, self.layout.config.slide_steps)] {
             let mut stepper = Stepper::new(self.layout.config.step_control(steps));
             let layout = &self.layout;
-            records.extend(stepper.advance(&mut self.model, &mut solver, t_end, |m, rec| observe(layout.outputs(m), rec))?);
+            records.extend(stepper.advance(&mut self.model, &mut solver, t_end, |m, rec| observe(m, layout.outputs(m), rec))?);
         }
         Ok(records)
     }

@@ -1,0 +1,89 @@
+//! The assembled tangent of a model with contact between two deformable bodies (slave nodes on
+//! a deformable master surface) against central differences of the assembled residual.
+
+use nalgebra::Vector2;
+use wearsim::contact::{ContactPair, ContactParameters, FrictionLaw, MasterSurface, NodeRef, SlaveNode};
+use wearsim::fe::{Formulation, Mesh, Spacing};
+use wearsim::material::J2Plasticity;
+use wearsim::model::{Amplitude, Dirichlet, EdgePressure, Model};
+use wearsim::solver::{IncrementalProblem, NewtonSettings, NewtonSolver, NonlinearProblem, StepControl, Stepper};
+
+/// Upper block (slave bottom) pressed on and dragged over a lower block (master top), whose
+/// top nodes are offset so that slave nodes sit inside master segments.
+fn two_blocks(omega: f64) -> Model {
+    let mut mesh = Mesh::rectangle(Vector2::new(0.0, -2.0), 8.0, 2.0, 7, 2, Spacing::Uniform, Spacing::Uniform).unwrap();
+    let upper = Mesh::rectangle(Vector2::new(2.3, 0.0), 3.0, 1.5, 3, 2, Spacing::Uniform, Spacing::Uniform).unwrap();
+    mesh.append(&upper, "upper_");
+    let bcs = vec![
+        Dirichlet::fixed(&mesh.node_sets["bottom"], 0),
+        Dirichlet::fixed(&mesh.node_sets["bottom"], 1),
+        Dirichlet { nodes: mesh.node_sets["upper_top"].clone(), component: 0, value: 0.6, amplitude: Amplitude::Table { points: vec![[0.0, 0.0], [1.0, 0.0], [2.0, 1.0]] } },
+    ];
+    let pressure = EdgePressure { edges: mesh.edge_sets["upper_top"].clone(), pressure: 40.0, amplitude: Amplitude::Table { points: vec![[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]] } };
+    let slaves: Vec<SlaveNode> = mesh.tributary_lengths(&mesh.edge_sets["upper_bottom"]).into_iter().map(|(n, a)| SlaveNode { node: NodeRef::Mesh(n), area: a }).collect();
+    // The lower block's top edge, walked so that its material (below) is on the left.
+    let master = MasterSurface::new(mesh.edge_sets["top"].iter().map(|[a, b]| [NodeRef::Mesh(*a), NodeRef::Mesh(*b)]).collect());
+    let mut model = Model::new(mesh, J2Plasticity::default(), Formulation::MixedQ1P0, bcs, vec![], vec![pressure]).unwrap();
+    // Moderate penalties keep the finite differences well conditioned; the law is the same.
+    let params = ContactParameters {
+        penalty_normal: 1e6,
+        penalty_tangential: 2e5,
+        friction: FrictionLaw { mu0: 0.15, alpha_coefficients: [-2e-3, 0.0, 0.0, 0.0, 0.0], omega, ..Default::default() },
+        search_radius: 0.5,
+        ..Default::default()
+    };
+    let pair = ContactPair::new("upper_on_lower", slaves, master, params, |n| model.node_position(n)).unwrap();
+    model.add_contact(pair).unwrap();
+    model
+}
+
+/// Largest entry error of the assembled tangent against central differences, relative to the
+/// largest tangent entry, at the trial state `time` from the committed state.
+fn tangent_error(model: &mut Model, time: f64, x: &[f64]) -> f64 {
+    let n = x.len();
+    let mut r = vec![0.0; n];
+    model.evaluate(x, &mut r, true).unwrap();
+    let (pattern, values) = (model.pattern().clone(), model.tangent().values.to_vec());
+    let _ = time;
+    let h = 1e-7;
+    let (mut worst, mut largest) = (0.0f64, 0.0f64);
+    for col in 0..n {
+        let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
+        xp[col] += h;
+        xm[col] -= h;
+        let (mut rp, mut rm) = (vec![0.0; n], vec![0.0; n]);
+        model.evaluate(&xp, &mut rp, false).unwrap();
+        model.evaluate(&xm, &mut rm, false).unwrap();
+        for row in 0..n {
+            let fd = (rp[row] - rm[row]) / (2.0 * h);
+            let an = pattern.get(&values, row, col);
+            worst = worst.max((fd - an).abs());
+            largest = largest.max(an.abs());
+        }
+    }
+    worst / largest
+}
+
+#[test]
+fn assembled_contact_tangent_on_deformable_master_matches_central_differences() {
+    // Tolerance 1e-6 relative to the largest entry (issue); stick after pressing, slip while
+    // dragging, both friction laws; the trial state is taken partway into an increment so that
+    // every node is away from the stick/slip and open/closed switches.
+    for omega in [0.0, 1.0] {
+        let mut model = two_blocks(omega);
+        let mut solver = NewtonSolver::new(NewtonSettings::default());
+        let control = StepControl { initial_increment: 0.25, max_increment: 0.25, min_increment: 1e-4, ..Default::default() };
+        Stepper::new(control.clone()).advance(&mut model, &mut solver, 1.0, |_, _| {}).unwrap();
+        let stick = model.contact_states(0).iter().filter(|s| s.status == wearsim::contact::ContactStatus::Stick).count();
+        // Trial state inside the next (sliding) increment.
+        let mut x = Vec::new();
+        model.begin_increment(1.2, &mut x).unwrap();
+        let mut probe = NewtonSolver::new(NewtonSettings { max_iterations: 2, ..Default::default() });
+        let _ = probe.solve(&mut model, &mut x);
+        let slipping = model.contacts()[0].trial_states().iter().filter(|s| s.status == wearsim::contact::ContactStatus::Slip).count();
+        let err = tangent_error(&mut model, 1.2, &x);
+        println!("ω = {omega}: {stick} stick nodes after pressing, {slipping} slipping in the probe, tangent error {err:.2e}");
+        assert!(slipping > 0, "the probe state must slip");
+        assert!(err < 1e-6, "ω = {omega}: relative tangent error {err}");
+    }
+}
