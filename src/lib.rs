@@ -2,8 +2,10 @@
 
 pub mod material;
 pub mod fe;
+pub mod fmi2;
 pub mod solver;
 pub mod model;
 pub mod output;
 pub mod scenarios;
 pub mod contact;
+pub mod cosim;

@@ -56,15 +56,18 @@ pub fn project(xs: [f64; 2], x1: [f64; 2], x2: [f64; 2]) -> (f64, f64) {
     (-(dx * ey - dy * ex), (dx * ex + dy * ey) / l)
 }
 
-/// The element for coordinates `x` = [xs, ys, x1, y1, x2, y2], committed tangential traction
-/// `t_t_n` and internal variable `alpha_n`. `None` when the node is not in contact (p_N < 0).
-pub fn nts_element<T: Real>(x: [T; 6], origin: SlipOrigin, t_t_n: f64, alpha_n: f64, was_slipping: bool, p: &NtsParameters<'_>) -> Result<Option<NtsResult<T>>, FrictionError> {
-    let [xs, ys, x1, y1, x2, y2] = x;
-    let (tx, ty) = (x2 - x1, y2 - y1);
+/// The element for reference coordinates `x_ref` = [xs, ys, x1, y1, x2, y2] and displacements
+/// `u` (same order), committed tangential traction `t_t_n` and internal variable `alpha_n`.
+/// `None` when the node is not in contact (p_N < 0). Differences are formed as
+/// (X_a − X_b) + (u_a − u_b): with penalties of 1e11 the round-off of absolute positions
+/// (~1e-15 mm at 10 mm) would otherwise be a force noise of 1e-4 N per node.
+pub fn nts_element<T: Real>(x_ref: [f64; 6], u: [T; 6], origin: SlipOrigin, t_t_n: f64, alpha_n: f64, was_slipping: bool, p: &NtsParameters<'_>) -> Result<Option<NtsResult<T>>, FrictionError> {
+    let diff = |a: usize, b: usize| u[a] - u[b] + (x_ref[a] - x_ref[b]);
+    let (tx, ty) = (diff(4, 2), diff(5, 3));
     let l = (tx * tx + ty * ty).sqrt();
     let (ex, ey) = (tx / l, ty / l);
     let (nx, ny) = (ey, -ex);
-    let (dx, dy) = (xs - x1, ys - y1);
+    let (dx, dy) = (diff(0, 2), diff(1, 3));
     let pen = -(dx * nx + dy * ny);
     // Touching (p_N = 0) counts as closed so that the penalty stiffness is there from the start.
     if pen.re() < 0.0 {
@@ -81,7 +84,7 @@ pub fn nts_element<T: Real>(x: [T; 6], origin: SlipOrigin, t_t_n: f64, alpha_n: 
     };
     let t_trial = ds * p.penalty_tangential + t_t_n;
     // Round-off of the trial traction: eps_T times a few ulps of the coordinates.
-    let magnitude = x.iter().fold(0.0f64, |m, v| m.max(v.re().abs()));
+    let magnitude = u.iter().map(|v| v.re().abs()).chain([dx.re().abs(), dy.re().abs(), l.re()]).fold(0.0f64, f64::max);
     let round_off = 16.0 * f64::EPSILON * magnitude * p.penalty_tangential;
     let fr = p.friction.update(t_trial, t_n, alpha_n, p.penalty_tangential, was_slipping, round_off)?;
     let t_t = fr.traction;
@@ -102,9 +105,9 @@ pub fn nts_element<T: Real>(x: [T; 6], origin: SlipOrigin, t_t_n: f64, alpha_n: 
 }
 
 /// Forces and their exact 6x6 Jacobian d forces / d x (row-major), via dual numbers.
-pub fn nts_element_with_tangent(x: [f64; 6], origin: SlipOrigin, t_t_n: f64, alpha_n: f64, was_slipping: bool, p: &NtsParameters<'_>) -> Result<Option<(NtsResult<f64>, [[f64; 6]; 6])>, FrictionError> {
-    let xd: [DualSVec64<6>; 6] = std::array::from_fn(|i| DualSVec64::from_re(x[i]).derivative(i));
-    let Some(r) = nts_element(xd, origin, t_t_n, alpha_n, was_slipping, p)? else { return Ok(None) };
+pub fn nts_element_with_tangent(x_ref: [f64; 6], u: [f64; 6], origin: SlipOrigin, t_t_n: f64, alpha_n: f64, was_slipping: bool, p: &NtsParameters<'_>) -> Result<Option<(NtsResult<f64>, [[f64; 6]; 6])>, FrictionError> {
+    let ud: [DualSVec64<6>; 6] = std::array::from_fn(|i| DualSVec64::from_re(u[i]).derivative(i));
+    let Some(r) = nts_element(x_ref, ud, origin, t_t_n, alpha_n, was_slipping, p)? else { return Ok(None) };
     let mut jac = [[0.0; 6]; 6];
     for (row, f) in r.forces.iter().enumerate() {
         if let Some(d) = f.eps.0.as_ref() {
@@ -131,16 +134,16 @@ mod tests {
     /// Relative error of the dual-number Jacobian against central differences of the forces.
     fn jacobian_error(x: [f64; 6], origin: SlipOrigin, t_t_n: f64, alpha_n: f64, law: &FrictionLaw, expect_slip: bool) -> f64 {
         let p = params(law);
-        let (r, jac) = nts_element_with_tangent(x, origin, t_t_n, alpha_n, false, &p).unwrap().expect("in contact");
+        let (r, jac) = nts_element_with_tangent(x, [0.0; 6], origin, t_t_n, alpha_n, false, &p).unwrap().expect("in contact");
         assert_eq!(r.slip, expect_slip);
         let h = 1e-7;
         let (mut num, mut den) = (0.0, 0.0);
         for col in 0..6 {
-            let (mut xp, mut xm) = (x, x);
-            xp[col] += h;
-            xm[col] -= h;
-            let fp = nts_element(xp, origin, t_t_n, alpha_n, false, &p).unwrap().unwrap().forces;
-            let fm = nts_element(xm, origin, t_t_n, alpha_n, false, &p).unwrap().unwrap().forces;
+            let (mut up, mut um) = ([0.0; 6], [0.0; 6]);
+            up[col] += h;
+            um[col] -= h;
+            let fp = nts_element(x, up, origin, t_t_n, alpha_n, false, &p).unwrap().unwrap().forces;
+            let fm = nts_element(x, um, origin, t_t_n, alpha_n, false, &p).unwrap().unwrap().forces;
             for row in 0..6 {
                 let fd = (fp[row] - fm[row]) / (2.0 * h);
                 num += (fd - jac[row][col]).powi(2);
@@ -183,12 +186,12 @@ mod tests {
     fn forces_balance_and_normal_force_is_penalty_times_penetration() {
         let law = FrictionLaw::default();
         let p = params(&law);
-        let r = nts_element(X, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
+        let r = nts_element(X, [0.0f64; 6], SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
         let sum_x = r.forces[0] + r.forces[2] + r.forces[4];
         let sum_y = r.forces[1] + r.forces[3] + r.forces[5];
         assert!(sum_x.abs() < 1e-15 && sum_y.abs() < 1e-15);
         let (pen, xi) = project([X[0], X[1]], [X[2], X[3]], [X[4], X[5]]);
         assert!((r.t_n - 1e4 * pen).abs() < 1e-12 && (r.xi - xi).abs() < 1e-15);
-        assert!(nts_element([0.5, -0.2, 0.0, 0.0, 1.0, 0.0], SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().is_none());
+        assert!(nts_element([0.5, -0.2, 0.0, 0.0, 1.0, 0.0], [0.0f64; 6], SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().is_none());
     }
 }

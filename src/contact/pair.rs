@@ -65,7 +65,7 @@ impl ContactStatus {
 }
 
 /// History and results at one slave node.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct ContactPointState {
     /// Master point (segment, ξ) the node was at: the origin of the next increment's slip.
     pub reference: Option<(usize, f64)>,
@@ -190,9 +190,14 @@ impl ContactPair {
         SlipOrigin::None
     }
 
-    /// Contact forces at the positions `pos`, appended to `out` for active slave nodes; the
-    /// trial history is updated. Returns the round-off noise of the forces (see `noise`).
-    pub fn evaluate(&mut self, pos: impl Fn(NodeRef) -> Vector2<f64>, with_tangent: bool, out: &mut Vec<ContactContribution>) -> Result<f64, FrictionError> {
+    /// Contact forces for nodes at reference position + displacement `(X, u) = at(node)`,
+    /// appended to `out` for active slave nodes; the trial history is updated. Returns the
+    /// round-off noise of the forces.
+    pub fn evaluate(&mut self, at: impl Fn(NodeRef) -> (Vector2<f64>, Vector2<f64>), with_tangent: bool, out: &mut Vec<ContactContribution>) -> Result<f64, FrictionError> {
+        let pos = |n: NodeRef| {
+            let (x, u) = at(n);
+            x + u
+        };
         self.ends.clear();
         self.ends.extend(self.master.segments.iter().map(|[a, b]| [pos(*a), pos(*b)]));
         let radius = self.params.search_radius;
@@ -204,16 +209,17 @@ impl ContactPair {
             let mut st = ContactPointState { reference: None, status: ContactStatus::Open, penetration: 0.0, t_n: 0.0, t_t: 0.0, mu: self.params.friction.mu(old.alpha), ..old };
             if let Some(c) = self.grid.closest(&xs, &self.ends, radius) {
                 let [a, b] = self.master.segments[c.segment];
-                let [pa, pb] = self.ends[c.segment];
+                let ((xs_ref, us), (xa_ref, ua), (xb_ref, ub)) = (at(slave.node), at(a), at(b));
                 st.reference = Some((c.segment, c.xi));
                 let origin = self.slip_origin(old.reference, c.segment);
                 let p = NtsParameters { penalty_normal: self.params.penalty_normal, penalty_tangential: self.params.penalty_tangential, friction: &self.params.friction, area: slave.area };
-                let x = [xs.x, xs.y, pa.x, pa.y, pb.x, pb.y];
+                let x = [xs_ref.x, xs_ref.y, xa_ref.x, xa_ref.y, xb_ref.x, xb_ref.y];
+                let u = [us.x, us.y, ua.x, ua.y, ub.x, ub.y];
                 let was_slipping = old.status == ContactStatus::Slip;
                 let result = if with_tangent {
-                    nts_element_with_tangent(x, origin, old.t_t, old.alpha, was_slipping, &p)?
+                    nts_element_with_tangent(x, u, origin, old.t_t, old.alpha, was_slipping, &p)?
                 } else {
-                    nts_element(x, origin, old.t_t, old.alpha, was_slipping, &p)?.map(|r| (r, [[0.0; 6]; 6]))
+                    nts_element(x, u, origin, old.t_t, old.alpha, was_slipping, &p)?.map(|r| (r, [[0.0; 6]; 6]))
                 };
                 if let Some((r, jacobian)) = result {
                     st.status = if r.slip { ContactStatus::Slip } else { ContactStatus::Stick };
@@ -225,8 +231,9 @@ impl ContactPair {
                     st.slip = old.slip + r.gamma;
                     st.work = old.work + r.t_t.abs() * r.gamma;
                     st.wear = old.wear + self.params.wear_coefficient * r.t_n * r.gamma;
-                    // Forces carry the round-off of eps·|x|·penalty·area per coordinate.
-                    let scale = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                    // Forces carry the round-off of eps·|u or X_a − X_b|·penalty·area.
+                    let rel = [x[0] - x[2], x[1] - x[3], x[4] - x[2], x[5] - x[3]];
+                    let scale = u.iter().chain(&rel).fold(0.0f64, |m, v| m.max(v.abs()));
                     let n = f64::EPSILON * scale * (self.params.penalty_normal + self.params.penalty_tangential) * slave.area;
                     noise_sq += n * n;
                     out.push(ContactContribution { nodes: [slave.node, a, b], forces: r.forces, jacobian });

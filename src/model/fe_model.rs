@@ -4,6 +4,7 @@
 //! apart: only `commit` changes the former, so an abandoned increment needs no undo.
 
 use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
 
 use super::loads::{edge_pressure_forces, Dirichlet, EdgePressure, NodalLoad};
 use crate::fe::assembly::Block;
@@ -14,7 +15,7 @@ use crate::material::{J2Plasticity, PlasticState};
 use crate::solver::{Evaluation, IncrementalProblem, NonlinearProblem, ProblemError, TangentRef};
 
 /// Per Gauss point results kept for output.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct PointResult {
     /// Cauchy stress [σxx, σyy, σzz, σxy] (MPa).
     pub cauchy: [f64; 4],
@@ -23,7 +24,7 @@ pub struct PointResult {
 }
 
 /// The committed state: everything needed to restart from this point, bit for bit.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ModelState {
     pub time: f64,
     /// Nodal displacements, dof = 2·node + component.
@@ -166,6 +167,25 @@ impl Model {
             trial_tool_forces: Vec::new(),
             trial_max_penetration: 0.0,
         })
+    }
+
+    /// Replaces the value and time function of prescribed displacement `i` (e.g. the inputs of a
+    /// co-simulation step). Does not touch the committed state.
+    pub fn set_dirichlet_drive(&mut self, i: usize, value: f64, amplitude: super::loads::Amplitude) -> Result<(), ProblemError> {
+        amplitude.validate().map_err(ProblemError::Other)?;
+        let d = self.dirichlet.get_mut(i).ok_or_else(|| ProblemError::Other(format!("no prescribed displacement {i}")))?;
+        d.value = value;
+        d.amplitude = amplitude;
+        Ok(())
+    }
+
+    /// Replaces the pressure and time function of edge load `i`.
+    pub fn set_pressure_drive(&mut self, i: usize, pressure: f64, amplitude: super::loads::Amplitude) -> Result<(), ProblemError> {
+        amplitude.validate().map_err(ProblemError::Other)?;
+        let p = self.pressures.get_mut(i).ok_or_else(|| ProblemError::Other(format!("no edge pressure {i}")))?;
+        p.pressure = pressure;
+        p.amplitude = amplitude;
+        Ok(())
     }
 
     /// Adds a rigid tool; returns its index for `NodeRef::Rigid`.
@@ -373,10 +393,11 @@ fn contact_dofs(nodes: &[NodeRef; 3]) -> [Option<usize>; 6] {
 }
 
 impl Model {
-    fn trial_position(&self, n: NodeRef) -> Vector2<f64> {
+    /// (reference position, trial displacement) of a contact node.
+    fn trial_position(&self, n: NodeRef) -> (Vector2<f64>, Vector2<f64>) {
         match n {
-            NodeRef::Mesh(i) => self.mesh.nodes[i] + Vector2::new(self.trial_u[2 * i], self.trial_u[2 * i + 1]),
-            NodeRef::Rigid { tool, node } => self.rigid_tools[tool].position(node, self.trial_time),
+            NodeRef::Mesh(i) => (self.mesh.nodes[i], Vector2::new(self.trial_u[2 * i], self.trial_u[2 * i + 1])),
+            NodeRef::Rigid { tool, node } => (self.rigid_tools[tool].nodes[node], self.rigid_tools[tool].displacement(self.trial_time)),
         }
     }
 

@@ -1,0 +1,90 @@
+//! FMI 2.0 Co-Simulation semantics in safe Rust: the variable table (declared once per FMU),
+//! modelDescription.xml, the state machine, doStep with internal increments and rollback,
+//! FMU-state serialization, resource loading. Nothing here is `unsafe`; `fmi2` converts the C
+//! calls into calls on `Instance`.
+
+pub mod instance;
+pub mod model_description;
+pub mod resources;
+pub mod serialization;
+pub mod sliding_block_fmu;
+pub mod state_machine;
+pub mod variables;
+
+pub use instance::{Instance, Logger, SavedState, Slave};
+
+/// fmi2Status.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(i32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}
+
+/// The FMUs this library implements: model identifier, resource file, constructor.
+pub struct FmuKind {
+    pub model_identifier: &'static str,
+    pub model_name: &'static str,
+    pub description: &'static str,
+    pub resource_file: &'static str,
+    pub create: fn(&str) -> Result<Box<dyn Slave>, String>,
+    /// (start, stop, step) of the DefaultExperiment.
+    pub default_experiment: (f64, f64, f64),
+}
+
+pub const FMUS: &[FmuKind] = &[FmuKind {
+    model_identifier: sliding_block_fmu::MODEL_IDENTIFIER,
+    model_name: "wearsim sliding block",
+    description: "Report 3.1: a deformable block pressed on a rigid plane and pulled along it, with mu(alpha) friction and Archard wear",
+    resource_file: sliding_block_fmu::RESOURCE_FILE,
+    create: |json| sliding_block_fmu::SlidingBlockFmu::new(json).map(|s| Box::new(s) as Box<dyn Slave>),
+    default_experiment: (0.0, 2.0, 0.1),
+}];
+
+/// modelDescription.xml of an FMU, from the defaults in its resource file.
+pub fn model_description(kind: &FmuKind, resource_json: &str) -> Result<String, String> {
+    match kind.model_identifier {
+        sliding_block_fmu::MODEL_IDENTIFIER => {
+            let fmu = sliding_block_fmu::SlidingBlockFmu::new(resource_json)?;
+            let guid = fmu.guid();
+            let (start_time, stop_time, step_size) = kind.default_experiment;
+            let info = model_description::DescriptionInfo {
+                model_identifier: kind.model_identifier,
+                model_name: kind.model_name,
+                description: kind.description,
+                guid: &guid,
+                start_time,
+                stop_time,
+                step_size,
+            };
+            model_description::model_description_xml(&info, fmu.table()).map_err(|e| e.to_string())
+        }
+        other => Err(format!("unknown FMU {other}")),
+    }
+}
+
+/// Creates the slave whose GUID is `guid` from its resource folder.
+pub fn instantiate_slave(guid: &str, resource_uri: Option<&str>) -> Result<Box<dyn Slave>, String> {
+    let uri = resource_uri.ok_or("no fmuResourceLocation given")?;
+    let mut errors = Vec::new();
+    // Each FMU ships only its own resource file: the one found (and whose GUID fits) decides.
+    for kind in FMUS {
+        let json = match resources::read_resource(uri, kind.resource_file) {
+            Ok(j) => j,
+            Err(e) => {
+                errors.push(e);
+                continue;
+            }
+        };
+        match (kind.create)(&json) {
+            Ok(slave) if slave.guid() == guid => return Ok(slave),
+            Ok(slave) => errors.push(format!("{}: GUID {} does not match {guid}", kind.model_identifier, slave.guid())),
+            Err(e) => errors.push(e),
+        }
+    }
+    Err(errors.join("; "))
+}
