@@ -147,7 +147,8 @@ impl FrictionLaw {
         let capacity = self.mu(alpha_n) * t_n.re();
         let phi_trial = t_abs.re() - capacity;
         let on_surface = phi_trial >= -(1e-12 * capacity).max(round_off);
-        let slip = phi_trial > 0.0 || (on_surface && (was_slipping || capacity == 0.0));
+        // A node touching without load (t_N = 0) is not slipping: it starts loading in stick.
+        let slip = phi_trial > 0.0 || (on_surface && ((was_slipping && t_n.re() > 0.0) || self.mu(alpha_n) == 0.0));
         if !slip {
             return Ok(FrictionUpdate { traction: t_trial, gamma: 0.0, alpha: alpha_n, slip: false, iterations: 0 });
         }
