@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wearsim sliding block" guid="{83c1ce75-b3ca-65f1-2094-325683827734}" description="Report 3.1: a deformable block pressed on a rigid plane and pulled along it, with mu(alpha) friction and Archard wear" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wearsim sliding block" guid="{7bdf3cd4-0347-6c4a-2889-e01c2e5f7ccb}" description="Report 3.1: a deformable block pressed on a rigid plane and pulled along it, with mu(alpha) friction and Archard wear" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SlidingBlock" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/Pa">
@@ -21,6 +21,9 @@
     <Unit name="m">
       <BaseUnit m="1"/>
       <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
   <DefaultExperiment startTime="0.0" stopTime="2.0" stepSize="0.1"/>
@@ -175,10 +178,13 @@
     <ScalarVariable name="mesh_refinement" valueReference="49" description="element subdivision factor of the block mesh" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="8" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="max_increment_fraction" valueReference="50" description="largest internal increment as a fraction of the communication step" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+    <ScalarVariable name="max_increment" valueReference="50" description="largest internal increment of the load parameter (time); 0.1 gives the report&apos;s 10 increments per phase" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="newton_tolerance" valueReference="51" description="relative residual tolerance of Newton&apos;s method" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_increments_per_step" valueReference="51" description="a step needing more internal increments returns fmi2Discard (bounded work per doStep)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="newton_tolerance" valueReference="52" description="relative residual tolerance of Newton&apos;s method" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-8"/>
     </ScalarVariable>
   </ModelVariables>

@@ -37,7 +37,8 @@ pub enum Param {
     HardeningN,
     Width,
     MeshRefinement,
-    MaxIncrementFraction,
+    MaxIncrement,
+    MaxIncrementsPerStep,
     NewtonTolerance,
 }
 
@@ -75,7 +76,8 @@ pub struct Parameters {
     pub hardening_n: f64,
     pub width: f64,
     pub mesh_refinement: i32,
-    pub max_increment_fraction: f64,
+    pub max_increment: f64,
+    pub max_increments_per_step: i32,
     pub newton_tolerance: f64,
 }
 
@@ -103,7 +105,8 @@ impl Parameters {
             hardening_n: n,
             width: 1e-3,
             mesh_refinement: 1,
-            max_increment_fraction: 1.0,
+            max_increment: 0.1,
+            max_increments_per_step: 10_000,
             newton_tolerance: c.newton.residual_tolerance,
         }
     }
@@ -173,7 +176,8 @@ pub fn variables(defaults: &Parameters) -> VariableTable<Binding> {
     real_param(&mut t, "hardening_n", p.hardening_n, None, "sigma_y = k (eps0 + eps_p)^n: n", Param::HardeningN);
     real_param(&mut t, "width", p.width, Some("m"), "out-of-plane width that turns forces per unit thickness into newtons", Param::Width);
     t.push(Decl { name: "mesh_refinement".into(), ty: Integer, causality: Parameter, variability: Fixed, start: Some(p.mesh_refinement as f64), unit: None, display_unit: None, min: Some(1.0), max: Some(8.0), description: "element subdivision factor of the block mesh".into(), binding: B::Param(Param::MeshRefinement) });
-    real_param(&mut t, "max_increment_fraction", p.max_increment_fraction, None, "largest internal increment as a fraction of the communication step", Param::MaxIncrementFraction);
+    real_param(&mut t, "max_increment", p.max_increment, Some("s"), "largest internal increment of the load parameter (time); 0.1 gives the report's 10 increments per phase", Param::MaxIncrement);
+    t.push(Decl { name: "max_increments_per_step".into(), ty: Integer, causality: Parameter, variability: Fixed, start: Some(p.max_increments_per_step as f64), unit: None, display_unit: None, min: Some(1.0), max: None, description: "a step needing more internal increments returns fmi2Discard (bounded work per doStep)".into(), binding: B::Param(Param::MaxIncrementsPerStep) });
     real_param(&mut t, "newton_tolerance", p.newton_tolerance, None, "relative residual tolerance of Newton's method", Param::NewtonTolerance);
     t
 }
@@ -262,7 +266,8 @@ impl SlidingBlockFmu {
             Param::HardeningN => q.hardening_n = if v.is_finite() && (0.0..1.0).contains(&v) { v } else { return Err(format!("hardening_n must lie in [0, 1) (got {v})")) },
             Param::Width => q.width = positive(v)?,
             Param::MeshRefinement => q.mesh_refinement = if v.fract() == 0.0 && (1.0..=8.0).contains(&v) { v as i32 } else { return Err(format!("mesh_refinement must be 1..8 (got {v})")) },
-            Param::MaxIncrementFraction => q.max_increment_fraction = if v.is_finite() && v > 0.0 && v <= 1.0 { v } else { return Err(format!("max_increment_fraction must lie in (0, 1] (got {v})")) },
+            Param::MaxIncrement => q.max_increment = positive(v).map_err(|e| format!("max_increment {e}"))?,
+            Param::MaxIncrementsPerStep => q.max_increments_per_step = if v.fract() == 0.0 && v >= 1.0 && v <= i32::MAX as f64 { v as i32 } else { return Err(format!("max_increments_per_step must be an integer >= 1 (got {v})")) },
             Param::NewtonTolerance => q.newton_tolerance = if v.is_finite() && v > 0.0 && v < 0.1 { v } else { return Err(format!("newton_tolerance must lie in (0, 0.1) (got {v})")) },
         }
         Ok(())
@@ -284,7 +289,8 @@ impl SlidingBlockFmu {
             Param::HardeningN => q.hardening_n,
             Param::Width => q.width,
             Param::MeshRefinement => q.mesh_refinement as f64,
-            Param::MaxIncrementFraction => q.max_increment_fraction,
+            Param::MaxIncrement => q.max_increment,
+            Param::MaxIncrementsPerStep => q.max_increments_per_step as f64,
             Param::NewtonTolerance => q.newton_tolerance,
         }
     }
@@ -362,7 +368,7 @@ impl Slave for SlidingBlockFmu {
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
         let w = self.width_mm();
         let block_width = self.base.block_width;
-        let fraction = self.p.params.max_increment_fraction;
+        let max_increment = self.p.params.max_increment;
         let last = self.p.last_increment;
         let [u0, f0] = self.p.applied;
         let [u1, f1] = self.p.inputs;
@@ -372,8 +378,9 @@ impl Slave for SlidingBlockFmu {
         // Pull in mm; pressure in MPa = force [N] / width [mm] / block width [mm].
         sim.model.set_dirichlet_drive(0, 1.0, table(u0 * 1e3, u1 * 1e3)).map_err(|e| e.to_string())?;
         sim.model.set_pressure_drive(0, 1.0, table(f0 / w / block_width, f1 / w / block_width)).map_err(|e| e.to_string())?;
-        let max = h * fraction;
-        let control = StepControl { initial_increment: last.min(max), max_increment: max, min_increment: h * 1e-7, ..Default::default() };
+        let max = max_increment.min(h);
+        let max_increments = self.p.params.max_increments_per_step as usize;
+        let control = StepControl { initial_increment: last.min(max), max_increment: max, min_increment: h * 1e-7, max_increments, ..Default::default() };
         let mut stepper = Stepper::new(control);
         let mut iterations = 0;
         let result = stepper.advance(&mut sim.model, &mut self.solver, t + h, |_, rec| iterations += rec.newton.iterations);

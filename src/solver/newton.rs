@@ -71,6 +71,8 @@ pub enum SolverError {
     Problem(#[from] ProblemError),
     #[error("increment could not be completed: step {dt:e} below the minimum at time {time} ({last})")]
     StepTooSmall { time: f64, dt: f64, last: Box<SolverError> },
+    #[error("more than {limit} increments needed (stopped at time {time}); use smaller steps")]
+    TooManyIncrements { time: f64, limit: usize },
     #[error("invalid solver settings: {0}")]
     Settings(String),
 }

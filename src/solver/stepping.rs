@@ -16,11 +16,13 @@ pub struct StepControl {
     pub growth: f64,
     pub easy_iterations: usize,
     pub cutback: f64,
+    /// Bound on the committed increments of one `advance` call (work per call is bounded).
+    pub max_increments: usize,
 }
 
 impl Default for StepControl {
     fn default() -> Self {
-        StepControl { initial_increment: 0.1, min_increment: 1e-6, max_increment: 0.1, growth: 1.5, easy_iterations: 4, cutback: 0.5 }
+        StepControl { initial_increment: 0.1, min_increment: 1e-6, max_increment: 0.1, growth: 1.5, easy_iterations: 4, cutback: 0.5, max_increments: usize::MAX }
     }
 }
 
@@ -79,6 +81,9 @@ impl Stepper {
         // Relative slack so that round-off does not leave a sliver increment at the end.
         let eps = 1e-12 * t_end.abs().max(1.0);
         while problem.time() < t_end - eps {
+            if records.len() >= self.control.max_increments {
+                return Err(SolverError::TooManyIncrements { time: problem.time(), limit: self.control.max_increments });
+            }
             let t0 = problem.time();
             let dt = self.increment.min(t_end - t0);
             let t1 = if t_end - (t0 + dt) <= eps { t_end } else { t0 + dt };
