@@ -51,6 +51,54 @@ fn sliding() {
     println!("  wall time                 {:8.3} s", wall.as_secs_f64());
 }
 
+fn fmu() {
+    use wearsim::cosim::{Slave, FMUS};
+    let json = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/sliding_block.json")).expect("resource");
+    let mut slave = (FMUS[0].create)(&json).expect("slave");
+    slave.initialize(0.0).expect("init");
+    let (u, f) = (0, 1);
+    let h = 0.05;
+    let mut t = 0.0;
+    let mut sliding = Vec::new();
+    for k in 0..40 {
+        let time = (k + 1) as f64 * h;
+        slave.set(u, 0.09 * (time - 1.0).clamp(0.0, 1.0)).unwrap();
+        slave.set(f, 200.0 * time.min(1.0)).unwrap();
+        let t0 = Instant::now();
+        slave.do_step(t, h).expect("step");
+        if time > 1.2 {
+            sliding.push(t0.elapsed().as_secs_f64());
+        }
+        t += h;
+    }
+    // Steps without input change: the solver converges at its first residual evaluation, so the
+    // time is the doStep overhead (drives, state snapshot for rollback, one evaluation).
+    let t0 = Instant::now();
+    let n = 200;
+    for _ in 0..n {
+        slave.do_step(t, h).expect("step");
+        t += h;
+    }
+    let idle = t0.elapsed().as_secs_f64() / n as f64;
+    let t0 = Instant::now();
+    let mut sum = 0.0;
+    for _ in 0..1000 {
+        for vr in 0..30 {
+            sum += slave.get(vr);
+        }
+    }
+    let get = t0.elapsed().as_secs_f64() / 1000.0;
+    let t0 = Instant::now();
+    let bytes = slave.serialize();
+    let ser = t0.elapsed().as_secs_f64();
+    let mean = sliding.iter().sum::<f64>() / sliding.len() as f64;
+    println!("fmu (SlidingBlock slave, h = {h}):");
+    println!("  doStep while sliding      {:8.3} ms (solver included)", mean * 1e3);
+    println!("  doStep with no change     {:8.3} ms (overhead: drives, rollback snapshot, one residual)", idle * 1e3);
+    println!("  30 outputs read           {:8.3} us", get * 1e6);
+    println!("  state serialization       {:8.3} ms, {} bytes  (checksum {sum:.3})", ser * 1e3, bytes.len());
+}
+
 fn main() {
     let which: Vec<String> = std::env::args().skip(1).collect();
     let all = which.is_empty();
@@ -59,5 +107,8 @@ fn main() {
     }
     if all || which.iter().any(|w| w == "sliding") {
         sliding();
+    }
+    if all || which.iter().any(|w| w == "fmu") {
+        fmu();
     }
 }
