@@ -208,3 +208,46 @@ fn cutback_recovers_from_a_step_too_large_and_matches_fine_stepping() {
     let (rc, rf) = (coarse.reaction(&right, 1), fine.reaction(&right, 1));
     assert!((rc - rf).abs() / rf.abs() < 5e-3, "{rc} vs {rf}");
 }
+
+/// Cook's membrane (corners (0,0), (48,44), (48,60), (0,44); left edge clamped, uniform
+/// vertical shear on the right edge), plane strain, ν = 0.4999; tip = the upper right corner.
+fn cook_tip(form: Formulation, n: usize) -> f64 {
+    let corners = [Vector2::new(0.0, 0.0), Vector2::new(48.0, 44.0), Vector2::new(48.0, 60.0), Vector2::new(0.0, 44.0)];
+    let mesh = Mesh::quad_block(corners, n, n, Spacing::Uniform, Spacing::Uniform).unwrap();
+    let left = mesh.node_set("left").unwrap().to_vec();
+    let right = mesh.node_set("right").unwrap().to_vec();
+    let tip = *right.last().unwrap();
+    // Total shear 1 N/mm (strains ~1e-3: linear range, yet well above the round-off floor of
+    // K·ln J at ν = 0.4999), as consistent nodal forces of a uniform traction.
+    let total = 1.0;
+    let loads: Vec<wearsim::model::NodalLoad> = right
+        .iter()
+        .enumerate()
+        .map(|(i, n)| {
+            let share = if i == 0 || i == right.len() - 1 { 0.5 } else { 1.0 } / (right.len() - 1) as f64;
+            wearsim::model::NodalLoad { nodes: vec![*n], component: 1, value: total * share, amplitude: Amplitude::Ramp }
+        })
+        .collect();
+    let mat = J2Plasticity { young: 250.0, poisson: 0.4999, hardening: Hardening::default() };
+    let bcs = vec![Dirichlet::fixed(&left, 0), Dirichlet::fixed(&left, 1)];
+    let mut model = Model::new(mesh, mat, form, bcs, loads, vec![]).unwrap();
+    run(&mut model, 1, NewtonSettings::default());
+    model.displacement(tip).y
+}
+
+#[test]
+fn cooks_membrane_nearly_incompressible_q1p0_converges_on_coarse_mesh_and_q4_locks() {
+    // Reference: this code's Q1/P0 at 64 x 64, checked converged (the 32 x 32 value is within
+    // 1 % of it; measured 0.5 %). E = 250 MPa, ν = 0.4999, shear 1 N/mm: linear range (the literature's linear
+    // Cook membrane with this material and a load of 100 gives about 7.7, i.e. 0.077 here).
+    // A 16 x 16 mesh within 2 % (issue; at 8 x 8 Q1/P0 is 4.7 % low, the bending error of
+    // bilinear elements, not locking); plain Q4 locks (below 70 % of the reference).
+    let reference = cook_tip(Formulation::MixedQ1P0, 64);
+    let r32 = cook_tip(Formulation::MixedQ1P0, 32);
+    assert!((r32 - reference).abs() / reference < 1e-2, "not converged: {r32} vs {reference}");
+    let coarse = cook_tip(Formulation::MixedQ1P0, 16);
+    let q4 = cook_tip(Formulation::Standard, 16);
+    println!("Cook ν = 0.4999: reference {:.4e}, Q1/P0 16x16 {:.4e} ({:+.2} %), Q4 16x16 {:.4e} ({:.2} of reference)", reference, coarse, 100.0 * (coarse / reference - 1.0), q4, q4 / reference);
+    assert!((coarse - reference).abs() / reference < 0.02);
+    assert!(q4 < 0.7 * reference);
+}
