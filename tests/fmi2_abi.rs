@@ -51,15 +51,6 @@ fn vr_of(name: &str) -> u32 {
     vr
 }
 
-fn initialized(log: &Log, cb: &fmi2CallbackFunctions) -> fmi2Component {
-    let c = instantiate(log, cb);
-    assert!(!c.is_null(), "{:?}", log.lock().unwrap());
-    assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
-    assert_eq!(fmi2EnterInitializationMode(c), OK);
-    assert_eq!(fmi2ExitInitializationMode(c), OK);
-    c
-}
-
 fn last_message(log: &Log) -> String {
     log.lock().unwrap().last().map(|m| m.1.clone()).unwrap_or_default()
 }

@@ -52,7 +52,7 @@ fn sliding() {
 }
 
 fn fmu() {
-    use wearsim::cosim::{Slave, FMUS};
+    use wearsim::cosim::FMUS;
     let json = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/sliding_block.json")).expect("resource");
     let mut slave = (FMUS[0].create)(&json).expect("slave");
     slave.initialize(0.0).expect("init");

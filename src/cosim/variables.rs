@@ -30,23 +30,20 @@ pub enum Initial {
     Calculated,
 }
 
+/// A declared variable with the value reference and `initial` the table gives it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Variable<B> {
-    pub name: String,
     pub value_reference: u32,
-    pub ty: VarType,
-    pub causality: Causality,
-    pub variability: Variability,
     pub initial: Option<Initial>,
-    /// Start value (SI units; booleans and integers as f64).
-    pub start: Option<f64>,
-    pub unit: Option<&'static str>,
-    pub display_unit: Option<&'static str>,
-    pub min: Option<f64>,
-    pub max: Option<f64>,
-    pub description: String,
-    /// What the variable is bound to in the slave (getter/setter dispatch).
-    pub binding: B,
+    pub decl: Decl<B>,
+}
+
+impl<B> std::ops::Deref for Variable<B> {
+    type Target = Decl<B>;
+
+    fn deref(&self) -> &Decl<B> {
+        &self.decl
+    }
 }
 
 /// Variables in declaration order; the value reference of entry k is k (so lookup is indexing).
@@ -55,7 +52,10 @@ pub struct VariableTable<B> {
     vars: Vec<Variable<B>>,
 }
 
-/// One entry of `VariableTable::push`.
+/// What a variable is: name, type, causality, variability, start (SI units; booleans and
+/// integers as f64), unit, display unit, range, description, and its binding in the slave
+/// (getter/setter dispatch).
+#[derive(Clone, Debug, PartialEq)]
 pub struct Decl<B> {
     pub name: String,
     pub ty: VarType,
@@ -88,21 +88,7 @@ impl<B: Clone> VariableTable<B> {
             (Causality::Input, _) => None,
         };
         let start = if initial == Some(Initial::Calculated) { None } else { d.start };
-        self.vars.push(Variable {
-            name: d.name,
-            value_reference: vr,
-            ty: d.ty,
-            causality: d.causality,
-            variability: d.variability,
-            initial,
-            start,
-            unit: d.unit,
-            display_unit: d.display_unit,
-            min: d.min,
-            max: d.max,
-            description: d.description,
-            binding: d.binding,
-        });
+        self.vars.push(Variable { value_reference: vr, initial, decl: Decl { start, ..d } });
         vr
     }
 

@@ -3,7 +3,9 @@
 //! a log message) and hands over to `cosim::Instance`, which checks the call against the state
 //! machine. This module is the only place with `unsafe`.
 
-#![allow(non_snake_case, non_camel_case_types, non_upper_case_globals, clippy::missing_safety_doc)]
+// The exported functions take raw pointers from the master by the FMI contract; each checks them
+// for null before use, so they are safe to call from Rust with valid or null pointers.
+#![allow(non_snake_case, non_camel_case_types, non_upper_case_globals, clippy::missing_safety_doc, clippy::not_unsafe_ptr_arg_deref)]
 
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};

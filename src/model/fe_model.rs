@@ -336,7 +336,10 @@ impl NonlinearProblem for Model {
                 }
                 if with_tangent {
                     // residual = f_int − f_ext, so the load adds −df to the tangent.
-                    let local: Vec<f64> = df.iter().flatten().map(|v| -v).collect();
+                    let mut local = [0.0; 16];
+                    for (l, v) in local.iter_mut().zip(df.iter().flatten()) {
+                        *l = -v;
+                    }
                     self.pattern.add_block(block, &local, &mut self.tangent_values);
                 }
                 block += 1;
@@ -435,10 +438,11 @@ impl Model {
             }
             if with_tangent {
                 let dofs = contact_dofs(&c.nodes);
-                let cols: Vec<usize> = dofs.iter().flatten().copied().collect();
-                let rows: Vec<Option<usize>> = cols.iter().map(|d| self.dofs.row(*d)).collect();
-                let missing = rows.iter().flatten().any(|r| cols.iter().any(|col| !self.pattern.contains(*r, *col)));
+                let cols = dofs.iter().flatten();
+                let missing = cols.clone().filter_map(|d| self.dofs.row(*d)).any(|r| cols.clone().any(|col| !self.pattern.contains(r, *col)));
                 if missing {
+                    let cols: Vec<usize> = cols.copied().collect();
+                    let rows = cols.iter().map(|d| self.dofs.row(*d)).collect();
                     self.blocks.push(crate::fe::assembly::Block { rows, cols });
                     grow = true;
                 }
