@@ -28,6 +28,10 @@ enum Command {
         /// Output folder.
         #[arg(long, default_value = "out")]
         out: PathBuf,
+        /// Override a value of the scenario's resource file, e.g. `--set contact.friction.mu0=0.12`
+        /// (dotted path into the JSON; the value is parsed as JSON, else taken as a string).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
     },
 }
 
@@ -45,9 +49,10 @@ fn main() -> ExitCode {
             }
             Ok(())
         }
-        Command::Run { scenario, out } => match scenario.as_str() {
-            "strip-bending" => run_strip_bending(&out.join("strip-bending")),
-            "sliding-block" => run_sliding_block(&out.join("sliding-block")),
+        Command::Run { scenario, out, set } => match scenario.as_str() {
+            "strip-bending" if set.is_empty() => run_strip_bending(&out.join("strip-bending")),
+            "strip-bending" => Err("strip-bending takes no --set".into()),
+            "sliding-block" => run_sliding_block(&out.join("sliding-block"), &set),
             other => Err(format!("unknown scenario '{other}' (see `wearsim list`)")),
         },
     };
@@ -96,10 +101,24 @@ fn run_strip_bending(dir: &std::path::Path) -> Result<(), String> {
     Ok(())
 }
 
-fn run_sliding_block(dir: &std::path::Path) -> Result<(), String> {
+/// Applies `key=value` overrides (dotted paths) to a JSON document.
+fn apply_overrides(doc: &mut serde_json::Value, overrides: &[String]) -> Result<(), String> {
+    for o in overrides {
+        let (key, value) = o.split_once('=').ok_or_else(|| format!("--set {o}: expected KEY=VALUE"))?;
+        let value: serde_json::Value = serde_json::from_str(value).unwrap_or_else(|_| serde_json::Value::String(value.into()));
+        let pointer = format!("/{}", key.replace('.', "/"));
+        let slot = doc.pointer_mut(&pointer).ok_or_else(|| format!("--set {o}: no key '{key}' in the scenario file"))?;
+        *slot = value;
+    }
+    Ok(())
+}
+
+fn run_sliding_block(dir: &std::path::Path, overrides: &[String]) -> Result<(), String> {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources/sliding_block.json");
     let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let config = SlidingBlockConfig::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut doc: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    apply_overrides(&mut doc, overrides)?;
+    let config: SlidingBlockConfig = serde_json::from_value(doc).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut sb = sliding_block::build(&config).map_err(|e| e.to_string())?;
     let n_slave = sb.layout.slave_nodes.len();
     let mut header: Vec<String> = ["time", "pull_displacement_mm", "pulling_reaction_N_per_mm", "normal_reaction_N_per_mm", "mu_avg", "max_penetration_mm", "newton_iterations"]
