@@ -115,3 +115,15 @@ fn two_instances_in_two_threads_give_identical_results() {
     let bits = |v: &Vec<[f64; 3]>| v.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&results[0]), bits(&results[1]));
 }
+
+#[test]
+fn results_do_not_depend_on_the_communication_step() {
+    // DESIGN.md: the same load path in 20 or in 200 doSteps gives the same forces and wear
+    // within a fraction of a percent (0.2 % here).
+    let import: Fmi2Import = fmi::import::from_path(fmu_path()).unwrap();
+    let coarse = *run(&import, "coarse", 20).last().unwrap();
+    let fine = *run(&import, "fine", 200).last().unwrap();
+    for k in 0..3 {
+        assert!((coarse[k] - fine[k]).abs() <= 2e-3 * fine[k].abs(), "output {k}: {coarse:?} vs {fine:?}");
+    }
+}
