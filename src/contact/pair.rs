@@ -163,29 +163,27 @@ impl ContactPair {
         if k == k_n {
             return SlipOrigin::SameSegment { xi_n };
         }
+        // Walk the chain from the committed segment in one direction, adding committed lengths.
         let l = &self.committed_lengths;
-        let hops = self.master.segments.len();
-        let (mut s, mut offset) = (k_n, (1.0 - xi_n) * l[k_n]);
-        for _ in 0..hops {
-            match self.master.next(s) {
-                Some(j) if j == k => return SlipOrigin::BeforeNode1 { offset },
-                Some(j) => {
-                    offset += l[j];
-                    s = j;
+        let walk = |step: &dyn Fn(usize) -> Option<usize>, mut offset: f64| {
+            let mut s = k_n;
+            for _ in 0..self.master.segments.len() {
+                match step(s) {
+                    Some(j) if j == k => return Some(offset),
+                    Some(j) => {
+                        offset += l[j];
+                        s = j;
+                    }
+                    None => break,
                 }
-                None => break,
             }
+            None
+        };
+        if let Some(offset) = walk(&|s| self.master.next(s), (1.0 - xi_n) * l[k_n]) {
+            return SlipOrigin::BeforeNode1 { offset };
         }
-        let (mut s, mut offset) = (k_n, xi_n * l[k_n]);
-        for _ in 0..hops {
-            match self.master.prev(s) {
-                Some(j) if j == k => return SlipOrigin::AfterNode2 { offset },
-                Some(j) => {
-                    offset += l[j];
-                    s = j;
-                }
-                None => break,
-            }
+        if let Some(offset) = walk(&|s| self.master.prev(s), xi_n * l[k_n]) {
+            return SlipOrigin::AfterNode2 { offset };
         }
         SlipOrigin::None
     }

@@ -257,21 +257,27 @@ pub extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference
     get_values(c, "fmi2GetBoolean", VarType::Boolean, vr, n, value, |v| if v != 0.0 { fmi2True } else { fmi2False })
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2String) -> fmi2Status {
+/// String access: this FMU has no String variables, so only empty requests succeed.
+fn no_string_variables(c: fmi2Component, function: &str, mask: u32, pointers_ok: bool, n: usize) -> fmi2Status {
     with_instance(c, |inst| {
-        if let Err(s) = inst.check("fmi2GetString", crate::cosim::state_machine::mask::GET_VALUES) {
+        if let Err(s) = inst.check(function, mask) {
             return s;
         }
-        if slice(vr, n).is_none() || slice_mut(value, n).is_none() {
-            return null_argument(inst, "fmi2GetString");
+        if !pointers_ok {
+            return null_argument(inst, function);
         }
         if n > 0 {
-            inst.log(Status::Error, "logStatusError", "fmi2GetString: this FMU has no String variables");
+            inst.log(Status::Error, "logStatusError", &format!("{function}: this FMU has no String variables"));
             return Status::Error;
         }
         Status::Ok
     })
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2String) -> fmi2Status {
+    let ok = slice(vr, n).is_some() && slice_mut(value, n).is_some();
+    no_string_variables(c, "fmi2GetString", crate::cosim::state_machine::mask::GET_VALUES, ok, n)
 }
 
 #[no_mangle]
@@ -291,19 +297,8 @@ pub extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference
 
 #[no_mangle]
 pub extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2String) -> fmi2Status {
-    with_instance(c, |inst| {
-        if let Err(s) = inst.check("fmi2SetString", crate::cosim::state_machine::mask::SET_VALUES) {
-            return s;
-        }
-        if slice(vr, n).is_none() || slice(value, n).is_none() {
-            return null_argument(inst, "fmi2SetString");
-        }
-        if n > 0 {
-            inst.log(Status::Error, "logStatusError", "fmi2SetString: this FMU has no String variables");
-            return Status::Error;
-        }
-        Status::Ok
-    })
+    let ok = slice(vr, n).is_some() && slice(value, n).is_some();
+    no_string_variables(c, "fmi2SetString", crate::cosim::state_machine::mask::SET_VALUES, ok, n)
 }
 
 #[no_mangle]
