@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::friction::{FrictionError, FrictionLaw};
 use super::node_to_segment::{nts_element, nts_element_with_tangent, NtsParameters, SlipOrigin};
-use super::surface::{MasterSurface, NodeRef, SegmentGrid};
+use super::surface::{Closest, MasterSurface, NodeRef, SegmentGrid};
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -122,7 +122,7 @@ impl ContactPair {
         }
         let committed_lengths = master.segments.iter().map(|[a, b]| (pos(*b) - pos(*a)).norm()).collect();
         let n = slaves.len();
-        Ok(ContactPair {
+        let mut pair = ContactPair {
             name: name.into(),
             slaves,
             master,
@@ -132,7 +132,22 @@ impl ContactPair {
             committed_lengths,
             grid: SegmentGrid::default(),
             ends: Vec::new(),
-        })
+        };
+        // The search structures are built once here so that `closest` works before the first
+        // evaluation too.
+        pair.ends = pair.master.segments.iter().map(|[a, b]| [pos(*a), pos(*b)]).collect();
+        pair.grid.rebuild(&pair.ends, pair.params.search_radius);
+        Ok(pair)
+    }
+
+    /// The closest master segment within the search radius, unless the point lies past the free
+    /// end of an open master chain (there is no surface to touch there).
+    fn closest(&self, xs: &Vector2<f64>) -> Option<Closest> {
+        // Within 1 % of the end segment's length a node still touches its extension, so that
+        // an edge node that slides exactly to the end of a surface does not flip open/closed.
+        const END_TOLERANCE: f64 = 1e-2;
+        let beyond_end = |c: &Closest| (c.xi < -END_TOLERANCE && self.master.prev(c.segment).is_none()) || (c.xi > 1.0 + END_TOLERANCE && self.master.next(c.segment).is_none());
+        self.grid.closest(xs, &self.ends, self.params.search_radius).filter(|c| !beyond_end(c))
     }
 
     pub fn states(&self) -> &[ContactPointState] {
@@ -205,7 +220,7 @@ impl ContactPair {
             let xs = pos(slave.node);
             let old = self.committed[i];
             let mut st = ContactPointState { reference: None, status: ContactStatus::Open, penetration: 0.0, t_n: 0.0, t_t: 0.0, mu: self.params.friction.mu(old.alpha), ..old };
-            if let Some(c) = self.grid.closest(&xs, &self.ends, radius) {
+            if let Some(c) = self.closest(&xs) {
                 let [a, b] = self.master.segments[c.segment];
                 let ((xs_ref, us), (xa_ref, ua), (xb_ref, ub)) = (at(slave.node), at(a), at(b));
                 st.reference = Some((c.segment, c.xi));
@@ -248,5 +263,44 @@ impl ContactPair {
         for (l, [a, b]) in self.committed_lengths.iter_mut().zip(&self.ends) {
             *l = (b - a).norm();
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A rigid master chain y = 0 from x = 1 to x = 0 (body below) and one mesh slave node.
+    fn pair() -> ContactPair {
+        let master = MasterSurface::new(vec![[NodeRef::Rigid { tool: 0, node: 0 }, NodeRef::Rigid { tool: 0, node: 1 }]]);
+        let pos = |n: NodeRef| match n {
+            NodeRef::Rigid { node: 0, .. } => Vector2::new(1.0, 0.0),
+            NodeRef::Rigid { .. } => Vector2::new(0.0, 0.0),
+            NodeRef::Mesh(_) => Vector2::new(0.5, 0.0),
+        };
+        let params = ContactParameters { search_radius: 0.5, ..Default::default() };
+        ContactPair::new("test", vec![SlaveNode { node: NodeRef::Mesh(0), area: 1.0 }], master, params, pos).unwrap()
+    }
+
+    fn contributions(p: &mut ContactPair, slave: Vector2<f64>) -> usize {
+        let mut out = Vec::new();
+        let at = |n: NodeRef| match n {
+            NodeRef::Rigid { node: 0, .. } => (Vector2::new(1.0, 0.0), Vector2::zeros()),
+            NodeRef::Rigid { .. } => (Vector2::zeros(), Vector2::zeros()),
+            NodeRef::Mesh(_) => (slave, Vector2::zeros()),
+        };
+        p.evaluate(at, false, &mut out).unwrap();
+        out.len()
+    }
+
+    #[test]
+    fn no_contact_past_the_free_end_of_an_open_master_chain() {
+        let mut p = pair();
+        // Penetrating by 1e-6 mm: over the segment, 0.5 % past its end (still its extension),
+        // and 10 % past either end (no surface there).
+        assert_eq!(contributions(&mut p, Vector2::new(0.5, -1e-6)), 1);
+        assert_eq!(contributions(&mut p, Vector2::new(1.005, -1e-6)), 1);
+        assert_eq!(contributions(&mut p, Vector2::new(1.1, -1e-6)), 0);
+        assert_eq!(contributions(&mut p, Vector2::new(-0.1, -1e-6)), 0);
     }
 }

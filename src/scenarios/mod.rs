@@ -1,4 +1,5 @@
 //! Scenario builders: parameters -> models with their loads and outputs.
 
+pub mod bending_under_tension;
 pub mod sliding_block;
 pub mod strip_bending;

@@ -1,0 +1,406 @@
+//! Report §3.2, bending under tension (BUT): a strip pressed on the flat of a die by a
+//! deformable blank holder and pulled down over the die's corner radius.
+//!
+//! Geometry (x to the right, y up, mm): the die's flat top is y = 0 for x <= 0, its corner an arc
+//! of radius R about (0, −R) down to (R, −R). The sheet (thickness t, `sheet_layers` elements
+//! through) lies on the flat, is pre-curved around the corner as in the report (so it starts
+//! stress-free there: the bending of the first elements that reach the arc is missing, see the
+//! report) and hangs down as a leg whose end is pulled. The blank holder (125 x 4 mm) sits on the
+//! sheet `blank_holder_gap` before the corner. Time is the load parameter: on [0, 1] the blank
+//! holder force ramps up (phase 1), on [1, 2] the leg end is pulled by `pull_distance` (phase 2).
+//!
+//! The tools are the slave sides (wear is a slave-node history), the sheet's surfaces the
+//! masters. The sheet nodes on the corner arc coincide with the die's arc nodes (equal element
+//! sizes, as the report asks): with a normal penalty of 1e12 N/mm³ a die node starting outside a
+//! sheet chord by its sag h²/8R (6 µm for h = 0.5 mm) would be a pressure of 6e9 MPa.
+//!
+//! The straight variant (`geometry: straight`) has no corner: the strip is drawn horizontally
+//! through the flat section only, and its pulling force is the report's F3 = 2·mu·F_BH.
+
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+use crate::contact::{ContactPair, ContactParameters, ContactPointState, ContactStatus, FrictionLaw, MasterSurface, NodeRef, ProfilePiece, RigidMotion, RigidTool, SlaveNode};
+use crate::fe::{Formulation, Mesh, Spacing};
+use crate::material::J2Plasticity;
+use crate::model::{Amplitude, Dirichlet, EdgePressure, Model};
+use crate::solver::{IncrementRecord, NewtonSettings, NewtonSolver, ProblemError, SolverError, StepControl, Stepper};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ButGeometry {
+    /// The strip is pulled down over the die corner: the pulling force is F2.
+    #[default]
+    Corner,
+    /// The strip is drawn horizontally through the flat section only: the pulling force is F3.
+    Straight,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BendingUnderTensionConfig {
+    pub geometry: ButGeometry,
+    pub sheet_thickness: f64,
+    pub sheet_layers: usize,
+    pub die_radius: f64,
+    /// Elements of the sheet (and segments of the die) along the corner arc; their length at the
+    /// die surface, πR/2 / n, is the fine element length of the sheet near the corner.
+    pub corner_elements: usize,
+    /// Element length of the sheet and die flat far from the corner (under the blank holder's
+    /// left part, where the sheet never reaches the corner) [mm].
+    pub coarse_element_length: f64,
+    /// Length of the sheet's leg below the corner at the start [mm].
+    pub leg_length: f64,
+    pub blank_holder_length: f64,
+    pub blank_holder_height: f64,
+    pub blank_holder_elements_x: usize,
+    pub blank_holder_elements_y: usize,
+    /// Distance from the blank holder's right end to the start of the corner [mm].
+    pub blank_holder_gap: f64,
+    /// Blank holder force per unit out-of-plane width [N/mm] (the report: 1507.7).
+    pub blank_holder_force: f64,
+    /// Displacement of the pulled end in phase 2 [mm] (the report: 30).
+    pub pull_distance: f64,
+    pub material: J2Plasticity,
+    pub formulation: Formulation,
+    pub contact: ContactParameters,
+    pub newton: NewtonSettings,
+    /// Increments of phase 1 and phase 2 (the solver may cut back below them).
+    pub load_steps: usize,
+    pub pull_steps: usize,
+}
+
+impl Default for BendingUnderTensionConfig {
+    fn default() -> Self {
+        BendingUnderTensionConfig {
+            geometry: ButGeometry::Corner,
+            sheet_thickness: 1.0,
+            sheet_layers: 3,
+            die_radius: 5.0,
+            corner_elements: 16,
+            coarse_element_length: 1.8,
+            leg_length: 5.0,
+            blank_holder_length: 125.0,
+            blank_holder_height: 4.0,
+            blank_holder_elements_x: 69,
+            blank_holder_elements_y: 1,
+            blank_holder_gap: 2.0,
+            blank_holder_force: 1507.7,
+            pull_distance: 30.0,
+            material: J2Plasticity::default(),
+            formulation: Formulation::MixedQ1P0,
+            // The report's 1e12 / 1e10 N/mm³ put a 20 MPa penetration at 2e-11 mm, three orders
+            // above the round-off of coordinates of 100 mm: Newton then stalls on open/close and
+            // stick/slip flips (measured: no increment of phase 1 converges). 1e6 / 1e5 keep the
+            // report's ratio of 100 and penetrations below 1e-4 mm (1e-4 of the thickness).
+            contact: ContactParameters {
+                penalty_normal: 1e6,
+                penalty_tangential: 1e4,
+                friction: FrictionLaw { mu0: 0.078, ..Default::default() },
+                wear_coefficient: 1.0,
+                search_radius: 0.5,
+            },
+            // Contact residuals stall near 1e-7 of the force scale (stick/slip and segment flips
+            // of single nodes); 1e-6 of 1.2 kN is a force error of about 1 mN.
+            newton: NewtonSettings { residual_tolerance: 1e-6, ..Default::default() },
+            load_steps: 5,
+            pull_steps: 300,
+        }
+    }
+}
+
+/// Margin of sheet beyond the blank holder's left end after the full pull [mm].
+const SHEET_MARGIN: f64 = 5.0;
+
+impl BendingUnderTensionConfig {
+    pub fn from_json(text: &str) -> Result<Self, serde_json::Error> {
+        serde_json::from_str(text)
+    }
+
+    /// Element length along the sheet near the corner (and of the die's corner segments).
+    pub fn fine_element_length(&self) -> f64 {
+        std::f64::consts::FRAC_PI_2 * self.die_radius / self.corner_elements as f64
+    }
+
+    /// Length of the flat part of the sheet: under the blank holder for the whole pull.
+    pub fn sheet_flat_length(&self) -> f64 {
+        self.blank_holder_length + self.blank_holder_gap + self.pull_distance + SHEET_MARGIN
+    }
+
+    /// The flat part next to the corner that is meshed with the fine length: all the sheet
+    /// that reaches the corner or the leg during the pull, and the blank holder gap.
+    fn fine_flat_elements(&self) -> usize {
+        ((self.pull_distance + self.blank_holder_gap + 3.0) / self.fine_element_length()).ceil() as usize
+    }
+
+    pub fn blank_holder_pressure(&self) -> f64 {
+        self.blank_holder_force / self.blank_holder_length
+    }
+
+    pub fn step_control(&self, steps: usize) -> StepControl {
+        let dt = 1.0 / steps.max(1) as f64;
+        StepControl { initial_increment: dt, max_increment: dt, min_increment: 1e-7, ..Default::default() }
+    }
+
+    pub fn validate(&self) -> Result<(), ProblemError> {
+        let bad = |m: &str| Err(ProblemError::Other(format!("bending under tension: {m}")));
+        let positive = [self.sheet_thickness, self.die_radius, self.coarse_element_length, self.leg_length, self.blank_holder_length, self.blank_holder_height, self.blank_holder_gap];
+        if !positive.iter().all(|v| v.is_finite() && *v > 0.0) {
+            return bad("sizes must be finite and > 0");
+        }
+        if self.sheet_layers == 0 || self.corner_elements == 0 || self.blank_holder_elements_x == 0 || self.blank_holder_elements_y == 0 {
+            return bad("element counts must be >= 1");
+        }
+        if self.sheet_layers > 20 || self.corner_elements > 2000 || self.blank_holder_elements_x > 5000 || self.blank_holder_elements_y > 50 {
+            return bad("element counts are unreasonably large");
+        }
+        if self.coarse_element_length < self.fine_element_length() {
+            return bad("the coarse element length must be at least the corner element length");
+        }
+        if !(self.blank_holder_force.is_finite() && self.blank_holder_force >= 0.0 && self.pull_distance.is_finite() && self.pull_distance >= 0.0) {
+            return bad("blank holder force and pull distance must be finite and >= 0");
+        }
+        if self.pull_distance > 1e3 {
+            return bad("pull distance above 1 m");
+        }
+        self.contact.validate().map_err(|e| ProblemError::Other(e.to_string()))?;
+        self.material.validate()?;
+        Ok(())
+    }
+}
+
+/// Where the outputs are read in the model.
+pub struct ButLayout {
+    pub config: BendingUnderTensionConfig,
+    /// Pulled end nodes and the driven component (1 = y for the corner, 0 = x straight).
+    pub pulled: Vec<usize>,
+    pub pull_component: usize,
+    /// Contact pair indices: die on sheet bottom, blank holder on sheet top.
+    pub die_pair: usize,
+    pub blank_holder_pair: usize,
+    /// Die slave nodes ordered from the corner's lower end over the arc onto the flat, and
+    /// their surface coordinate s [mm] from that end (the flat starts at s = πR/2).
+    pub die_s: Vec<f64>,
+    /// Blank holder slave nodes ordered by x, and their x [mm] (reference).
+    pub blank_holder_x: Vec<f64>,
+    /// Sheet nodes whose x is left of this cut carry the back tension (in the gap) [mm].
+    pub back_tension_cut: f64,
+}
+
+/// Outputs in solver units (mm, N/mm, MPa).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ButOutputs {
+    pub time: f64,
+    pub pull_displacement: f64,
+    /// Force needed to pull the strip (F2 with the corner, F3 straight) [N/mm].
+    pub pulling_reaction: f64,
+    /// Tension of the strip in the blank holder gap = the friction forces of the flat section [N/mm].
+    pub back_tension: f64,
+    /// Σ|t_T|·A / Σ t_N·A over all active slave nodes of both tools.
+    pub mu_avg: f64,
+    /// Σ t_N·A on the blank holder [N/mm].
+    pub blank_holder_normal_force: f64,
+    pub max_penetration: f64,
+    /// Largest normal traction over the slave nodes [MPa].
+    pub max_normal_traction: f64,
+    pub die: Vec<ContactPointState>,
+    pub blank_holder: Vec<ContactPointState>,
+}
+
+pub struct BendingUnderTension {
+    pub model: Model,
+    pub layout: ButLayout,
+}
+
+fn mesh_err(e: impl std::fmt::Display) -> ProblemError {
+    ProblemError::Other(e.to_string())
+}
+
+pub fn build(config: &BendingUnderTensionConfig) -> Result<BendingUnderTension, ProblemError> {
+    config.validate()?;
+    let c = config;
+    let (t, r, h) = (c.sheet_thickness, c.die_radius, c.fine_element_length());
+    let n_fine = c.fine_flat_elements();
+    let l_fine = n_fine as f64 * h;
+    let l_flat = c.sheet_flat_length().max(l_fine + c.coarse_element_length);
+    let l_coarse = l_flat - l_fine;
+    let n_coarse = (l_coarse / c.coarse_element_length).round().max(1.0) as usize;
+    let layers = c.sheet_layers;
+    let straight = c.geometry == ButGeometry::Straight;
+
+    // Sheet: blocks along the strip, s along it, t through the thickness from the die side.
+    let mut sheet = Mesh::rectangle(Vector2::new(-l_flat, 0.0), l_coarse, t, n_coarse, layers, Spacing::Uniform, Spacing::Uniform).map_err(mesh_err)?;
+    let fine = Mesh::rectangle(Vector2::new(-l_fine, 0.0), l_fine, t, n_fine, layers, Spacing::Uniform, Spacing::Uniform).map_err(mesh_err)?;
+    let tol = 1e-9 * l_flat;
+    sheet.merge(&fine, "fine_", tol);
+    let pulled_set;
+    if straight {
+        pulled_set = "fine_right";
+    } else {
+        let arc = Mesh::structured(c.corner_elements, layers, Spacing::Uniform, Spacing::Uniform, |s, q| {
+            let th = std::f64::consts::FRAC_PI_2 * (1.0 - s);
+            Vector2::new(0.0, -r) + Vector2::new(th.cos(), th.sin()) * (r + q * t)
+        })
+        .map_err(mesh_err)?;
+        let n_leg = (c.leg_length / h).ceil() as usize;
+        let leg = Mesh::structured(n_leg, layers, Spacing::Uniform, Spacing::Uniform, |s, q| Vector2::new(r + q * t, -r - s * c.leg_length)).map_err(mesh_err)?;
+        sheet.merge(&arc, "arc_", tol);
+        sheet.merge(&leg, "leg_", tol);
+        pulled_set = "leg_right";
+    }
+    // The die side of the whole strip, and the blank holder side of its flat part.
+    let blocks: &[&str] = if straight { &["", "fine_"] } else { &["", "fine_", "arc_", "leg_"] };
+    let bottom: Vec<[usize; 2]> = blocks.iter().flat_map(|b| sheet.edge_sets[&format!("{b}bottom")].iter().copied()).collect();
+    let top: Vec<[usize; 2]> = ["", "fine_"].iter().flat_map(|b| sheet.edge_sets[&format!("{b}top")].iter().copied()).collect();
+    let pulled = sheet.node_sets[pulled_set].clone();
+    let n_sheet_nodes = sheet.nodes.len();
+
+    let bh = Mesh::rectangle(
+        Vector2::new(-c.blank_holder_gap - c.blank_holder_length, t),
+        c.blank_holder_length,
+        c.blank_holder_height,
+        c.blank_holder_elements_x,
+        c.blank_holder_elements_y,
+        Spacing::Uniform,
+        Spacing::Uniform,
+    )
+    .map_err(mesh_err)?;
+    let mut mesh = sheet;
+    mesh.append(&bh, "bh_");
+    let bh_top_nodes = mesh.node_sets["bh_top"].clone();
+    let bh_top_edges = mesh.edge_sets["bh_top"].clone();
+    let bh_bottom_edges = mesh.edge_sets["bh_bottom"].clone();
+
+    // Phase 1 (t in [0, 1]): blank holder force ramps; phase 2 (t in [1, 2]): pull, force held.
+    let load_amp = Amplitude::Table { points: vec![[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]] };
+    let pull_amp = Amplitude::Table { points: vec![[0.0, 0.0], [1.0, 0.0], [2.0, 1.0]] };
+    let (pull_component, pull_value) = if straight { (0, c.pull_distance) } else { (1, -c.pull_distance) };
+    let bcs = vec![
+        Dirichlet { nodes: pulled.clone(), component: pull_component, value: pull_value, amplitude: pull_amp },
+        // The grip holds the pulled end in the other direction.
+        Dirichlet::fixed(&pulled, 1 - pull_component),
+        // The press guides the blank holder: no horizontal motion of its top.
+        Dirichlet::fixed(&bh_top_nodes, 0),
+    ];
+    let pressure = EdgePressure { edges: bh_top_edges, pressure: c.blank_holder_pressure(), amplitude: load_amp };
+    let bh_tributary = mesh.tributary_lengths(&bh_bottom_edges);
+    let mut model = Model::new(mesh, c.material.clone(), c.formulation, bcs, vec![], vec![pressure])?;
+
+    // Die: walked with its material on the left, from the corner's lower end up over the arc
+    // and along the flat, with the sheet's node spacing (fine, then coarse).
+    let mut pieces = Vec::new();
+    if !straight {
+        pieces.push(ProfilePiece::Arc { center: [0.0, -r], radius: r, start_deg: 0.0, end_deg: 90.0, segments: c.corner_elements });
+    }
+    // Straight: the flat continues past the strip's pulled end so that the strip stays supported.
+    let die_ahead = if straight { c.pull_distance + SHEET_MARGIN } else { 0.0 };
+    if straight {
+        pieces.push(ProfilePiece::Line { from: [die_ahead, 0.0], to: [0.0, 0.0], segments: (die_ahead / h).ceil() as usize });
+    }
+    pieces.push(ProfilePiece::Line { from: [0.0, 0.0], to: [-l_fine, 0.0], segments: n_fine });
+    // The flat ends below the blank holder's left end: the sheet's tail beyond it carries no
+    // load, and unloaded nodes touching at zero gap under a penalty of 1e12 only chatter
+    // between open and closed in Newton's iterations.
+    let x_bh_left = -(c.blank_holder_gap + c.blank_holder_length);
+    let n_tail = ((l_fine + x_bh_left).abs() / (l_coarse / n_coarse as f64)).round().max(1.0) as usize;
+    pieces.push(ProfilePiece::Line { from: [-l_fine, 0.0], to: [x_bh_left, 0.0], segments: n_tail });
+    let die = RigidTool::from_profile("die", &pieces, RigidMotion::default()).map_err(mesh_err)?;
+    let die_tributary = die.tributary_lengths();
+    let mut die_s = vec![0.0];
+    for w in die.nodes.windows(2) {
+        die_s.push(die_s.last().unwrap() + (w[1] - w[0]).norm());
+    }
+    // s = 0 where the flat meets the corner (straight: the strip's initial pulled end).
+    die_s.iter_mut().for_each(|s| *s -= die_ahead);
+    let n_die = die.nodes.len();
+    let die_tool = model.add_rigid_tool(die);
+    let die_slaves = (0..n_die).map(|k| SlaveNode { node: NodeRef::Rigid { tool: die_tool, node: k }, area: die_tributary[k] }).collect();
+    let master = |edges: &[[usize; 2]]| MasterSurface::new(edges.iter().map(|[a, b]| [NodeRef::Mesh(*a), NodeRef::Mesh(*b)]).collect());
+    let die_pair = ContactPair::new("die_on_sheet", die_slaves, master(&bottom), c.contact.clone(), |n| model.node_position(n)).map_err(mesh_err)?;
+    let die_pair = model.add_contact(die_pair)?;
+
+    let mut bh_nodes: Vec<(usize, f64)> = bh_tributary;
+    bh_nodes.sort_by(|a, b| model.mesh.nodes[a.0].x.total_cmp(&model.mesh.nodes[b.0].x));
+    let blank_holder_x = bh_nodes.iter().map(|(n, _)| model.mesh.nodes[*n].x).collect();
+    let bh_slaves = bh_nodes.iter().map(|(n, a)| SlaveNode { node: NodeRef::Mesh(*n), area: *a }).collect();
+    let bh_pair = ContactPair::new("blank_holder_on_sheet", bh_slaves, master(&top), c.contact.clone(), |n| model.node_position(n)).map_err(mesh_err)?;
+    let blank_holder_pair = model.add_contact(bh_pair)?;
+    debug_assert!(pulled.iter().all(|n| *n < n_sheet_nodes));
+    Ok(BendingUnderTension {
+        model,
+        layout: ButLayout { config: config.clone(), pulled, pull_component, die_pair, blank_holder_pair, die_s, blank_holder_x, back_tension_cut: -0.5 * c.blank_holder_gap },
+    })
+}
+
+impl ButLayout {
+    /// Horizontal force of the contact at slave `i` of pair `k` on the sheet: A·t_T·e_x, with e
+    /// the current direction of the master segment (the friction force on the master).
+    fn friction_force_x(&self, m: &Model, k: usize, i: usize) -> f64 {
+        let pair = &m.contacts()[k];
+        let st = &pair.states()[i];
+        let Some((seg, _)) = st.reference.filter(|_| st.status != ContactStatus::Open) else { return 0.0 };
+        let [a, b] = pair.master.segments[seg];
+        let (xa, xb) = (m.node_position(a), m.node_position(b));
+        let e = (xb - xa).normalize();
+        pair.slaves[i].area * st.t_t * e.x
+    }
+
+    pub fn outputs(&self, m: &Model) -> ButOutputs {
+        let mut num = 0.0;
+        let mut den = 0.0;
+        let mut max_tn = 0.0f64;
+        let mut back_tension = 0.0;
+        let mut bh_force = 0.0;
+        for k in [self.die_pair, self.blank_holder_pair] {
+            let pair = &m.contacts()[k];
+            for (i, (st, sl)) in pair.states().iter().zip(&pair.slaves).enumerate() {
+                if st.status == ContactStatus::Open {
+                    continue;
+                }
+                num += st.t_t.abs() * sl.area;
+                den += st.t_n * sl.area;
+                max_tn = max_tn.max(st.t_n);
+                if k == self.blank_holder_pair {
+                    bh_force += st.t_n * sl.area;
+                }
+                // Friction on the sheet left of the cut is what the strip carries across it.
+                if m.node_position(sl.node).x < self.back_tension_cut && m.node_position(sl.node).y > -1e-3 {
+                    back_tension -= self.friction_force_x(m, k, i);
+                }
+            }
+        }
+        let t = m.state().time;
+        let sign = if self.pull_component == 1 { -1.0 } else { 1.0 };
+        ButOutputs {
+            time: t,
+            pull_displacement: self.config.pull_distance * (t - 1.0).clamp(0.0, 1.0),
+            pulling_reaction: sign * m.reaction(&self.pulled, self.pull_component),
+            back_tension,
+            mu_avg: if den > 0.0 { num / den } else { 0.0 },
+            blank_holder_normal_force: bh_force,
+            max_penetration: m.state().max_penetration,
+            max_normal_traction: max_tn,
+            die: m.contact_states(self.die_pair).to_vec(),
+            blank_holder: m.contact_states(self.blank_holder_pair).to_vec(),
+        }
+    }
+}
+
+impl BendingUnderTension {
+    /// Runs the load program (phase 1 in `load_steps`, phase 2 in `pull_steps` increments),
+    /// calling `observe` after every committed increment.
+    pub fn run(&mut self, mut observe: impl FnMut(&Model, ButOutputs, &IncrementRecord)) -> Result<Vec<IncrementRecord>, SolverError> {
+        let mut solver = NewtonSolver::new(self.layout.config.newton.clone());
+        let mut records = Vec::new();
+        for (t_end, steps) in [(1.0, self.layout.config.load_steps), (2.0, self.layout.config.pull_steps)] {
+            let mut stepper = Stepper::new(self.layout.config.step_control(steps));
+            let layout = &self.layout;
+            records.extend(stepper.advance(&mut self.model, &mut solver, t_end, |m, rec| observe(m, layout.outputs(m), rec))?);
+        }
+        Ok(records)
+    }
+
+    pub fn outputs(&self) -> ButOutputs {
+        self.layout.outputs(&self.model)
+    }
+}

@@ -1,0 +1,87 @@
+//! Bending under tension (report §3.2) against the closed forms of DESIGN.md.
+
+use wearsim::contact::{ContactStatus, NodeRef};
+use wearsim::scenarios::bending_under_tension::{build, BendingUnderTensionConfig, ButGeometry, ButOutputs};
+
+/// mu = 0.078 constant (c = 0), the strip pulled by `pull` mm in increments of 0.1 mm.
+fn config(geometry: ButGeometry, pull: f64) -> BendingUnderTensionConfig {
+    let mut c = BendingUnderTensionConfig { geometry, pull_distance: pull, pull_steps: (pull / 0.1).round() as usize, ..Default::default() };
+    c.contact.friction.alpha_coefficients = [0.0; 5];
+    c
+}
+
+/// Runs the load program; every increment must converge. Returns the phase-2 outputs.
+fn run(c: &BendingUnderTensionConfig) -> Vec<ButOutputs> {
+    let mut but = build(c).expect("builds");
+    let mut pulled = Vec::new();
+    but.run(|_, o, _| {
+        if o.time > 1.0 {
+            pulled.push(o);
+        }
+    })
+    .expect("every increment converges");
+    pulled
+}
+
+/// Report §3.2 / DESIGN.md: F3 = 2·mu·F_BH = 2 · 0.078 · 1507.7 = 235.2 N/mm.
+const F3: f64 = 2.0 * 0.078 * 1507.7;
+
+/// The penalty law: the largest penetration is the largest normal traction over eps_N (the issue
+/// allows 1 % above it).
+fn check_penetration(o: &ButOutputs, eps_n: f64) {
+    assert!(o.max_penetration <= 1.01 * o.max_normal_traction / eps_n + 1e-15, "penetration {} for t_N {}", o.max_penetration, o.max_normal_traction);
+}
+
+#[test]
+fn straight_pull_equals_two_mu_blank_holder_force_report_f3() {
+    let c = config(ButGeometry::Straight, 2.0);
+    let out = run(&c);
+    for o in &out {
+        // Sum of the normal contact forces on the blank holder = the applied force (issue: 0.1 %).
+        assert!((o.blank_holder_normal_force - 1507.7).abs() <= 1e-3 * 1507.7, "{}", o.blank_holder_normal_force);
+        check_penetration(o, c.contact.penalty_normal);
+    }
+    let last = out.last().unwrap();
+    // Steady sliding after 2 mm (issue: within 1 %).
+    assert!((last.pulling_reaction - F3).abs() <= 0.01 * F3, "F3 = {} vs {F3}", last.pulling_reaction);
+    assert!((last.back_tension - F3).abs() <= 0.01 * F3, "back tension {}", last.back_tension);
+    assert!((last.mu_avg - 0.078).abs() <= 0.01 * 0.078, "mu_avg {}", last.mu_avg);
+}
+
+#[test]
+fn corner_pull_carries_f3_as_back_tension_and_needs_more_than_it() {
+    let c = config(ButGeometry::Corner, 0.6);
+    let out = run(&c);
+    for o in &out {
+        assert!((o.blank_holder_normal_force - 1507.7).abs() <= 1e-3 * 1507.7, "{}", o.blank_holder_normal_force);
+        check_penetration(o, c.contact.penalty_normal);
+    }
+    let last = out.last().unwrap();
+    // The flat section slides as in the straight pull: the strip's tension in the blank holder
+    // gap is F3 (within 1 %, as the F3 test).
+    assert!((last.back_tension - F3).abs() <= 0.01 * F3, "back tension {}", last.back_tension);
+    // Friction on the corner adds to it (capstan), so the pulling force exceeds F3.
+    assert!(last.pulling_reaction > 1.05 * F3, "F2 = {}", last.pulling_reaction);
+}
+
+#[test]
+fn die_corner_nodes_start_on_the_sheet_nodes_with_zero_gap() {
+    let c = BendingUnderTensionConfig::default();
+    let but = build(&c).unwrap();
+    let m = &but.model;
+    let die = &m.contacts()[but.layout.die_pair];
+    let sheet_nodes: Vec<_> = die.master.nodes().collect();
+    let arc_slaves = &die.slaves[..=c.corner_elements];
+    for s in arc_slaves {
+        let x = m.node_position(s.node);
+        let nearest = sheet_nodes.iter().map(|n| (m.node_position(*n) - x).norm()).fold(f64::INFINITY, f64::min);
+        assert!(nearest < 1e-12, "die node {x} is {nearest} mm from the sheet's nearest node");
+        assert!(matches!(s.node, NodeRef::Rigid { .. }));
+    }
+    // The die's arc nodes lie on the radius and start open (no load yet).
+    for (st, s) in die.states().iter().zip(&die.slaves).take(c.corner_elements + 1) {
+        assert_eq!(st.status, ContactStatus::Open);
+        let x = m.node_position(s.node);
+        assert!(((x - nalgebra::Vector2::new(0.0, -c.die_radius)).norm() - c.die_radius).abs() < 1e-12);
+    }
+}
