@@ -51,6 +51,35 @@ fn sliding() {
     println!("  wall time                 {:8.3} s", wall.as_secs_f64());
 }
 
+/// Bending under tension (report 3.2) with its default mesh and penalties: the straight pull (F3)
+/// to 30 mm in the report's 300 steps, and the pull over the corner for as far as it converges
+/// (known to stop near 1 mm: see the issue notes).
+fn bending_under_tension() {
+    use wearsim::scenarios::bending_under_tension::{build, BendingUnderTensionConfig, ButGeometry};
+    for geometry in [ButGeometry::Straight, ButGeometry::Corner] {
+        let config = BendingUnderTensionConfig { geometry, ..Default::default() };
+        let mut but = build(&config).expect("model");
+        let n_dofs = but.model.dofs().n_dofs();
+        let t0 = Instant::now();
+        let mut last = None;
+        let result = but.run(|_, o, _| {
+            last = Some((o.pull_displacement, o.pulling_reaction, o.back_tension));
+        });
+        let wall = t0.elapsed();
+        let (d, f, t) = last.unwrap_or_default();
+        match result {
+            Ok(records) => {
+                let iterations: usize = records.iter().map(|r| r.newton.iterations).sum();
+                let cutbacks: usize = records.iter().map(|r| r.cutbacks).sum();
+                println!("bending under tension, {geometry:?} ({n_dofs} dofs): {} increments, {iterations} Newton iterations ({:.2} per increment), {cutbacks} cutbacks", records.len(), iterations as f64 / records.len() as f64);
+            }
+            Err(e) => println!("bending under tension, {geometry:?} ({n_dofs} dofs): stopped: {e}"),
+        }
+        println!("  reached pull {d:.3} mm: pulling force {f:.2} N/mm, back tension {t:.2} N/mm");
+        println!("  wall time                 {:8.3} s", wall.as_secs_f64());
+    }
+}
+
 fn fmu() {
     use wearsim::cosim::FMUS;
     let json = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/sliding_block.json")).expect("resource");
@@ -107,6 +136,9 @@ fn main() {
     }
     if all || which.iter().any(|w| w == "sliding") {
         sliding();
+    }
+    if all || which.iter().any(|w| w == "but") {
+        bending_under_tension();
     }
     if all || which.iter().any(|w| w == "fmu") {
         fmu();

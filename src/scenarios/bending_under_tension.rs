@@ -233,10 +233,8 @@ pub fn build(config: &BendingUnderTensionConfig) -> Result<BendingUnderTension, 
     let fine = Mesh::rectangle(Vector2::new(-l_fine, 0.0), l_fine, t, n_fine, layers, Spacing::Uniform, Spacing::Uniform).map_err(mesh_err)?;
     let tol = 1e-9 * l_flat;
     sheet.merge(&fine, "fine_", tol);
-    let pulled_set;
-    if straight {
-        pulled_set = "fine_right";
-    } else {
+    let pulled_set = if straight { "fine_right" } else { "leg_right" };
+    if !straight {
         let arc = Mesh::structured(c.corner_elements, layers, Spacing::Uniform, Spacing::Uniform, |s, q| {
             let th = std::f64::consts::FRAC_PI_2 * (1.0 - s);
             Vector2::new(0.0, -r) + Vector2::new(th.cos(), th.sin()) * (r + q * t)
@@ -246,7 +244,6 @@ pub fn build(config: &BendingUnderTensionConfig) -> Result<BendingUnderTension, 
         let leg = Mesh::structured(n_leg, layers, Spacing::Uniform, Spacing::Uniform, |s, q| Vector2::new(r + q * t, -r - s * c.leg_length)).map_err(mesh_err)?;
         sheet.merge(&arc, "arc_", tol);
         sheet.merge(&leg, "leg_", tol);
-        pulled_set = "leg_right";
     }
     // The die side of the whole strip, and the blank holder side of its flat part.
     let blocks: &[&str] = if straight { &["", "fine_"] } else { &["", "fine_", "arc_", "leg_"] };
