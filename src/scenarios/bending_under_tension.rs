@@ -11,8 +11,12 @@
 //!
 //! The tools are the slave sides (wear is a slave-node history), the sheet's surfaces the
 //! masters. The sheet nodes on the corner arc coincide with the die's arc nodes (equal element
-//! sizes, as the report asks): with a normal penalty of 1e12 N/mm³ a die node starting outside a
-//! sheet chord by its sag h²/8R (6 µm for h = 0.5 mm) would be a pressure of 6e9 MPa.
+//! sizes, as the report asks): with the default normal penalty of 1e6 N/mm³ a die node starting
+//! outside a sheet chord by its sag h²/8R (6 µm for h = 0.5 mm) would already press with 6e3 MPa.
+//!
+//! Known limit: pulled over the corner, Newton stops converging near 1 mm of pull, where die
+//! nodes pass the kinks of the faceted sheet surface (h/R = 0.1 rad between segments) and the
+//! closest segment flips within the iterations; a smoothed master surface is the cure.
 //!
 //! The straight variant (`geometry: straight`) has no corner: the strip is drawn horizontally
 //! through the flat section only, and its pulling force is the report's F3 = 2·mu·F_BH.
