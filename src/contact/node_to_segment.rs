@@ -1,25 +1,37 @@
-//! Node-to-segment penalty contact element: one slave node against one straight master
-//! segment x1 -> x2 (master body on its left, outward normal n = (e_y, −e_x)).
-//!   penetration p_N = −(x_s − x1)·n,  t_N = eps_N·<p_N>,
-//!   slip increment Δs along e, trial t_T = t_T,n + eps_T·Δs, then the frictional update;
-//!   force on the slave F_s = A·(t_N·n − t_T·e), on the master nodes −(1−ξ)·F_s and −ξ·F_s.
-//! The element is written once for any `Real`; evaluated with dual numbers over the six
-//! coordinates it yields the exact (non-symmetric) tangent, master-node terms included.
+//! Node-to-segment penalty contact element with a smoothed normal field: one slave node
+//! against the straight master segment x1 -> x2 (master body on its left), whose neighbours
+//! x0 -> x1 and x2 -> x3 define averaged normals N1, N2 at its nodes.
+//!   normal field    ñ(ξ) = (1 − ξ)·N1 + ξ·N2,  n = ñ/|ñ|,  tangent e = (−n_y, n_x)
+//!   projection      ξ such that x_s − x(ξ) ∥ ñ(ξ),  x(ξ) = (1 − ξ)·x1 + ξ·x2  (a quadratic)
+//!   penetration     p_N = −(x_s − x(ξ))·n,  t_N = eps_N·<p_N>
+//!   slip increment  Δs = l·(ξ − ξ_n) (or across segment ends), trial t_T = t_T,n + eps_T·Δs,
+//!                   then the frictional update;
+//!   forces          slave F_s = A·(t_N·n − t_T·e); master nodes 1, 2: −(1−ξ)·F_s, −ξ·F_s.
+//! With straight neighbours (N1 = N2 = segment normal) this is the classical element. On a
+//! faceted curved master the normal and the point turn continuously through a node, so a slave
+//! node passing a kink (h/R = 0.1 rad on a die corner) no longer flips between two normals
+//! within Newton's iterations. Without a neighbour the segment's own normal is used.
+//! The element is written once for any `Real`; evaluated with dual numbers over the ten
+//! coordinates it yields the exact (non-symmetric) tangent, neighbour terms included.
 
 use num_dual::DualSVec64;
 
 use super::friction::{FrictionError, FrictionLaw};
 use super::Real;
 
+/// Coordinates of one element: slave, previous neighbour node x0, segment nodes x1 and x2,
+/// next neighbour node x3 (x and y of each).
+pub const NTS_COORDS: usize = 10;
+
 /// Where the tangential slip of this increment is measured from.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum SlipOrigin {
     /// First contact: no slip in this increment.
     None,
-    /// The committed contact point lies on this segment at ξ_n: Δs = (x_s − x1)·e − ξ_n·l.
+    /// The committed contact point lies on this segment at ξ_n: Δs = l·(ξ − ξ_n).
     SameSegment { xi_n: f64 },
     /// The committed point lies `offset` mm (arc length, committed lengths) before node 1 of
-    /// this segment, or after its node 2: Δs = (x_s − x1)·e + offset, or (x_s − x2)·e − offset.
+    /// this segment, or after its node 2: Δs = l·ξ + offset, or l·(ξ − 1) − offset.
     BeforeNode1 { offset: f64 },
     AfterNode2 { offset: f64 },
 }
@@ -35,8 +47,8 @@ pub struct NtsParameters<'a> {
 
 #[derive(Clone, Copy, Debug)]
 pub struct NtsResult<T> {
-    /// Forces acting on [slave x, slave y, node 1 x, node 1 y, node 2 x, node 2 y] [N/mm].
-    pub forces: [T; 6],
+    /// Forces acting on [slave, node 0, node 1, node 2, node 3] (x, y each) [N/mm].
+    pub forces: [T; NTS_COORDS],
     pub penetration: f64,
     pub xi: f64,
     pub t_n: f64,
@@ -47,7 +59,7 @@ pub struct NtsResult<T> {
     pub slip: bool,
 }
 
-/// Kinematics only: (penetration, ξ) of point `xs` on segment x1 -> x2.
+/// Kinematics only: (penetration, ξ) of point `xs` on the straight segment x1 -> x2.
 pub fn project(xs: [f64; 2], x1: [f64; 2], x2: [f64; 2]) -> (f64, f64) {
     let (tx, ty) = (x2[0] - x1[0], x2[1] - x1[1]);
     let l = tx.hypot(ty);
@@ -56,31 +68,78 @@ pub fn project(xs: [f64; 2], x1: [f64; 2], x2: [f64; 2]) -> (f64, f64) {
     (-(dx * ey - dy * ex), (dx * ex + dy * ey) / l)
 }
 
-/// The element for reference coordinates `x_ref` = [xs, ys, x1, y1, x2, y2] and displacements
-/// `u` (same order), committed tangential traction `t_t_n` and internal variable `alpha_n`.
-/// `None` when the node is not in contact (p_N < 0). Differences are formed as
-/// (X_a − X_b) + (u_a − u_b): with penalties of 1e11 the round-off of absolute positions
-/// (~1e-15 mm at 10 mm) would otherwise be a force noise of 1e-4 N per node.
-pub fn nts_element<T: Real>(x_ref: [f64; 6], u: [T; 6], origin: SlipOrigin, t_t_n: f64, alpha_n: f64, was_slipping: bool, p: &NtsParameters<'_>) -> Result<Option<NtsResult<T>>, FrictionError> {
-    let diff = |a: usize, b: usize| u[a] - u[b] + (x_ref[a] - x_ref[b]);
-    let (tx, ty) = (diff(4, 2), diff(5, 3));
+/// Unit outward normal (e_y, −e_x) of the chord a -> b given as a difference vector.
+fn unit_normal<T: Real>(tx: T, ty: T) -> (T, T) {
     let l = (tx * tx + ty * ty).sqrt();
-    let (ex, ey) = (tx / l, ty / l);
-    let (nx, ny) = (ey, -ex);
-    let (dx, dy) = (diff(0, 2), diff(1, 3));
-    let pen = -(dx * nx + dy * ny);
+    (ty / l, -tx / l)
+}
+
+/// Averaged unit normal of two adjacent segments.
+fn average<T: Real>(a: (T, T), b: (T, T)) -> (T, T) {
+    let (x, y) = (a.0 + b.0, a.1 + b.1);
+    let l = (x * x + y * y).sqrt();
+    (x / l, y / l)
+}
+
+/// The element for reference coordinates `x_ref` (slave, x0, x1, x2, x3) and displacements `u`
+/// (same order); `neighbours` says whether x0 and x3 exist (else they are ignored). `None` when
+/// the node is not in contact (p_N < 0). Differences are formed as (X_a − X_b) + (u_a − u_b):
+/// with penalties of 1e11 the round-off of absolute positions (~1e-15 mm at 10 mm) would
+/// otherwise be a force noise of 1e-4 N per node.
+#[allow(clippy::too_many_arguments)]
+pub fn nts_element<T: Real>(
+    x_ref: [f64; NTS_COORDS],
+    u: [T; NTS_COORDS],
+    neighbours: [bool; 2],
+    origin: SlipOrigin,
+    t_t_n: f64,
+    alpha_n: f64,
+    was_slipping: bool,
+    p: &NtsParameters<'_>,
+) -> Result<Option<NtsResult<T>>, FrictionError> {
+    let diff = |a: usize, b: usize| u[a] - u[b] + (x_ref[a] - x_ref[b]);
+    let (tx, ty) = (diff(6, 4), diff(7, 5));
+    let l = (tx * tx + ty * ty).sqrt();
+    let n_seg = unit_normal(tx, ty);
+    let n1 = if neighbours[0] { average(unit_normal(diff(4, 2), diff(5, 3)), n_seg) } else { n_seg };
+    let n2 = if neighbours[1] { average(n_seg, unit_normal(diff(8, 6), diff(9, 7))) } else { n_seg };
+    let (dx, dy) = (diff(0, 4), diff(1, 5));
+    // f(ξ) = (d − ξ·t) × ñ(ξ): zero where the gap vector is parallel to the normal field.
+    let (mx, my) = (n2.0 - n1.0, n2.1 - n1.1);
+    let f = |xi: T| (dx - tx * xi) * (n1.1 + my * xi) - (dy - ty * xi) * (n1.0 + mx * xi);
+    let df = |xi: T| -tx * (n1.1 + my * xi) + (dx - tx * xi) * my + ty * (n1.0 + mx * xi) - (dy - ty * xi) * mx;
+    // Newton on the real parts from the straight projection, then one correction in `T` that
+    // carries the exact derivative of ξ (f has a simple root, f' ≈ −l).
+    let mut xi_re = (dx.re() * tx.re() + dy.re() * ty.re()) / (l.re() * l.re());
+    for _ in 0..30 {
+        let x = T::from(xi_re);
+        let step = f(x).re() / df(x).re();
+        xi_re -= step;
+        if step.abs() <= 1e-15 * (1.0 + xi_re.abs()) {
+            break;
+        }
+    }
+    if !xi_re.is_finite() {
+        return Ok(None);
+    }
+    let x0 = T::from(xi_re);
+    let xi = x0 - f(x0) / df(x0);
+    let (nx_s, ny_s) = (n1.0 + mx * xi, n1.1 + my * xi);
+    let nl = (nx_s * nx_s + ny_s * ny_s).sqrt();
+    let (nx, ny) = (nx_s / nl, ny_s / nl);
+    let (ex, ey) = (-ny, nx);
+    let (gx, gy) = (dx - tx * xi, dy - ty * xi);
+    let pen = -(gx * nx + gy * ny);
     // Touching (p_N = 0) counts as closed so that the penalty stiffness is there from the start.
     if pen.re() < 0.0 {
         return Ok(None);
     }
-    let along = dx * ex + dy * ey;
-    let xi = along / l;
     let t_n = pen * p.penalty_normal;
     let ds = match origin {
         SlipOrigin::None => T::from(0.0),
-        SlipOrigin::SameSegment { xi_n } => along - l * xi_n,
-        SlipOrigin::BeforeNode1 { offset } => along + offset,
-        SlipOrigin::AfterNode2 { offset } => along - l - offset,
+        SlipOrigin::SameSegment { xi_n } => l * (xi - xi_n),
+        SlipOrigin::BeforeNode1 { offset } => l * xi + offset,
+        SlipOrigin::AfterNode2 { offset } => l * (xi - 1.0) - offset,
     };
     let t_trial = ds * p.penalty_tangential + t_t_n;
     // Round-off of the trial traction: eps_T times a few ulps of the coordinates.
@@ -91,8 +150,9 @@ pub fn nts_element<T: Real>(x_ref: [f64; 6], u: [T; 6], origin: SlipOrigin, t_t_
     let (fx, fy) = ((t_n * nx - t_t * ex) * p.area, (t_n * ny - t_t * ey) * p.area);
     let w1 = -(T::from(1.0) - xi);
     let w2 = -xi;
+    let zero = T::from(0.0);
     Ok(Some(NtsResult {
-        forces: [fx, fy, fx * w1, fy * w1, fx * w2, fy * w2],
+        forces: [fx, fy, zero, zero, fx * w1, fy * w1, fx * w2, fy * w2, zero, zero],
         penetration: pen.re(),
         xi: xi.re(),
         t_n: t_n.re(),
@@ -104,14 +164,24 @@ pub fn nts_element<T: Real>(x_ref: [f64; 6], u: [T; 6], origin: SlipOrigin, t_t_
     }))
 }
 
-/// Forces and their exact 6x6 Jacobian d forces / d x (row-major), via dual numbers.
-pub fn nts_element_with_tangent(x_ref: [f64; 6], u: [f64; 6], origin: SlipOrigin, t_t_n: f64, alpha_n: f64, was_slipping: bool, p: &NtsParameters<'_>) -> Result<Option<(NtsResult<f64>, [[f64; 6]; 6])>, FrictionError> {
-    let ud: [DualSVec64<6>; 6] = std::array::from_fn(|i| DualSVec64::from_re(u[i]).derivative(i));
-    let Some(r) = nts_element(x_ref, ud, origin, t_t_n, alpha_n, was_slipping, p)? else { return Ok(None) };
-    let mut jac = [[0.0; 6]; 6];
+/// Forces and their exact Jacobian d forces / d x (row-major), via dual numbers.
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+pub fn nts_element_with_tangent(
+    x_ref: [f64; NTS_COORDS],
+    u: [f64; NTS_COORDS],
+    neighbours: [bool; 2],
+    origin: SlipOrigin,
+    t_t_n: f64,
+    alpha_n: f64,
+    was_slipping: bool,
+    p: &NtsParameters<'_>,
+) -> Result<Option<(NtsResult<f64>, [[f64; NTS_COORDS]; NTS_COORDS])>, FrictionError> {
+    let ud: [DualSVec64<NTS_COORDS>; NTS_COORDS] = std::array::from_fn(|i| DualSVec64::from_re(u[i]).derivative(i));
+    let Some(r) = nts_element(x_ref, ud, neighbours, origin, t_t_n, alpha_n, was_slipping, p)? else { return Ok(None) };
+    let mut jac = [[0.0; NTS_COORDS]; NTS_COORDS];
     for (row, f) in r.forces.iter().enumerate() {
         if let Some(d) = f.eps.0.as_ref() {
-            for col in 0..6 {
+            for col in 0..NTS_COORDS {
                 jac[row][col] = d[col];
             }
         }
@@ -132,19 +202,19 @@ mod tests {
     }
 
     /// Relative error of the dual-number Jacobian against central differences of the forces.
-    fn jacobian_error(x: [f64; 6], origin: SlipOrigin, t_t_n: f64, alpha_n: f64, law: &FrictionLaw, expect_slip: bool) -> f64 {
+    fn jacobian_error(x: [f64; NTS_COORDS], neighbours: [bool; 2], origin: SlipOrigin, t_t_n: f64, alpha_n: f64, law: &FrictionLaw, expect_slip: bool) -> f64 {
         let p = params(law);
-        let (r, jac) = nts_element_with_tangent(x, [0.0; 6], origin, t_t_n, alpha_n, false, &p).unwrap().expect("in contact");
+        let (r, jac) = nts_element_with_tangent(x, [0.0; NTS_COORDS], neighbours, origin, t_t_n, alpha_n, false, &p).unwrap().expect("in contact");
         assert_eq!(r.slip, expect_slip);
         let h = 1e-7;
         let (mut num, mut den) = (0.0, 0.0);
-        for col in 0..6 {
-            let (mut up, mut um) = ([0.0; 6], [0.0; 6]);
+        for col in 0..NTS_COORDS {
+            let (mut up, mut um) = ([0.0; NTS_COORDS], [0.0; NTS_COORDS]);
             up[col] += h;
             um[col] -= h;
-            let fp = nts_element(x, up, origin, t_t_n, alpha_n, false, &p).unwrap().unwrap().forces;
-            let fm = nts_element(x, um, origin, t_t_n, alpha_n, false, &p).unwrap().unwrap().forces;
-            for row in 0..6 {
+            let fp = nts_element(x, up, neighbours, origin, t_t_n, alpha_n, false, &p).unwrap().unwrap().forces;
+            let fm = nts_element(x, um, neighbours, origin, t_t_n, alpha_n, false, &p).unwrap().unwrap().forces;
+            for row in 0..NTS_COORDS {
                 let fd = (fp[row] - fm[row]) / (2.0 * h);
                 num += (fd - jac[row][col]).powi(2);
                 den += jac[row][col].powi(2);
@@ -153,23 +223,29 @@ mod tests {
         (num / den).sqrt()
     }
 
-    // Master body above the inclined segment (0,0) -> (1,0.05); the slave has penetrated it by
-    // about 1e-3 mm. Tolerance 1e-6 (issue), h = 1e-7 mm.
-    const X: [f64; 6] = [0.43, 0.0225, 0.0, 0.0, 1.0, 0.05];
+    // Master body above the inclined segment (0,0) -> (1,0.05), its neighbours bent by about
+    // 0.1 rad (a faceted die corner); the slave has penetrated by about 1e-3 mm.
+    const X: [f64; NTS_COORDS] = [0.43, 0.0225, -1.0, -0.05, 0.0, 0.0, 1.0, 0.05, 2.0, 0.2];
+    const BOTH: [bool; 2] = [true, true];
+    const NONE: [bool; 2] = [false, false];
 
     #[test]
     fn tangent_stick_matches_central_difference() {
         let law = FrictionLaw { mu0: 0.3, ..Default::default() };
-        let e = jacobian_error(X, SlipOrigin::SameSegment { xi_n: 0.4299 }, 0.0, 0.0, &law, false);
-        assert!(e < 1e-6, "{e}");
+        for nb in [NONE, BOTH, [true, false]] {
+            let e = jacobian_error(X, nb, SlipOrigin::SameSegment { xi_n: 0.4299 }, 0.0, 0.0, &law, false);
+            assert!(e < 1e-6, "{nb:?}: {e}");
+        }
     }
 
     #[test]
     fn tangent_slip_omega0_and_omega1_matches_central_difference() {
         for omega in [0.0, 1.0] {
             let law = FrictionLaw { mu0: 0.1, alpha_coefficients: [-1e-2, 0.0, 0.0, 0.0, 0.0], omega, ..Default::default() };
-            let e = jacobian_error(X, SlipOrigin::SameSegment { xi_n: 0.3 }, 0.5, 1.0, &law, true);
-            assert!(e < 1e-6, "ω = {omega}: {e}");
+            for nb in [NONE, BOTH] {
+                let e = jacobian_error(X, nb, SlipOrigin::SameSegment { xi_n: 0.3 }, 0.5, 1.0, &law, true);
+                assert!(e < 1e-6, "ω = {omega}, {nb:?}: {e}");
+            }
         }
     }
 
@@ -177,7 +253,7 @@ mod tests {
     fn tangent_after_crossing_a_segment_end_matches_central_difference() {
         let law = FrictionLaw { mu0: 0.1, alpha_coefficients: [-1e-2, 0.0, 0.0, 0.0, 0.0], ..Default::default() };
         for origin in [SlipOrigin::BeforeNode1 { offset: 0.2 }, SlipOrigin::AfterNode2 { offset: 0.1 }] {
-            let e = jacobian_error(X, origin, -0.3, 2.0, &law, true);
+            let e = jacobian_error(X, BOTH, origin, -0.3, 2.0, &law, true);
             assert!(e < 1e-6, "{origin:?}: {e}");
         }
     }
@@ -186,12 +262,45 @@ mod tests {
     fn forces_balance_and_normal_force_is_penalty_times_penetration() {
         let law = FrictionLaw::default();
         let p = params(&law);
-        let r = nts_element(X, [0.0f64; 6], SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
-        let sum_x = r.forces[0] + r.forces[2] + r.forces[4];
-        let sum_y = r.forces[1] + r.forces[3] + r.forces[5];
+        let r = nts_element(X, [0.0f64; NTS_COORDS], NONE, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
+        let sum_x: f64 = r.forces.iter().step_by(2).sum();
+        let sum_y: f64 = r.forces.iter().skip(1).step_by(2).sum();
         assert!(sum_x.abs() < 1e-15 && sum_y.abs() < 1e-15);
-        let (pen, xi) = project([X[0], X[1]], [X[2], X[3]], [X[4], X[5]]);
+        // Without neighbours the element is the classical one.
+        let (pen, xi) = project([X[0], X[1]], [X[4], X[5]], [X[6], X[7]]);
         assert!((r.t_n - 1e4 * pen).abs() < 1e-12 && (r.xi - xi).abs() < 1e-15);
-        assert!(nts_element([0.5, -0.2, 0.0, 0.0, 1.0, 0.0], [0.0f64; 6], SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().is_none());
+        let mut open = X;
+        open[1] = -0.2;
+        assert!(nts_element(open, [0.0f64; NTS_COORDS], BOTH, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().is_none());
+    }
+
+    #[test]
+    fn collinear_neighbours_give_the_classical_element() {
+        let law = FrictionLaw::default();
+        let p = params(&law);
+        let x = [0.43, 0.0225, -1.0, -0.05, 0.0, 0.0, 1.0, 0.05, 2.0, 0.1];
+        let a = nts_element(x, [0.0f64; NTS_COORDS], BOTH, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
+        let b = nts_element(x, [0.0f64; NTS_COORDS], NONE, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
+        assert!((a.xi - b.xi).abs() < 1e-14 && (a.t_n - b.t_n).abs() < 1e-9, "{} {} / {} {}", a.xi, b.xi, a.t_n, b.t_n);
+    }
+
+    #[test]
+    fn smoothed_contact_is_continuous_through_a_kink_node() {
+        // Segments (−1, 0.1) -> (0, 0) and (0, 0) -> (1, 0.1) meet at a 0.2 rad kink; a slave
+        // node just inside the body (above) at the kink node sees the same force from either
+        // segment, whereas the
+        // straight element's normals differ by 0.2 rad there.
+        let law = FrictionLaw::default();
+        let p = params(&law);
+        let xs = [1e-9, 1e-3];
+        let left = [xs[0], xs[1], -2.0, 0.3, -1.0, 0.1, 0.0, 0.0, 1.0, 0.1];
+        let right = [xs[0], xs[1], -1.0, 0.1, 0.0, 0.0, 1.0, 0.1, 2.0, 0.3];
+        let fl = nts_element(left, [0.0f64; NTS_COORDS], BOTH, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
+        let fr = nts_element(right, [0.0f64; NTS_COORDS], BOTH, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
+        let (dx, dy) = (fl.forces[0] - fr.forces[0], fl.forces[1] - fr.forces[1]);
+        assert!(dx.hypot(dy) < 1e-6 * fl.forces[1].abs(), "{:?} vs {:?}", &fl.forces[..2], &fr.forces[..2]);
+        let sl = nts_element(left, [0.0f64; NTS_COORDS], NONE, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
+        let sr = nts_element(right, [0.0f64; NTS_COORDS], NONE, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
+        assert!((sl.forces[0] - sr.forces[0]).abs() > 0.1 * sl.forces[1].abs());
     }
 }

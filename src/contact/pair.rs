@@ -5,7 +5,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::friction::{FrictionError, FrictionLaw};
-use super::node_to_segment::{nts_element, nts_element_with_tangent, NtsParameters, SlipOrigin};
+use super::node_to_segment::{nts_element, nts_element_with_tangent, NtsParameters, SlipOrigin, NTS_COORDS};
 use super::surface::{Closest, MasterSurface, NodeRef, SegmentGrid};
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -92,12 +92,14 @@ pub struct SlaveNode {
     pub area: f64,
 }
 
-/// Forces of one active slave node on [slave, master node 1, master node 2] and their Jacobian.
+/// Forces of one active slave node on [slave, master node 0, 1, 2, 3] (the segment 1 -> 2 and
+/// its neighbours' outer nodes, which shape the smoothed normal) and their Jacobian. A missing
+/// neighbour repeats the segment's node with zero forces and derivatives.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ContactContribution {
-    pub nodes: [NodeRef; 3],
-    pub forces: [f64; 6],
-    pub jacobian: [[f64; 6]; 6],
+    pub nodes: [NodeRef; 5],
+    pub forces: [f64; NTS_COORDS],
+    pub jacobian: [[f64; NTS_COORDS]; NTS_COORDS],
 }
 
 #[derive(Clone, Debug)]
@@ -222,19 +224,26 @@ impl ContactPair {
             let mut st = ContactPointState { reference: None, status: ContactStatus::Open, penetration: 0.0, t_n: 0.0, t_t: 0.0, mu: self.params.friction.mu(old.alpha), ..old };
             if let Some(c) = self.closest(&xs) {
                 let [a, b] = self.master.segments[c.segment];
-                let ((xs_ref, us), (xa_ref, ua), (xb_ref, ub)) = (at(slave.node), at(a), at(b));
+                let before = self.master.prev(c.segment).map(|k| self.master.segments[k][0]);
+                let after = self.master.next(c.segment).map(|k| self.master.segments[k][1]);
+                let nodes = [slave.node, before.unwrap_or(a), a, b, after.unwrap_or(b)];
                 st.reference = Some((c.segment, c.xi));
                 let origin = self.slip_origin(old.reference, c.segment);
                 let p = NtsParameters { penalty_normal: self.params.penalty_normal, penalty_tangential: self.params.penalty_tangential, friction: &self.params.friction, area: slave.area };
-                let x = [xs_ref.x, xs_ref.y, xa_ref.x, xa_ref.y, xb_ref.x, xb_ref.y];
-                let u = [us.x, us.y, ua.x, ua.y, ub.x, ub.y];
+                let (mut x, mut u) = ([0.0; NTS_COORDS], [0.0; NTS_COORDS]);
+                for (k, n) in nodes.iter().enumerate() {
+                    let (xr, un) = at(*n);
+                    (x[2 * k], x[2 * k + 1], u[2 * k], u[2 * k + 1]) = (xr.x, xr.y, un.x, un.y);
+                }
+                let neighbours = [before.is_some(), after.is_some()];
                 let was_slipping = old.status == ContactStatus::Slip;
                 let result = if with_tangent {
-                    nts_element_with_tangent(x, u, origin, old.t_t, old.alpha, was_slipping, &p)?
+                    nts_element_with_tangent(x, u, neighbours, origin, old.t_t, old.alpha, was_slipping, &p)?
                 } else {
-                    nts_element(x, u, origin, old.t_t, old.alpha, was_slipping, &p)?.map(|r| (r, [[0.0; 6]; 6]))
+                    nts_element(x, u, neighbours, origin, old.t_t, old.alpha, was_slipping, &p)?.map(|r| (r, [[0.0; NTS_COORDS]; NTS_COORDS]))
                 };
                 if let Some((r, jacobian)) = result {
+                    st.reference = Some((c.segment, r.xi));
                     st.status = if r.slip { ContactStatus::Slip } else { ContactStatus::Stick };
                     st.penetration = r.penetration;
                     st.t_n = r.t_n;
@@ -245,11 +254,11 @@ impl ContactPair {
                     st.work = old.work + r.t_t.abs() * r.gamma;
                     st.wear = old.wear + self.params.wear_coefficient * r.t_n * r.gamma;
                     // Forces carry the round-off of eps·|u or X_a − X_b|·penalty·area.
-                    let rel = [x[0] - x[2], x[1] - x[3], x[4] - x[2], x[5] - x[3]];
+                    let rel = [x[0] - x[4], x[1] - x[5], x[6] - x[4], x[7] - x[5]];
                     let scale = u.iter().chain(&rel).fold(0.0f64, |m, v| m.max(v.abs()));
                     let n = f64::EPSILON * scale * (self.params.penalty_normal + self.params.penalty_tangential) * slave.area;
                     noise_sq += n * n;
-                    out.push(ContactContribution { nodes: [slave.node, a, b], forces: r.forces, jacobian });
+                    out.push(ContactContribution { nodes, forces: r.forces, jacobian });
                 }
             }
             self.trial[i] = st;

@@ -383,9 +383,9 @@ impl NonlinearProblem for Model {
     }
 }
 
-/// Global dofs of the six coordinates of a contact element (none for rigid-tool nodes).
-fn contact_dofs(nodes: &[NodeRef; 3]) -> [Option<usize>; 6] {
-    let mut d = [None; 6];
+/// Global dofs of the coordinates of a contact element (none for rigid-tool nodes).
+fn contact_dofs(nodes: &[NodeRef; 5]) -> [Option<usize>; crate::contact::node_to_segment::NTS_COORDS] {
+    let mut d = [None; crate::contact::node_to_segment::NTS_COORDS];
     for (k, n) in nodes.iter().enumerate() {
         if let NodeRef::Mesh(i) = n {
             d[2 * k] = Some(2 * i);

@@ -14,9 +14,9 @@
 //! sizes, as the report asks): with the default normal penalty of 1e6 N/mm³ a die node starting
 //! outside a sheet chord by its sag h²/8R (6 µm for h = 0.5 mm) would already press with 6e3 MPa.
 //!
-//! Known limit: pulled over the corner, Newton stops converging near 1 mm of pull, where die
-//! nodes pass the kinks of the faceted sheet surface (h/R = 0.1 rad between segments) and the
-//! closest segment flips within the iterations; a smoothed master surface is the cure.
+//! The die nodes slide over the kinks of the faceted sheet surface (h/R = 0.1 rad between
+//! segments on the corner): the contact element's smoothed normal field (see
+//! `contact::node_to_segment`) is what lets Newton converge there.
 //!
 //! The straight variant (`geometry: straight`) has no corner: the strip is drawn horizontally
 //! through the flat section only, and its pulling force is the report's F3 = 2·mu·F_BH.
@@ -143,7 +143,9 @@ impl BendingUnderTensionConfig {
 
     pub fn step_control(&self, steps: usize) -> StepControl {
         let dt = 1.0 / steps.max(1) as f64;
-        StepControl { initial_increment: dt, max_increment: dt, min_increment: 1e-7, ..Default::default() }
+        // Contact increments take 6-9 iterations: let the increment grow back after a cutback
+        // when it converged in up to 10.
+        StepControl { initial_increment: dt, max_increment: dt, min_increment: 1e-7, easy_iterations: 10, ..Default::default() }
     }
 
     pub fn validate(&self) -> Result<(), ProblemError> {
