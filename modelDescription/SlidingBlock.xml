@@ -175,10 +175,10 @@
     <ScalarVariable name="width" valueReference="48" description="out-of-plane width that turns forces per unit thickness into newtons" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh_refinement" valueReference="49" description="element subdivision factor of the block mesh" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh_refinement" valueReference="49" description="element subdivision factor of the meshes" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="8" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="max_increment" valueReference="50" description="largest internal increment of the load parameter (time); 0.1 gives the report&apos;s 10 increments per phase" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_increment" valueReference="50" description="largest internal increment of the load parameter (time)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="max_increments_per_step" valueReference="51" description="a step needing more internal increments returns fmi2Discard (bounded work per doStep)" causality="parameter" variability="fixed" initial="exact">

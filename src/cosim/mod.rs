@@ -3,10 +3,12 @@
 //! FMU-state serialization, resource loading. Nothing here is `unsafe`; `fmi2` converts the C
 //! calls into calls on `Instance`.
 
+pub mod bending_under_tension_fmu;
 pub mod instance;
 pub mod model_description;
 pub mod resources;
 pub mod serialization;
+pub mod scenario_fmu;
 pub mod sliding_block_fmu;
 pub mod state_machine;
 pub mod variables;
@@ -36,33 +38,39 @@ pub struct FmuKind {
     pub default_experiment: (f64, f64, f64),
 }
 
-pub const FMUS: &[FmuKind] = &[FmuKind {
-    model_identifier: sliding_block_fmu::MODEL_IDENTIFIER,
-    model_name: "wearsim sliding block",
-    description: "Report 3.1: a deformable block pressed on a rigid plane and pulled along it, with mu(alpha) friction and Archard wear",
-    resource_file: sliding_block_fmu::RESOURCE_FILE,
-    create: |json| sliding_block_fmu::SlidingBlockFmu::new(json).map(|s| Box::new(s) as Box<dyn Slave>),
-    default_experiment: (0.0, 2.0, 0.1),
-}];
+pub const FMUS: &[FmuKind] = &[
+    FmuKind {
+        model_identifier: sliding_block_fmu::MODEL_IDENTIFIER,
+        model_name: "wearsim sliding block",
+        description: "Report 3.1: a deformable block pressed on a rigid plane and pulled along it, with mu(alpha) friction and Archard wear",
+        resource_file: sliding_block_fmu::RESOURCE_FILE,
+        create: |json| sliding_block_fmu::SlidingBlockFmu::new(json).map(|s| Box::new(s) as Box<dyn Slave>),
+        default_experiment: (0.0, 2.0, 0.1),
+    },
+    FmuKind {
+        model_identifier: bending_under_tension_fmu::MODEL_IDENTIFIER,
+        model_name: "wearsim bending under tension",
+        description: "Report 3.2: a strip pressed by a deformable blank holder on a rigid die and pulled over its corner radius, with mu(alpha) friction and Archard wear on die and blank holder",
+        resource_file: bending_under_tension_fmu::RESOURCE_FILE,
+        create: |json| bending_under_tension_fmu::BendingUnderTensionFmu::new(json).map(|s| Box::new(s) as Box<dyn Slave>),
+        // The report's load program: blank holder force on [0, 0.05] s, 30 mm pull on
+        // [0.05, 1.05] s in 300 steps.
+        default_experiment: (0.0, 1.05, 1.0 / 300.0),
+    },
+];
 
 /// modelDescription.xml of an FMU, from the defaults in its resource file.
 pub fn model_description(kind: &FmuKind, resource_json: &str) -> Result<String, String> {
+    fn xml<S: scenario_fmu::FmuScenario>(kind: &FmuKind, resource_json: &str) -> Result<String, String> {
+        let fmu = scenario_fmu::ScenarioFmu::<S>::new(resource_json)?;
+        let guid = fmu.table().guid(kind.model_identifier);
+        let (start_time, stop_time, step_size) = kind.default_experiment;
+        let info = model_description::DescriptionInfo { model_identifier: kind.model_identifier, model_name: kind.model_name, description: kind.description, guid: &guid, start_time, stop_time, step_size };
+        model_description::model_description_xml(&info, fmu.table()).map_err(|e| e.to_string())
+    }
     match kind.model_identifier {
-        sliding_block_fmu::MODEL_IDENTIFIER => {
-            let fmu = sliding_block_fmu::SlidingBlockFmu::new(resource_json)?;
-            let guid = fmu.guid();
-            let (start_time, stop_time, step_size) = kind.default_experiment;
-            let info = model_description::DescriptionInfo {
-                model_identifier: kind.model_identifier,
-                model_name: kind.model_name,
-                description: kind.description,
-                guid: &guid,
-                start_time,
-                stop_time,
-                step_size,
-            };
-            model_description::model_description_xml(&info, fmu.table()).map_err(|e| e.to_string())
-        }
+        sliding_block_fmu::MODEL_IDENTIFIER => xml::<sliding_block_fmu::SlidingBlockScenario>(kind, resource_json),
+        bending_under_tension_fmu::MODEL_IDENTIFIER => xml::<bending_under_tension_fmu::BendingUnderTensionScenario>(kind, resource_json),
         other => Err(format!("unknown FMU {other}")),
     }
 }

@@ -40,6 +40,11 @@ pub struct ModelState {
     pub tool_forces: Vec<Vector2<f64>>,
     /// Largest penetration over all slave nodes [mm].
     pub max_penetration: f64,
+    /// Not physics but solver structure: the dofs of each contact coupling block the sparsity
+    /// pattern has grown by, in order. Restoring them restores the same pattern, hence the same
+    /// LU ordering and round-off, so a restored state continues bit for bit.
+    #[serde(default)]
+    pub coupling_blocks: Vec<Vec<usize>>,
 }
 
 #[derive(Clone, Debug)]
@@ -137,6 +142,7 @@ impl Model {
             contact: Vec::new(),
             tool_forces: Vec::new(),
             max_penetration: 0.0,
+            coupling_blocks: Vec::new(),
         };
         Ok(Model {
             tangent_values: vec![0.0; pattern.nnz()],
@@ -242,8 +248,23 @@ impl Model {
         if !fits {
             return Err(ProblemError::Other("state does not fit this model".into()));
         }
+        let n_dofs = self.dofs.n_dofs();
+        if state.coupling_blocks.iter().flatten().any(|d| *d >= n_dofs) {
+            return Err(ProblemError::Other("state does not fit this model (coupling dofs)".into()));
+        }
         for (pair, (states, lengths)) in self.contacts.iter_mut().zip(&state.contact) {
             pair.set_states(states.clone(), lengths.clone()).map_err(ProblemError::Other)?;
+        }
+        if state.coupling_blocks != self.committed.coupling_blocks {
+            let base = self.blocks.len() - self.committed.coupling_blocks.len();
+            self.blocks.truncate(base);
+            for cols in &state.coupling_blocks {
+                let rows = cols.iter().map(|d| self.dofs.row(*d)).collect();
+                self.blocks.push(crate::fe::assembly::Block { rows, cols: cols.clone() });
+            }
+            self.pattern = SparsityPattern::from_blocks(n_dofs, &self.blocks);
+            self.tangent_values.resize(self.pattern.nnz(), 0.0);
+            self.pattern_version += 1;
         }
         self.committed = state;
         Ok(())
@@ -443,6 +464,7 @@ impl Model {
                 if missing {
                     let cols: Vec<usize> = cols.copied().collect();
                     let rows = cols.iter().map(|d| self.dofs.row(*d)).collect();
+                    self.committed.coupling_blocks.push(cols.clone());
                     self.blocks.push(crate::fe::assembly::Block { rows, cols });
                     grow = true;
                 }

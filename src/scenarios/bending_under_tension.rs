@@ -106,7 +106,10 @@ impl Default for BendingUnderTensionConfig {
             },
             // Contact residuals stall near 1e-7 of the force scale (stick/slip and segment flips
             // of single nodes); 1e-6 of 1.2 kN is a force error of about 1 mN.
-            newton: NewtonSettings { residual_tolerance: 1e-6, ..Default::default() },
+            // Steps are capped at 0.01 mm (1 % of the thickness): a linearization taken across
+            // stick/slip and open/closed changes of the blank holder otherwise throws it and
+            // crushes sheet elements (3 mm of pull: 2.2 s instead of 16 s, measured).
+            newton: NewtonSettings { residual_tolerance: 1e-6, max_step: Some(0.01), ..Default::default() },
             load_steps: 5,
             pull_steps: 300,
         }

@@ -25,6 +25,9 @@ pub struct NewtonSettings {
     /// Line search runs when |G(1)| > ratio · |G(0)|.
     pub line_search_ratio: f64,
     pub line_search_max_steps: usize,
+    /// Largest change of any unknown in one iteration (the step is scaled down to it): keeps a
+    /// linearization taken across a contact status change from throwing a body [mm].
+    pub max_step: Option<f64>,
 }
 
 impl Default for NewtonSettings {
@@ -36,6 +39,7 @@ impl Default for NewtonSettings {
             line_search: true,
             line_search_ratio: 0.8,
             line_search_max_steps: 6,
+            max_step: None,
         }
     }
 }
@@ -48,7 +52,8 @@ impl NewtonSettings {
             && self.energy_tolerance > 0.0
             && self.energy_tolerance < 1.0
             && self.line_search_ratio > 0.0
-            && self.line_search_ratio < 1.0;
+            && self.line_search_ratio < 1.0
+            && self.max_step.is_none_or(|m| m > 0.0);
         if ok {
             Ok(())
         } else {
@@ -159,6 +164,11 @@ impl NewtonSolver {
                 *d = -r;
             }
             self.lu.solve_in_place(&mut self.dx)?;
+            let largest = self.dx.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+            if let Some(limit) = s.max_step.filter(|m| largest > *m) {
+                let scale = limit / largest;
+                self.dx.iter_mut().for_each(|d| *d *= scale);
+            }
             self.timings.linear += t0.elapsed();
             self.timings.iterations += 1;
 

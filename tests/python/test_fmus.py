@@ -15,11 +15,18 @@ from fmpy.validation import validate_fmu
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 FMUS = sorted(glob.glob(os.path.join(ROOT, "dist", "*.fmu")))
 SLIDING_BLOCK = os.path.join(ROOT, "dist", "SlidingBlock.fmu")
+BUT = os.path.join(ROOT, "dist", "BendingUnderTension.fmu")
 LOAD_PROGRAM = os.path.join(ROOT, "examples", "sliding_block_load_program.csv")
+# Per FMU: its load program, and a stop time and output interval short enough for a test.
+CLI_RUNS = {
+    "SlidingBlock.fmu": ("sliding_block_load_program.csv", "2", "0.1"),
+    "BendingUnderTension.fmu": ("bending_under_tension_load_program.csv", "0.1", "0.0033333333333333335"),
+}
+sys.path.insert(0, os.path.join(ROOT, "examples"))
 
 
 def test_fmus_were_built():
-    assert SLIDING_BLOCK in FMUS, "run ./build_fmu.sh first"
+    assert SLIDING_BLOCK in FMUS and BUT in FMUS, "run ./build_fmu.sh first"
 
 
 @pytest.mark.parametrize("fmu", FMUS, ids=os.path.basename)
@@ -56,9 +63,33 @@ def test_sliding_block_reproduces_closed_form_pulling_reaction():
 def test_fmpy_command_line_simulates(fmu, tmp_path):
     out = tmp_path / "out.csv"
     fmpy_cli = os.path.join(os.path.dirname(sys.executable), "fmpy")
-    cmd = [fmpy_cli, "simulate", fmu, "--input-file", LOAD_PROGRAM,
-           "--output-interval", "0.1", "--stop-time", "2", "--output-file", str(out)]
+    program, stop, interval = CLI_RUNS[os.path.basename(fmu)]
+    cmd = [fmpy_cli, "simulate", fmu, "--input-file", os.path.join(ROOT, "examples", program),
+           "--output-interval", interval, "--stop-time", stop, "--output-file", str(out)]
     done = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr
     lines = out.read_text().strip().splitlines()
     assert len(lines) > 20 and "pulling_reaction" in lines[0]
+
+
+def test_bending_under_tension_pull_over_the_corner_against_capstan_and_f3():
+    # Report 3.2 load program for 3 mm of pull (45 steps of 1/300 s), c = 0 so that mu = 0.078:
+    # back tension = F3 = 2 mu F_BH = 235.2 N within 1 % (issue); F2 between the capstan value
+    # 2 mu F_BH exp(mu pi/2) = 265.9 N and that plus the rigid-plastic bending bound
+    # sigma' t^2 / (2R + t) <= 35 N (DESIGN.md); blank holder contact force = 1507.7 N within
+    # 0.1 % once applied; every step converged; the largest die wear on the corner arc.
+    import bending_under_tension_fmpy as but
+    result = but.simulate(stop_time=0.15, start_values={"mu_a1": 0.0})
+    assert result["converged"].all()
+    mu, f_bh = 0.078, 1507.7
+    f3 = 2 * mu * f_bh
+    capstan = f3 * math.exp(mu * math.pi / 2)
+    last = result[-1]
+    assert abs(last["back_tension"] - f3) < 0.01 * f3, last
+    assert capstan < last["pulling_reaction"] < capstan + 35.0, last
+    loaded = result[result["time"] > 0.06]
+    assert np.all(np.abs(loaded["blank_holder_normal_force"] - f_bh) < 1e-3 * f_bh)
+    die_wear, die_s, _, _ = but.stations()
+    final = np.array([last[n] for n in die_wear])
+    assert final.max() > 0.0
+    assert die_s[int(np.argmax(final))] <= math.pi * 5.0 / 2, die_s[int(np.argmax(final))]

@@ -1,0 +1,2036 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="wearsim bending under tension" guid="{60dab343-5e0d-7a56-f296-418ac38b6953}" description="Report 3.2: a strip pressed by a deformable blank holder on a rigid die and pulled over its corner radius, with mu(alpha) friction and Archard wear on die and blank holder" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="BendingUnderTension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1/Pa">
+      <BaseUnit kg="-1" m="1" s="2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="MPa" factor="1e-06"/>
+    </Unit>
+    <Unit name="Pa/m">
+      <BaseUnit kg="1" m="-2" s="-2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <DefaultExperiment startTime="0.0" stopTime="1.05" stepSize="0.0033333333333333335"/>
+  <ModelVariables>
+    <ScalarVariable name="tool_displacement" valueReference="0" description="displacement of the strip&apos;s pulled end (down over the die corner; along the strip for the straight variant)" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_force" valueReference="1" description="blank holder force pressing the strip on the die&apos;s flat" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pulling_reaction" valueReference="2" description="force on the pulled end of the strip (F2 over the corner, F3 straight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_avg" valueReference="3" description="sum |t_T| A / sum t_N A over the tool nodes in contact" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[1]" valueReference="4" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[2]" valueReference="5" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[3]" valueReference="6" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[4]" valueReference="7" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[5]" valueReference="8" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[6]" valueReference="9" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[7]" valueReference="10" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[8]" valueReference="11" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[9]" valueReference="12" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[10]" valueReference="13" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[11]" valueReference="14" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[12]" valueReference="15" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[13]" valueReference="16" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[14]" valueReference="17" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[15]" valueReference="18" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[16]" valueReference="19" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[17]" valueReference="20" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[18]" valueReference="21" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[19]" valueReference="22" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[20]" valueReference="23" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[21]" valueReference="24" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[22]" valueReference="25" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[23]" valueReference="26" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[24]" valueReference="27" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[25]" valueReference="28" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[26]" valueReference="29" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[27]" valueReference="30" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[28]" valueReference="31" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[29]" valueReference="32" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[30]" valueReference="33" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[31]" valueReference="34" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[32]" valueReference="35" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[33]" valueReference="36" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[34]" valueReference="37" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[35]" valueReference="38" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[36]" valueReference="39" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[37]" valueReference="40" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[38]" valueReference="41" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[39]" valueReference="42" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[40]" valueReference="43" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[41]" valueReference="44" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[42]" valueReference="45" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[43]" valueReference="46" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[44]" valueReference="47" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[45]" valueReference="48" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[46]" valueReference="49" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[47]" valueReference="50" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[48]" valueReference="51" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[49]" valueReference="52" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[50]" valueReference="53" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[51]" valueReference="54" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[52]" valueReference="55" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[53]" valueReference="56" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[54]" valueReference="57" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[55]" valueReference="58" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[56]" valueReference="59" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[57]" valueReference="60" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[58]" valueReference="61" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[59]" valueReference="62" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[60]" valueReference="63" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[61]" valueReference="64" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[62]" valueReference="65" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[63]" valueReference="66" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[64]" valueReference="67" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[65]" valueReference="68" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[66]" valueReference="69" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[67]" valueReference="70" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[68]" valueReference="71" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[69]" valueReference="72" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[70]" valueReference="73" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[71]" valueReference="74" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[72]" valueReference="75" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[73]" valueReference="76" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[74]" valueReference="77" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[75]" valueReference="78" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[76]" valueReference="79" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[77]" valueReference="80" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[78]" valueReference="81" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[79]" valueReference="82" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[80]" valueReference="83" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[81]" valueReference="84" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[82]" valueReference="85" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[83]" valueReference="86" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[84]" valueReference="87" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[85]" valueReference="88" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[86]" valueReference="89" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[87]" valueReference="90" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[88]" valueReference="91" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[89]" valueReference="92" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[90]" valueReference="93" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[91]" valueReference="94" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[92]" valueReference="95" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[93]" valueReference="96" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[94]" valueReference="97" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[95]" valueReference="98" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[96]" valueReference="99" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[97]" valueReference="100" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[98]" valueReference="101" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[99]" valueReference="102" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[100]" valueReference="103" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[101]" valueReference="104" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[102]" valueReference="105" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[103]" valueReference="106" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[104]" valueReference="107" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[105]" valueReference="108" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[106]" valueReference="109" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[107]" valueReference="110" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[108]" valueReference="111" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[109]" valueReference="112" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[110]" valueReference="113" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[111]" valueReference="114" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[112]" valueReference="115" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[113]" valueReference="116" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[114]" valueReference="117" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[115]" valueReference="118" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[116]" valueReference="119" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[117]" valueReference="120" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[118]" valueReference="121" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[119]" valueReference="122" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[120]" valueReference="123" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[121]" valueReference="124" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[122]" valueReference="125" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[123]" valueReference="126" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[124]" valueReference="127" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[125]" valueReference="128" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[126]" valueReference="129" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[127]" valueReference="130" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[128]" valueReference="131" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[129]" valueReference="132" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[130]" valueReference="133" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[131]" valueReference="134" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[132]" valueReference="135" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[133]" valueReference="136" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[134]" valueReference="137" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[135]" valueReference="138" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[136]" valueReference="139" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[137]" valueReference="140" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[138]" valueReference="141" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[139]" valueReference="142" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[140]" valueReference="143" description="Archard wear depth (K/H) sum t_N gamma of the die at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[1]" valueReference="144" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[2]" valueReference="145" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0004906767432741797"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[3]" valueReference="146" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0009813534865483608"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[4]" valueReference="147" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0014720302298225404"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[5]" valueReference="148" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0019627069730967206"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[6]" valueReference="149" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0024533837163709005"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[7]" valueReference="150" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0029440604596450808"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[8]" valueReference="151" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.003434737202919261"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[9]" valueReference="152" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00392541394619344"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[10]" valueReference="153" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.004416090689467621"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[11]" valueReference="154" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.004906767432741802"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[12]" valueReference="155" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0053974441760159825"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[13]" valueReference="156" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.005888120919290162"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[14]" valueReference="157" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.006378797662564343"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[15]" valueReference="158" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.006869474405838522"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[16]" valueReference="159" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.007360151149112703"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[17]" valueReference="160" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.007850827892386883"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[18]" valueReference="161" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.008341701744510288"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[19]" valueReference="162" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.008832575596633694"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[20]" valueReference="163" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.009323449448757098"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[21]" valueReference="164" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.009814323300880504"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[22]" valueReference="165" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.01030519715300391"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[23]" valueReference="166" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.010796071005127316"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[24]" valueReference="167" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.01128694485725072"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[25]" valueReference="168" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.011777818709374126"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[26]" valueReference="169" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.012268692561497532"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[27]" valueReference="170" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.012759566413620936"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[28]" valueReference="171" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.013250440265744342"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[29]" valueReference="172" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.013741314117867746"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[30]" valueReference="173" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.01423218796999115"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[31]" valueReference="174" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.014723061822114556"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[32]" valueReference="175" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.015213935674237962"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[33]" valueReference="176" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.015704809526361368"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[34]" valueReference="177" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.016195683378484774"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[35]" valueReference="178" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.01668655723060818"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[36]" valueReference="179" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.01717743108273159"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[37]" valueReference="180" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.017668304934854995"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[38]" valueReference="181" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0181591787869784"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[39]" valueReference="182" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.01865005263910181"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[40]" valueReference="183" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.019140926491225212"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[41]" valueReference="184" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.019631800343348615"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[42]" valueReference="185" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.020122674195472024"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[43]" valueReference="186" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.02061354804759543"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[44]" valueReference="187" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.021104421899718836"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[45]" valueReference="188" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.021595295751842245"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[46]" valueReference="189" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.02208616960396565"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[47]" valueReference="190" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.022577043456089057"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[48]" valueReference="191" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.023067917308212466"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[49]" valueReference="192" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.02355879116033587"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[50]" valueReference="193" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.02404966501245927"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[51]" valueReference="194" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.02454053886458268"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[52]" valueReference="195" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.025031412716706083"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[53]" valueReference="196" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.02552228656882949"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[54]" valueReference="197" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.026013160420952895"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[55]" valueReference="198" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0265040342730763"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[56]" valueReference="199" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.026994908125199703"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[57]" valueReference="200" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.027485781977323112"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[58]" valueReference="201" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.027976655829446515"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[59]" valueReference="202" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.02846752968156992"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[60]" valueReference="203" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.028958403533693326"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[61]" valueReference="204" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.029449277385816732"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[62]" valueReference="205" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.029940151237940135"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[63]" valueReference="206" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.03043102509006354"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[64]" valueReference="207" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.030921898942186946"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[65]" valueReference="208" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.03141277279431035"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[66]" valueReference="209" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.031903646646433755"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[67]" valueReference="210" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.03239452049855716"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[68]" valueReference="211" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.032885394350680566"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[69]" valueReference="212" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.03337626820280397"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[70]" valueReference="213" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.033867142054927385"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[71]" valueReference="214" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.03435801590705079"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[72]" valueReference="215" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.03484888975917418"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[73]" valueReference="216" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0353397636112976"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[74]" valueReference="217" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.035830637463421"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[75]" valueReference="218" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.036321511315544404"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[76]" valueReference="219" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.03681238516766781"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[77]" valueReference="220" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.03730325901979122"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[78]" valueReference="221" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.037794132871914625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[79]" valueReference="222" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.038285006724038034"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[80]" valueReference="223" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.038775880576161444"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[81]" valueReference="224" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.03926675442828484"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[82]" valueReference="225" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.03975762828040825"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[83]" valueReference="226" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.04024850213253165"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[84]" valueReference="227" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.04073937598465505"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[85]" valueReference="228" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.04123024983677846"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[86]" valueReference="229" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.04172112368890187"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[87]" valueReference="230" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.04221199754102527"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[88]" valueReference="231" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.042702871393148684"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[89]" valueReference="232" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.043193745245272086"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[90]" valueReference="233" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.04499094294423513"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[91]" valueReference="234" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.04678814064319815"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[92]" valueReference="235" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.048585338342161194"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[93]" valueReference="236" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05038253604112423"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[94]" valueReference="237" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05217973374008727"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[95]" valueReference="238" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.053976931439050295"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[96]" valueReference="239" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.055774129138013336"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[97]" valueReference="240" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05757132683697637"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[98]" valueReference="241" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05936852453593941"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[99]" valueReference="242" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.061165722234902443"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[100]" valueReference="243" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.06296291993386548"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[101]" valueReference="244" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.06476011763282853"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[102]" valueReference="245" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.06655731533179156"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[103]" valueReference="246" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.06835451303075459"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[104]" valueReference="247" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.07015171072971763"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[105]" valueReference="248" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.07194890842868065"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[106]" valueReference="249" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.07374610612764369"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[107]" valueReference="250" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.07554330382660673"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[108]" valueReference="251" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.07734050152556976"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[109]" valueReference="252" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0791376992245328"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[110]" valueReference="253" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.08093489692349583"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[111]" valueReference="254" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.08273209462245887"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[112]" valueReference="255" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.08452929232142191"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[113]" valueReference="256" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.08632649002038494"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[114]" valueReference="257" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.08812368771934798"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[115]" valueReference="258" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.08992088541831102"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[116]" valueReference="259" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.09171808311727404"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[117]" valueReference="260" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.09351528081623708"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[118]" valueReference="261" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.09531247851520011"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[119]" valueReference="262" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.09710967621416317"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[120]" valueReference="263" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.09890687391312618"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[121]" valueReference="264" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.10070407161208922"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[122]" valueReference="265" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.10250126931105227"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[123]" valueReference="266" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.1042984670100153"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[124]" valueReference="267" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.10609566470897834"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[125]" valueReference="268" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.10789286240794137"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[126]" valueReference="269" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.1096900601069044"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[127]" valueReference="270" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.11148725780586746"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[128]" valueReference="271" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.11328445550483046"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[129]" valueReference="272" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.11508165320379353"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[130]" valueReference="273" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.11687885090275656"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[131]" valueReference="274" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.11867604860171958"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[132]" valueReference="275" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.12047324630068262"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[133]" valueReference="276" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.12227044399964565"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[134]" valueReference="277" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.12406764169860869"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[135]" valueReference="278" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.12586483939757173"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[136]" valueReference="279" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.1276620370965348"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[137]" valueReference="280" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.1294592347954978"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[138]" valueReference="281" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.13125643249446087"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[139]" valueReference="282" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.1330536301934239"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[140]" valueReference="283" description="station along the die surface from the corner&apos;s lower end (corner arc, then flat)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.13485082789238692"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[1]" valueReference="284" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[2]" valueReference="285" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[3]" valueReference="286" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[4]" valueReference="287" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[5]" valueReference="288" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[6]" valueReference="289" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[7]" valueReference="290" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[8]" valueReference="291" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[9]" valueReference="292" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[10]" valueReference="293" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[11]" valueReference="294" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[12]" valueReference="295" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[13]" valueReference="296" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[14]" valueReference="297" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[15]" valueReference="298" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[16]" valueReference="299" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[17]" valueReference="300" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[18]" valueReference="301" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[19]" valueReference="302" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[20]" valueReference="303" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[21]" valueReference="304" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[22]" valueReference="305" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[23]" valueReference="306" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[24]" valueReference="307" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[25]" valueReference="308" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[26]" valueReference="309" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[27]" valueReference="310" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[28]" valueReference="311" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[29]" valueReference="312" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[30]" valueReference="313" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[31]" valueReference="314" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[32]" valueReference="315" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[33]" valueReference="316" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[34]" valueReference="317" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[35]" valueReference="318" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[36]" valueReference="319" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[37]" valueReference="320" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[38]" valueReference="321" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[39]" valueReference="322" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[40]" valueReference="323" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[41]" valueReference="324" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[42]" valueReference="325" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[43]" valueReference="326" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[44]" valueReference="327" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[45]" valueReference="328" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[46]" valueReference="329" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[47]" valueReference="330" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[48]" valueReference="331" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[49]" valueReference="332" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[50]" valueReference="333" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[51]" valueReference="334" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[52]" valueReference="335" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[53]" valueReference="336" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[54]" valueReference="337" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[55]" valueReference="338" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[56]" valueReference="339" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[57]" valueReference="340" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[58]" valueReference="341" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[59]" valueReference="342" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[60]" valueReference="343" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[61]" valueReference="344" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[62]" valueReference="345" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[63]" valueReference="346" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[64]" valueReference="347" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[65]" valueReference="348" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[66]" valueReference="349" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[67]" valueReference="350" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[68]" valueReference="351" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[69]" valueReference="352" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_wear_depth[70]" valueReference="353" description="Archard wear depth of the blank holder at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[1]" valueReference="354" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.127"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[2]" valueReference="355" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.12518840579710144"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[3]" valueReference="356" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.1233768115942029"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[4]" valueReference="357" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.12156521739130435"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[5]" valueReference="358" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.11975362318840578"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[6]" valueReference="359" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.11794202898550725"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[7]" valueReference="360" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.1161304347826087"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[8]" valueReference="361" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.11431884057971015"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[9]" valueReference="362" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.1125072463768116"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[10]" valueReference="363" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.11069565217391304"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[11]" valueReference="364" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.1088840579710145"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[12]" valueReference="365" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.10707246376811594"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[13]" valueReference="366" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.1052608695652174"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[14]" valueReference="367" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.10344927536231885"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[15]" valueReference="368" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.1016376811594203"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[16]" valueReference="369" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.09982608695652173"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[17]" valueReference="370" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.09801449275362319"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[18]" valueReference="371" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.09620289855072463"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[19]" valueReference="372" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.09439130434782608"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[20]" valueReference="373" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.09257971014492752"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[21]" valueReference="374" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.09076811594202898"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[22]" valueReference="375" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.08895652173913042"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[23]" valueReference="376" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.08714492753623188"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[24]" valueReference="377" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.08533333333333332"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[25]" valueReference="378" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.08352173913043477"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[26]" valueReference="379" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.08171014492753623"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[27]" valueReference="380" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.07989855072463767"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[28]" valueReference="381" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.07808695652173911"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[29]" valueReference="382" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.07627536231884056"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[30]" valueReference="383" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.07446376811594202"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[31]" valueReference="384" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.07265217391304347"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[32]" valueReference="385" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.07084057971014492"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[33]" valueReference="386" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.06902898550724636"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[34]" valueReference="387" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.06721739130434781"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[35]" valueReference="388" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.06540579710144925"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[36]" valueReference="389" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.06359420289855071"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[37]" valueReference="390" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.06178260869565216"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[38]" valueReference="391" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.05997101449275362"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[39]" valueReference="392" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.058159420289855074"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[40]" valueReference="393" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.05634782608695653"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[41]" valueReference="394" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.054536231884057984"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[42]" valueReference="395" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.05272463768115944"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[43]" valueReference="396" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.050913043478260894"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[44]" valueReference="397" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.04910144927536235"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[45]" valueReference="398" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.047289855072463804"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[46]" valueReference="399" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.04547826086956525"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[47]" valueReference="400" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.043666666666666715"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[48]" valueReference="401" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.04185507246376817"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[49]" valueReference="402" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.040043478260869625"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[50]" valueReference="403" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.03823188405797108"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[51]" valueReference="404" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.036420289855072535"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[52]" valueReference="405" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.03460869565217399"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[53]" valueReference="406" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.032797101449275445"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[54]" valueReference="407" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.030985507246376897"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[55]" valueReference="408" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.029173913043478356"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[56]" valueReference="409" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.02736231884057981"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[57]" valueReference="410" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.025550724637681262"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[58]" valueReference="411" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.02373913043478272"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[59]" valueReference="412" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.021927536231884173"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[60]" valueReference="413" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.020115942028985628"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[61]" valueReference="414" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.018304347826087086"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[62]" valueReference="415" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.01649275362318854"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[63]" valueReference="416" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.014681159420289995"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[64]" valueReference="417" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.01286956521739145"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[65]" valueReference="418" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.011057971014492905"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[66]" valueReference="419" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00924637681159436"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[67]" valueReference="420" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.007434782608695816"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[68]" valueReference="421" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00562318840579727"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[69]" valueReference="422" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0038115942028987253"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_station_x[70]" valueReference="423" description="blank holder station x (the die corner starts at x = 0)" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.002"/>
+    </ScalarVariable>
+    <ScalarVariable name="back_tension" valueReference="424" description="tension of the strip between the blank holder and the corner (the friction of the flat section)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="blank_holder_normal_force" valueReference="425" description="sum of the normal contact forces on the blank holder" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_wear_depth" valueReference="426" description="largest wear depth over the die nodes" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_penetration" valueReference="427" description="largest penetration of a tool node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="newton_iterations" valueReference="428" description="Newton iterations of the last step" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="increments" valueReference="429" description="internal increments of the last step" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="converged" valueReference="430" description="the last step converged" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="mu0" valueReference="431" description="friction coefficient of the virgin surface" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.078"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_a1" valueReference="432" description="mu(alpha) coefficient of alpha^1: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-6.66e-10"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_a2" valueReference="433" description="mu(alpha) coefficient of alpha^2: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_a3" valueReference="434" description="mu(alpha) coefficient of alpha^3: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_a4" valueReference="435" description="mu(alpha) coefficient of alpha^4: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_a5" valueReference="436" description="mu(alpha) coefficient of alpha^5: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega" valueReference="437" description="0: alpha = accumulated slip, 1: alpha = frictional work density" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_over_H" valueReference="438" description="Archard wear coefficient over hardness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/Pa" start="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="penalty_normal" valueReference="439" description="normal penalty" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa/m" start="1000000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="penalty_tangential" valueReference="440" description="tangential penalty" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa/m" start="10000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="E" valueReference="441" description="Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="210000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu" valueReference="442" description="Poisson&apos;s ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="hardening_k" valueReference="443" description="sigma_y = k (eps0 + eps_p)^n: k" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="536000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hardening_eps0" valueReference="444" description="sigma_y = k (eps0 + eps_p)^n: eps0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0033"/>
+    </ScalarVariable>
+    <ScalarVariable name="hardening_n" valueReference="445" description="sigma_y = k (eps0 + eps_p)^n: n" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.21"/>
+    </ScalarVariable>
+    <ScalarVariable name="width" valueReference="446" description="out-of-plane width that turns forces per unit thickness into newtons" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh_refinement" valueReference="447" description="element subdivision factor of the meshes" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="8" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_increment" valueReference="448" description="largest internal increment of the load parameter (time)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_increments_per_step" valueReference="449" description="a step needing more internal increments returns fmi2Discard (bounded work per doStep)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="newton_tolerance" valueReference="450" description="relative residual tolerance of Newton&apos;s method" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1e-6"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

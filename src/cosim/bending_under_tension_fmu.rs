@@ -1,0 +1,164 @@
+//! The BendingUnderTension FMU (report §3.2): `blank_holder_force` [N] presses the blank holder
+//! on the strip, `tool_displacement` [m] pulls the strip's end (down over the die corner, or
+//! horizontally for `geometry: straight` in the resource file), each doStep runs the Newton FE
+//! solver over adaptive internal increments.
+//!
+//! Wear stations: `wear_depth[i]` is the die's wear at its i-th surface node of the default mesh,
+//! at `wear_station_s[i]` along the die surface from the corner's lower end (the corner arc is
+//! s <= πR/2 = 7.85 mm, the flat beyond); `blank_holder_wear_depth[j]` is the blank holder's
+//! wear at `blank_holder_station_x[j]`. Finer meshes (`mesh_refinement`) are interpolated.
+
+use super::scenario_fmu::{interpolate, FmuScenario, ScenarioFmu};
+use super::variables::{Causality, Decl, VarType, Variability};
+use crate::contact::{ContactParameters, ContactStatus};
+use crate::material::J2Plasticity;
+use crate::model::{Amplitude, Model};
+use crate::scenarios::bending_under_tension::{self, BendingUnderTension, BendingUnderTensionConfig};
+use crate::solver::NewtonSettings;
+
+pub const MODEL_IDENTIFIER: &str = "BendingUnderTension";
+pub const RESOURCE_FILE: &str = "bending_under_tension.json";
+
+pub type BendingUnderTensionFmu = ScenarioFmu<BendingUnderTensionScenario>;
+
+pub struct BendingUnderTensionScenario;
+
+/// Station outputs carry their position [mm] (that of the default mesh), so that a refined
+/// mesh is interpolated there.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Output {
+    PullingReaction,
+    MuAvg,
+    BackTension,
+    BlankHolderNormalForce,
+    MaxWearDepth,
+    MaxPenetration,
+    /// Die wear at surface coordinate s.
+    WearDepth(f64),
+    /// Blank holder wear at x.
+    BlankHolderWearDepth(f64),
+    /// A station's position (a constant: its start value).
+    Station,
+}
+
+/// Station positions of the default mesh [mm]: die surface coordinates and blank holder x.
+fn stations(base: &BendingUnderTensionConfig) -> (Vec<f64>, Vec<f64>) {
+    match bending_under_tension::build(base) {
+        Ok(b) => (b.layout.die_s, b.layout.blank_holder_x),
+        Err(_) => (Vec::new(), Vec::new()),
+    }
+}
+
+impl FmuScenario for BendingUnderTensionScenario {
+    type Config = BendingUnderTensionConfig;
+    type Sim = BendingUnderTension;
+    type Output = Output;
+    const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
+    const RESOURCE_FILE: &'static str = RESOURCE_FILE;
+    const INPUTS: [&'static str; 2] = [
+        "displacement of the strip's pulled end (down over the die corner; along the strip for the straight variant)",
+        "blank holder force pressing the strip on the die's flat",
+    ];
+
+    fn parse(json: &str) -> Result<BendingUnderTensionConfig, String> {
+        let c = BendingUnderTensionConfig::from_json(json).map_err(|e| format!("line {}, column {}: {e}", e.line(), e.column()))?;
+        c.validate().map_err(|e| e.to_string())?;
+        Ok(c)
+    }
+    fn material(c: &mut BendingUnderTensionConfig) -> &mut J2Plasticity {
+        &mut c.material
+    }
+    fn contact(c: &mut BendingUnderTensionConfig) -> &mut ContactParameters {
+        &mut c.contact
+    }
+    fn newton(c: &mut BendingUnderTensionConfig) -> &mut NewtonSettings {
+        &mut c.newton
+    }
+    fn refine(base: &BendingUnderTensionConfig, factor: usize) -> BendingUnderTensionConfig {
+        let f = factor as f64;
+        BendingUnderTensionConfig {
+            sheet_layers: base.sheet_layers * factor,
+            corner_elements: base.corner_elements * factor,
+            coarse_element_length: base.coarse_element_length / f,
+            blank_holder_elements_x: base.blank_holder_elements_x * factor,
+            blank_holder_elements_y: base.blank_holder_elements_y * factor,
+            ..base.clone()
+        }
+    }
+    fn build(c: &BendingUnderTensionConfig) -> Result<BendingUnderTension, String> {
+        bending_under_tension::build(c).map_err(|e| e.to_string())
+    }
+    fn model(sim: &BendingUnderTension) -> &Model {
+        &sim.model
+    }
+    fn model_mut(sim: &mut BendingUnderTension) -> &mut Model {
+        &mut sim.model
+    }
+    fn set_drives(sim: &mut BendingUnderTension, t: f64, h: f64, from: [f64; 2], to: [f64; 2]) -> Result<(), String> {
+        let c = &sim.layout.config;
+        // The sheet is meshed long enough to stay under the blank holder for `pull_distance`.
+        if !(0.0..=c.pull_distance).contains(&to[0]) {
+            return Err(format!("tool_displacement must lie in [0, {} mm] (the strip's drawn length in the resource file), got {} mm", c.pull_distance, to[0]));
+        }
+        if to[1] < 0.0 {
+            return Err(format!("blank_holder_force must be >= 0 (got {} N/mm)", to[1]));
+        }
+        let table = |a: f64, b: f64| Amplitude::Table { points: vec![[t, a], [t + h, b]] };
+        // The corner pull is downward (−y); the blank holder pressure is force / its length.
+        let sign = if sim.layout.pull_component == 1 { -1.0 } else { 1.0 };
+        let l = c.blank_holder_length;
+        sim.model.set_dirichlet_drive(0, sign, table(from[0], to[0])).map_err(|e| e.to_string())?;
+        sim.model.set_pressure_drive(0, 1.0, table(from[1] / l, to[1] / l)).map_err(|e| e.to_string())
+    }
+
+    fn outputs(base: &BendingUnderTensionConfig) -> Vec<Decl<Output>> {
+        use Causality::Output as Out;
+        use VarType::Real;
+        use Variability::*;
+        let decl = |name: String, variability, start: Option<f64>, unit, display_unit, description: &str, binding| Decl { name, ty: Real, causality: Out, variability, start, unit, display_unit, min: None, max: None, description: description.into(), binding };
+        let (die_s, bh_x) = stations(base);
+        let mut v = vec![
+            decl("pulling_reaction".into(), Continuous, None, Some("N"), None, "force on the pulled end of the strip (F2 over the corner, F3 straight)", Output::PullingReaction),
+            decl("mu_avg".into(), Continuous, None, None, None, "sum |t_T| A / sum t_N A over the tool nodes in contact", Output::MuAvg),
+        ];
+        for (i, s) in die_s.iter().enumerate() {
+            v.push(decl(format!("wear_depth[{}]", i + 1), Continuous, None, Some("m"), Some("mm"), "Archard wear depth (K/H) sum t_N gamma of the die at the station", Output::WearDepth(*s)));
+        }
+        for (i, s) in die_s.iter().enumerate() {
+            v.push(decl(format!("wear_station_s[{}]", i + 1), Constant, Some(s * 1e-3), Some("m"), Some("mm"), "station along the die surface from the corner's lower end (corner arc, then flat)", Output::Station));
+        }
+        for (j, x) in bh_x.iter().enumerate() {
+            v.push(decl(format!("blank_holder_wear_depth[{}]", j + 1), Continuous, None, Some("m"), Some("mm"), "Archard wear depth of the blank holder at the station", Output::BlankHolderWearDepth(*x)));
+        }
+        for (j, x) in bh_x.iter().enumerate() {
+            v.push(decl(format!("blank_holder_station_x[{}]", j + 1), Constant, Some(x * 1e-3), Some("m"), Some("mm"), "blank holder station x (the die corner starts at x = 0)", Output::Station));
+        }
+        v.push(decl("back_tension".into(), Continuous, None, Some("N"), None, "tension of the strip between the blank holder and the corner (the friction of the flat section)", Output::BackTension));
+        v.push(decl("blank_holder_normal_force".into(), Continuous, None, Some("N"), None, "sum of the normal contact forces on the blank holder", Output::BlankHolderNormalForce));
+        v.push(decl("max_wear_depth".into(), Continuous, None, Some("m"), Some("mm"), "largest wear depth over the die nodes", Output::MaxWearDepth));
+        v.push(decl("max_penetration".into(), Continuous, None, Some("m"), Some("mm"), "largest penetration of a tool node", Output::MaxPenetration));
+        v
+    }
+
+    fn output(sim: Option<&BendingUnderTension>, o: Output, w: f64) -> f64 {
+        let Some(sim) = sim else { return 0.0 };
+        let l = &sim.layout;
+        let m = &sim.model;
+        let wear = |k: usize| -> Vec<f64> { m.contact_states(k).iter().map(|s| s.wear).collect() };
+        match o {
+            Output::PullingReaction => l.outputs(m).pulling_reaction * w,
+            Output::MuAvg => l.outputs(m).mu_avg,
+            Output::BackTension => l.outputs(m).back_tension * w,
+            Output::BlankHolderNormalForce => {
+                let pair = &m.contacts()[l.blank_holder_pair];
+                pair.states().iter().zip(&pair.slaves).filter(|(s, _)| s.status != ContactStatus::Open).map(|(s, sl)| s.t_n * sl.area).sum::<f64>() * w
+            }
+            Output::MaxWearDepth => wear(l.die_pair).into_iter().fold(0.0, f64::max) * 1e-3,
+            Output::MaxPenetration => m.state().max_penetration * 1e-3,
+            Output::WearDepth(s) => interpolate(&l.die_s, &wear(l.die_pair), s) * 1e-3,
+            Output::BlankHolderWearDepth(x) => interpolate(&l.blank_holder_x, &wear(l.blank_holder_pair), x) * 1e-3,
+            // Constants are answered from their start value by the FMU layer.
+            Output::Station => 0.0,
+        }
+    }
+}

@@ -1,0 +1,437 @@
+//! What every scenario FMU shares: the two inputs, the material / friction / penalty / solver
+//! parameters in SI units, doStep over adaptive internal increments with exact rollback, and the
+//! FMU state. A scenario adds its model, its drives and its outputs through `FmuScenario`.
+//!
+//! Inputs: `tool_displacement` [m] and `blank_holder_force` [N] are interpolated linearly from
+//! their values at the start of the step to the new ones across the step (fmpy sets them at the
+//! start of a step; the FMU takes them as the end-of-step targets).
+
+use serde::{Deserialize, Serialize};
+
+use super::serialization::{read_envelope, write_envelope};
+use super::variables::{Causality, Decl, VarType, Variability, VariableTable};
+use super::Slave;
+use crate::contact::ContactParameters;
+use crate::material::{Hardening, J2Plasticity};
+use crate::model::{Model, ModelState};
+use crate::solver::{NewtonSettings, NewtonSolver, StepControl, Stepper};
+
+/// A scenario packaged as an FMU.
+pub trait FmuScenario: 'static {
+    type Config: Clone + Send;
+    type Sim: Send;
+    /// The scenario's output variables (bound in the variable table).
+    type Output: Copy + PartialEq + std::fmt::Debug + Send;
+    const MODEL_IDENTIFIER: &'static str;
+    const RESOURCE_FILE: &'static str;
+    /// Descriptions of `tool_displacement` and `blank_holder_force` for this rig.
+    const INPUTS: [&'static str; 2];
+
+    fn parse(json: &str) -> Result<Self::Config, String>;
+    fn material(c: &mut Self::Config) -> &mut J2Plasticity;
+    fn contact(c: &mut Self::Config) -> &mut ContactParameters;
+    fn newton(c: &mut Self::Config) -> &mut NewtonSettings;
+    /// `base` with every element count multiplied by `factor`.
+    fn refine(base: &Self::Config, factor: usize) -> Self::Config;
+    fn build(c: &Self::Config) -> Result<Self::Sim, String>;
+    fn model(sim: &Self::Sim) -> &Model;
+    fn model_mut(sim: &mut Self::Sim) -> &mut Model;
+    /// Drives the step from the inputs `from` at `t` to `to` at `t + h`, in solver units:
+    /// [displacement mm, force per unit width N/mm].
+    fn set_drives(sim: &mut Self::Sim, t: f64, h: f64, from: [f64; 2], to: [f64; 2]) -> Result<(), String>;
+    /// Output declarations (binding = the scenario's output).
+    fn outputs(base: &Self::Config) -> Vec<Decl<Self::Output>>;
+    /// An output in SI units; `width` is the out-of-plane width [mm]. `sim` is `None` before the
+    /// model is built. Constant outputs are not asked: they are their start value.
+    fn output(sim: Option<&Self::Sim>, o: Self::Output, width: f64) -> f64;
+}
+
+/// Linear interpolation of `ys` over increasing `xs` at `x` (clamped to the ends): wear at a
+/// station of the default mesh from the nodes of a refined one.
+pub fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+    match xs.len() {
+        0 => 0.0,
+        1 => ys[0],
+        _ => {
+            let k = xs.partition_point(|v| *v < x).clamp(1, xs.len() - 1);
+            let w = ((x - xs[k - 1]) / (xs[k] - xs[k - 1])).clamp(0.0, 1.0);
+            ys[k - 1] * (1.0 - w) + ys[k] * w
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Param {
+    Mu0,
+    MuA(usize),
+    Omega,
+    KOverH,
+    PenaltyNormal,
+    PenaltyTangential,
+    Young,
+    Poisson,
+    HardeningK,
+    HardeningEps0,
+    HardeningN,
+    Width,
+    MeshRefinement,
+    MaxIncrement,
+    MaxIncrementsPerStep,
+    NewtonTolerance,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Binding<O> {
+    ToolDisplacement,
+    BlankHolderForce,
+    Output(O),
+    NewtonIterations,
+    Increments,
+    Converged,
+    Param(Param),
+}
+
+/// FMU parameters in SI units (the scenario config is derived from them at initialization).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Parameters {
+    pub mu0: f64,
+    pub mu_a: [f64; 5],
+    pub omega: i32,
+    pub k_over_h: f64,
+    pub penalty_normal: f64,
+    pub penalty_tangential: f64,
+    pub young: f64,
+    pub poisson: f64,
+    pub hardening_k: f64,
+    pub hardening_eps0: f64,
+    pub hardening_n: f64,
+    pub width: f64,
+    pub mesh_refinement: i32,
+    pub max_increment: f64,
+    pub max_increments_per_step: i32,
+    pub newton_tolerance: f64,
+}
+
+impl Parameters {
+    /// From the resource file's config (solver units mm, N, MPa -> SI).
+    pub fn from_config<S: FmuScenario>(c: &S::Config) -> Self {
+        let mut c = c.clone();
+        let (k, eps0, n) = match &S::material(&mut c).hardening {
+            Hardening::PowerLaw { k, eps0, n } => (*k, *eps0, *n),
+            Hardening::Tabulated { .. } => (536.0, 0.0033, 0.21),
+        };
+        let (young, poisson) = (S::material(&mut c).young, S::material(&mut c).poisson);
+        let newton_tolerance = S::newton(&mut c).residual_tolerance;
+        let contact = S::contact(&mut c);
+        let f = &contact.friction;
+        // alpha: N/mm -> N/m (x1e3) for omega = 1, mm -> m (x1e3) for omega = 0, so a_k scales by 1e-3k.
+        let mu_a = std::array::from_fn(|i| f.alpha_coefficients[i] * 1e-3f64.powi(i as i32 + 1));
+        Parameters {
+            mu0: f.mu0,
+            mu_a,
+            omega: f.omega as i32,
+            k_over_h: contact.wear_coefficient * 1e-6,
+            penalty_normal: contact.penalty_normal * 1e9,
+            penalty_tangential: contact.penalty_tangential * 1e9,
+            young: young * 1e6,
+            poisson,
+            hardening_k: k * 1e6,
+            hardening_eps0: eps0,
+            hardening_n: n,
+            width: 1e-3,
+            mesh_refinement: 1,
+            max_increment: 0.1,
+            max_increments_per_step: 10_000,
+            newton_tolerance,
+        }
+    }
+
+    /// The scenario config these parameters stand for.
+    pub fn config<S: FmuScenario>(&self, base: &S::Config) -> S::Config {
+        let mut c = S::refine(base, self.mesh_refinement as usize);
+        let f = &mut S::contact(&mut c).friction;
+        f.mu0 = self.mu0;
+        f.alpha_coefficients = std::array::from_fn(|i| self.mu_a[i] * 1e3f64.powi(i as i32 + 1));
+        f.omega = self.omega as f64;
+        let contact = S::contact(&mut c);
+        contact.wear_coefficient = self.k_over_h * 1e6;
+        contact.penalty_normal = self.penalty_normal * 1e-9;
+        contact.penalty_tangential = self.penalty_tangential * 1e-9;
+        let m = S::material(&mut c);
+        m.young = self.young * 1e-6;
+        m.poisson = self.poisson;
+        m.hardening = Hardening::PowerLaw { k: self.hardening_k * 1e-6, eps0: self.hardening_eps0, n: self.hardening_n };
+        S::newton(&mut c).residual_tolerance = self.newton_tolerance;
+        c
+    }
+
+    fn set(&mut self, p: Param, v: f64) -> Result<(), String> {
+        let finite = |v: f64| if v.is_finite() { Ok(v) } else { Err(format!("must be finite (got {v})")) };
+        let positive = |v: f64| if v.is_finite() && v > 0.0 { Ok(v) } else { Err(format!("must be > 0 (got {v})")) };
+        match p {
+            Param::Mu0 => self.mu0 = if v.is_finite() && v >= 0.0 { v } else { return Err(format!("mu0 must be >= 0 (got {v})")) },
+            Param::MuA(k) => self.mu_a[k] = finite(v)?,
+            Param::Omega => self.omega = if v == 0.0 || v == 1.0 { v as i32 } else { return Err(format!("omega must be 0 or 1 (got {v})")) },
+            Param::KOverH => self.k_over_h = if v.is_finite() && v >= 0.0 { v } else { return Err(format!("K_over_H must be >= 0 (got {v})")) },
+            Param::PenaltyNormal => self.penalty_normal = positive(v)?,
+            Param::PenaltyTangential => self.penalty_tangential = positive(v)?,
+            Param::Young => self.young = positive(v).map_err(|e| format!("E {e}"))?,
+            Param::Poisson => self.poisson = if v.is_finite() && v > -1.0 && v < 0.5 { v } else { return Err(format!("nu must lie in (-1, 0.5) (got {v})")) },
+            Param::HardeningK => self.hardening_k = positive(v)?,
+            Param::HardeningEps0 => self.hardening_eps0 = positive(v)?,
+            Param::HardeningN => self.hardening_n = if v.is_finite() && (0.0..1.0).contains(&v) { v } else { return Err(format!("hardening_n must lie in [0, 1) (got {v})")) },
+            Param::Width => self.width = positive(v)?,
+            Param::MeshRefinement => self.mesh_refinement = if v.fract() == 0.0 && (1.0..=8.0).contains(&v) { v as i32 } else { return Err(format!("mesh_refinement must be 1..8 (got {v})")) },
+            Param::MaxIncrement => self.max_increment = positive(v).map_err(|e| format!("max_increment {e}"))?,
+            Param::MaxIncrementsPerStep => self.max_increments_per_step = if v.fract() == 0.0 && v >= 1.0 && v <= i32::MAX as f64 { v as i32 } else { return Err(format!("max_increments_per_step must be an integer >= 1 (got {v})")) },
+            Param::NewtonTolerance => self.newton_tolerance = if v.is_finite() && v > 0.0 && v < 0.1 { v } else { return Err(format!("newton_tolerance must lie in (0, 0.1) (got {v})")) },
+        }
+        Ok(())
+    }
+
+    fn get(&self, p: Param) -> f64 {
+        match p {
+            Param::Mu0 => self.mu0,
+            Param::MuA(k) => self.mu_a[k],
+            Param::Omega => self.omega as f64,
+            Param::KOverH => self.k_over_h,
+            Param::PenaltyNormal => self.penalty_normal,
+            Param::PenaltyTangential => self.penalty_tangential,
+            Param::Young => self.young,
+            Param::Poisson => self.poisson,
+            Param::HardeningK => self.hardening_k,
+            Param::HardeningEps0 => self.hardening_eps0,
+            Param::HardeningN => self.hardening_n,
+            Param::Width => self.width,
+            Param::MeshRefinement => self.mesh_refinement as f64,
+            Param::MaxIncrement => self.max_increment,
+            Param::MaxIncrementsPerStep => self.max_increments_per_step as f64,
+            Param::NewtonTolerance => self.newton_tolerance,
+        }
+    }
+}
+
+/// Declares every variable once: inputs, the scenario's outputs, solver statistics, parameters.
+pub fn variables<S: FmuScenario>(base: &S::Config, defaults: &Parameters) -> VariableTable<Binding<S::Output>> {
+    use Causality::*;
+    use VarType::*;
+    use Variability::*;
+    let mut t = VariableTable::default();
+    let decl = |name: &str, ty, causality, variability, start: Option<f64>, unit, display_unit, description: &str, binding| Decl { name: name.into(), ty, causality, variability, start, unit, display_unit, min: None, max: None, description: description.into(), binding };
+    t.push(decl("tool_displacement", Real, Input, Continuous, Some(0.0), Some("m"), Some("mm"), S::INPUTS[0], Binding::ToolDisplacement));
+    t.push(decl("blank_holder_force", Real, Input, Continuous, Some(0.0), Some("N"), None, S::INPUTS[1], Binding::BlankHolderForce));
+    for d in S::outputs(base) {
+        t.push(Decl { name: d.name, ty: d.ty, causality: d.causality, variability: d.variability, start: d.start, unit: d.unit, display_unit: d.display_unit, min: d.min, max: d.max, description: d.description, binding: Binding::Output(d.binding) });
+    }
+    t.push(decl("newton_iterations", Integer, Output, Discrete, None, None, None, "Newton iterations of the last step", Binding::NewtonIterations));
+    t.push(decl("increments", Integer, Output, Discrete, None, None, None, "internal increments of the last step", Binding::Increments));
+    t.push(decl("converged", Boolean, Output, Discrete, None, None, None, "the last step converged", Binding::Converged));
+    let p = defaults;
+    let real = |name: &str, start: f64, unit: Option<&'static str>, description: &str, param| decl(name, Real, Parameter, Fixed, Some(start), unit, None, description, Binding::Param(param));
+    let integer = |name: &str, start: f64, min: f64, max: Option<f64>, description: &str, param| Decl { min: Some(min), max, ..decl(name, Integer, Parameter, Fixed, Some(start), None, None, description, Binding::Param(param)) };
+    t.push(real("mu0", p.mu0, None, "friction coefficient of the virgin surface", Param::Mu0));
+    for k in 0..5 {
+        t.push(real(&format!("mu_a{}", k + 1), p.mu_a[k], None, &format!("mu(alpha) coefficient of alpha^{}: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0", k + 1), Param::MuA(k)));
+    }
+    t.push(integer("omega", p.omega as f64, 0.0, Some(1.0), "0: alpha = accumulated slip, 1: alpha = frictional work density", Param::Omega));
+    t.push(real("K_over_H", p.k_over_h, Some("1/Pa"), "Archard wear coefficient over hardness", Param::KOverH));
+    t.push(real("penalty_normal", p.penalty_normal, Some("Pa/m"), "normal penalty", Param::PenaltyNormal));
+    t.push(real("penalty_tangential", p.penalty_tangential, Some("Pa/m"), "tangential penalty", Param::PenaltyTangential));
+    t.push(real("E", p.young, Some("Pa"), "Young's modulus", Param::Young));
+    t.push(real("nu", p.poisson, None, "Poisson's ratio", Param::Poisson));
+    t.push(real("hardening_k", p.hardening_k, Some("Pa"), "sigma_y = k (eps0 + eps_p)^n: k", Param::HardeningK));
+    t.push(real("hardening_eps0", p.hardening_eps0, None, "sigma_y = k (eps0 + eps_p)^n: eps0", Param::HardeningEps0));
+    t.push(real("hardening_n", p.hardening_n, None, "sigma_y = k (eps0 + eps_p)^n: n", Param::HardeningN));
+    t.push(real("width", p.width, Some("m"), "out-of-plane width that turns forces per unit thickness into newtons", Param::Width));
+    t.push(integer("mesh_refinement", p.mesh_refinement as f64, 1.0, Some(8.0), "element subdivision factor of the meshes", Param::MeshRefinement));
+    t.push(real("max_increment", p.max_increment, Some("s"), "largest internal increment of the load parameter (time)", Param::MaxIncrement));
+    t.push(integer("max_increments_per_step", p.max_increments_per_step as f64, 1.0, None, "a step needing more internal increments returns fmi2Discard (bounded work per doStep)", Param::MaxIncrementsPerStep));
+    t.push(real("newton_tolerance", p.newton_tolerance, None, "relative residual tolerance of Newton's method", Param::NewtonTolerance));
+    t
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+struct StepStats {
+    newton_iterations: i32,
+    increments: i32,
+    converged: bool,
+}
+
+/// Everything the FMU state consists of (serialized as JSON inside the envelope).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct Persistent {
+    params: Parameters,
+    time: f64,
+    /// Current input values and the ones applied at the end of the last step [SI].
+    inputs: [f64; 2],
+    applied: [f64; 2],
+    stats: StepStats,
+    model: Option<ModelState>,
+    last_increment: f64,
+}
+
+impl Persistent {
+    fn fresh(params: Parameters) -> Self {
+        Persistent { params, time: 0.0, inputs: [0.0; 2], applied: [0.0; 2], stats: StepStats::default(), model: None, last_increment: f64::INFINITY }
+    }
+}
+
+pub struct ScenarioFmu<S: FmuScenario> {
+    base: S::Config,
+    defaults: Parameters,
+    table: VariableTable<Binding<S::Output>>,
+    p: Persistent,
+    sim: Option<S::Sim>,
+    solver: NewtonSolver,
+}
+
+impl<S: FmuScenario> ScenarioFmu<S> {
+    pub fn new(resource_json: &str) -> Result<Self, String> {
+        let base = S::parse(resource_json).map_err(|e| format!("{}: {e}", S::RESOURCE_FILE))?;
+        let defaults = Parameters::from_config::<S>(&base);
+        let table = variables::<S>(&base, &defaults);
+        Ok(ScenarioFmu { p: Persistent::fresh(defaults.clone()), base, defaults, table, sim: None, solver: NewtonSolver::default() })
+    }
+
+    pub fn table(&self) -> &VariableTable<Binding<S::Output>> {
+        &self.table
+    }
+
+    fn build(&mut self) -> Result<(), String> {
+        let config = self.p.params.config::<S>(&self.base);
+        let mut c = config.clone();
+        self.solver = NewtonSolver::new(S::newton(&mut c).clone());
+        self.sim = Some(S::build(&config)?);
+        Ok(())
+    }
+}
+
+impl<S: FmuScenario> Slave for ScenarioFmu<S>
+where
+    S::Config: Send,
+{
+    fn model_identifier(&self) -> &'static str {
+        S::MODEL_IDENTIFIER
+    }
+
+    fn guid(&self) -> String {
+        self.table.guid(S::MODEL_IDENTIFIER)
+    }
+
+    fn variable(&self, vr: u32) -> Option<(VarType, Causality, Variability)> {
+        self.table.get(vr).map(|v| (v.ty, v.causality, v.variability))
+    }
+
+    fn get(&self, vr: u32) -> f64 {
+        let Some(v) = self.table.get(vr) else { return f64::NAN };
+        match v.binding {
+            Binding::ToolDisplacement => self.p.inputs[0],
+            Binding::BlankHolderForce => self.p.inputs[1],
+            Binding::Output(_) if v.variability == Variability::Constant => v.start.unwrap_or(0.0),
+            Binding::Output(o) => S::output(self.sim.as_ref(), o, self.p.params.width * 1e3),
+            Binding::NewtonIterations => self.p.stats.newton_iterations as f64,
+            Binding::Increments => self.p.stats.increments as f64,
+            Binding::Converged => self.p.stats.converged as i32 as f64,
+            Binding::Param(p) => self.p.params.get(p),
+        }
+    }
+
+    fn set(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        let Some(v) = self.table.get(vr) else { return Err("unknown value reference".into()) };
+        match v.binding {
+            Binding::ToolDisplacement | Binding::BlankHolderForce => {
+                if !value.is_finite() {
+                    return Err(format!("input {} must be finite (got {value})", v.name));
+                }
+                let k = if v.binding == Binding::ToolDisplacement { 0 } else { 1 };
+                self.p.inputs[k] = value;
+                Ok(())
+            }
+            Binding::Param(p) => self.p.params.set(p, value),
+            _ => Err(format!("{} is not settable", v.name)),
+        }
+    }
+
+    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+        self.build()?;
+        let model = S::model_mut(self.sim.as_mut().expect("built"));
+        let mut st = model.state().clone();
+        st.time = start_time;
+        model.restore(st).map_err(|e| e.to_string())?;
+        self.p.time = start_time;
+        // The model starts unloaded; the inputs at initialization are applied by the first step.
+        self.p.applied = [0.0, 0.0];
+        self.p.stats = StepStats { converged: true, ..Default::default() };
+        self.p.model = None;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        let w = self.p.params.width * 1e3;
+        let max_increment = self.p.params.max_increment;
+        let last = self.p.last_increment;
+        let [u0, f0] = self.p.applied;
+        let [u1, f1] = self.p.inputs;
+        let sim = self.sim.as_mut().ok_or("not initialized")?;
+        let before = S::model(sim).state().clone();
+        // Displacement in mm, force per unit width in N/mm.
+        S::set_drives(sim, t, h, [u0 * 1e3, f0 / w], [u1 * 1e3, f1 / w])?;
+        let max = max_increment.min(h);
+        let max_increments = self.p.params.max_increments_per_step as usize;
+        let control = StepControl { initial_increment: last.min(max), max_increment: max, min_increment: h * 1e-7, max_increments, easy_iterations: 10, ..Default::default() };
+        let mut stepper = Stepper::new(control);
+        let mut iterations = 0;
+        let result = stepper.advance(S::model_mut(sim), &mut self.solver, t + h, |_, rec| iterations += rec.newton.iterations);
+        match result {
+            Ok(records) => {
+                self.p.time = t + h;
+                self.p.applied = self.p.inputs;
+                self.p.stats = StepStats { newton_iterations: iterations as i32, increments: records.len() as i32, converged: true };
+                self.p.last_increment = stepper.increment;
+                Ok(())
+            }
+            Err(e) => {
+                S::model_mut(sim).restore(before).map_err(|e| e.to_string())?;
+                // Drives are rewritten at the next step from `applied` and `inputs`.
+                Err(e.to_string())
+            }
+        }
+    }
+
+    fn time(&self) -> f64 {
+        self.p.time
+    }
+
+    fn serialize(&self) -> Vec<u8> {
+        let mut p = self.p.clone();
+        p.model = self.sim.as_ref().map(|s| S::model(s).state().clone());
+        let json = serde_json::to_vec(&p).expect("state serializes");
+        write_envelope(&self.guid(), &json)
+    }
+
+    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
+        let json = read_envelope(&self.guid(), bytes)?;
+        let p: Persistent = serde_json::from_slice(json).map_err(|e| format!("corrupt FMU state: {e}"))?;
+        let previous = std::mem::replace(&mut self.p, p);
+        let previous_sim = self.sim.take();
+        let restored = match self.p.model.take() {
+            Some(state) => self.build().and_then(|_| S::model_mut(self.sim.as_mut().expect("built")).restore(state).map_err(|e| e.to_string())),
+            None => {
+                self.sim = None;
+                Ok(())
+            }
+        };
+        if let Err(e) = restored {
+            self.p = previous;
+            self.sim = previous_sim;
+            return Err(e);
+        }
+        Ok(())
+    }
+
+    fn reset(&mut self) -> Result<(), String> {
+        self.p = Persistent::fresh(self.defaults.clone());
+        self.sim = None;
+        Ok(())
+    }
+}

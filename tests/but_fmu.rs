@@ -1,0 +1,68 @@
+//! The BendingUnderTension slave (the FMU's safe layer below the C ABI): bad inputs leave the
+//! state exactly as it was, and a serialized state continues bit for bit in a fresh instance.
+
+use wearsim::cosim::bending_under_tension_fmu::BendingUnderTensionFmu;
+use wearsim::cosim::Slave;
+
+fn resource() -> String {
+    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/bending_under_tension.json")).unwrap()
+}
+
+fn vr(fmu: &BendingUnderTensionFmu, name: &str) -> u32 {
+    fmu.table().iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
+}
+
+/// Blank holder force in 2 steps, then 5 steps of 0.1 mm of pull.
+fn loaded() -> BendingUnderTensionFmu {
+    let mut fmu = BendingUnderTensionFmu::new(&resource()).unwrap();
+    let (u, f) = (vr(&fmu, "tool_displacement"), vr(&fmu, "blank_holder_force"));
+    fmu.initialize(0.0).unwrap();
+    let h = 0.01;
+    let mut t = 0.0;
+    for k in 1..=7 {
+        fmu.set(f, 1507.7 * (k as f64 / 2.0).min(1.0)).unwrap();
+        fmu.set(u, 1e-4 * (k as f64 - 2.0).max(0.0)).unwrap();
+        fmu.do_step(t, h).unwrap_or_else(|e| panic!("step {k}: {e}"));
+        t += h;
+    }
+    fmu
+}
+
+#[test]
+fn bad_inputs_are_refused_and_leave_the_state_unchanged() {
+    let mut fmu = loaded();
+    let (u, f) = (vr(&fmu, "tool_displacement"), vr(&fmu, "blank_holder_force"));
+    let pull = fmu.get(vr(&fmu, "pulling_reaction"));
+    assert!(pull > 200.0, "{pull}");
+    // Beyond the strip's drawn length (30 mm in the resource file), and a negative force.
+    fmu.set(u, 0.05).unwrap();
+    let before = fmu.serialize();
+    let e = fmu.do_step(fmu.time(), 0.01).unwrap_err();
+    assert!(e.contains("tool_displacement"), "{e}");
+    assert!(fmu.serialize() == before, "the refused step changed the state");
+    fmu.set(u, 5e-4).unwrap();
+    fmu.set(f, -1.0).unwrap();
+    let before = fmu.serialize();
+    let e = fmu.do_step(fmu.time(), 0.01).unwrap_err();
+    assert!(e.contains("blank_holder_force"), "{e}");
+    assert!(fmu.serialize() == before, "the refused step changed the state");
+    assert!(fmu.set(u, f64::NAN).is_err());
+}
+
+#[test]
+fn serialized_state_continues_bit_for_bit_in_a_fresh_instance() {
+    let mut a = loaded();
+    let bytes = a.serialize();
+    let mut b = BendingUnderTensionFmu::new(&resource()).unwrap();
+    b.deserialize(&bytes).unwrap();
+    let u = vr(&a, "tool_displacement");
+    for fmu in [&mut a, &mut b] {
+        fmu.set(u, 6e-4).unwrap();
+        let t = fmu.time();
+        fmu.do_step(t, 0.01).unwrap();
+    }
+    for name in ["pulling_reaction", "back_tension", "mu_avg", "wear_depth[10]", "blank_holder_wear_depth[60]"] {
+        let k = vr(&a, name);
+        assert_eq!(a.get(k).to_bits(), b.get(k).to_bits(), "{name}");
+    }
+}
