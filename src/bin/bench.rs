@@ -51,32 +51,57 @@ fn sliding() {
     println!("  wall time                 {:8.3} s", wall.as_secs_f64());
 }
 
-/// Bending under tension (report 3.2) with its default mesh and penalties: the straight pull (F3)
-/// to 30 mm in the report's 300 steps, and the pull over the corner for as far as it converges
-/// (known to stop near 1 mm: see the issue notes).
-fn bending_under_tension() {
+/// Bending under tension (report 3.2), default mesh and penalties: the straight pull (F3) and
+/// the pull over the corner (F2), 30 mm in the report's 300 steps; then F2 after 5 mm on the
+/// default mesh and with every element size halved. `but-quick` runs only the corner.
+fn bending_under_tension(quick: bool) {
     use wearsim::scenarios::bending_under_tension::{build, BendingUnderTensionConfig, ButGeometry};
-    for geometry in [ButGeometry::Straight, ButGeometry::Corner] {
-        let config = BendingUnderTensionConfig { geometry, ..Default::default() };
-        let mut but = build(&config).expect("model");
+    let report = |label: &str, config: &BendingUnderTensionConfig| -> Option<f64> {
+        let mut but = build(config).expect("model");
         let n_dofs = but.model.dofs().n_dofs();
+        let mut solver = NewtonSolver::new(config.newton.clone());
         let t0 = Instant::now();
         let mut last = None;
-        let result = but.run(|_, o, _| {
-            last = Some((o.pull_displacement, o.pulling_reaction, o.back_tension));
-        });
+        let result = but.run_with(&mut solver, |_, o, _| last = Some((o.pull_displacement, o.pulling_reaction, o.back_tension)));
         let wall = t0.elapsed();
         let (d, f, t) = last.unwrap_or_default();
-        match result {
+        let timings = solver.timings;
+        match &result {
             Ok(records) => {
                 let iterations: usize = records.iter().map(|r| r.newton.iterations).sum();
                 let cutbacks: usize = records.iter().map(|r| r.cutbacks).sum();
-                println!("bending under tension, {geometry:?} ({n_dofs} dofs): {} increments, {iterations} Newton iterations ({:.2} per increment), {cutbacks} cutbacks", records.len(), iterations as f64 / records.len() as f64);
+                println!("bending under tension, {label} ({n_dofs} dofs): {} increments, {iterations} Newton iterations in converged increments ({:.2} per increment), {cutbacks} cutbacks", records.len(), iterations as f64 / records.len() as f64);
             }
-            Err(e) => println!("bending under tension, {geometry:?} ({n_dofs} dofs): stopped: {e}"),
+            Err(e) => println!("bending under tension, {label} ({n_dofs} dofs): stopped: {e}"),
         }
+        let all = timings.iterations.max(1) as f64;
         println!("  reached pull {d:.3} mm: pulling force {f:.2} N/mm, back tension {t:.2} N/mm");
-        println!("  wall time                 {:8.3} s", wall.as_secs_f64());
+        println!("  wall time                 {:8.3} s  ({} iterations in all, failed attempts included)", wall.as_secs_f64(), timings.iterations);
+        println!("  assembly                  {:8.3} s  ({:.2} ms per iteration; contact alone {:.3} s)", timings.assembly.as_secs_f64(), timings.assembly.as_secs_f64() * 1e3 / all, but.model.contact_time.as_secs_f64());
+        println!("  factorize + solve         {:8.3} s  ({:.2} ms per iteration; symbolic analyses {})", timings.linear.as_secs_f64(), timings.linear.as_secs_f64() * 1e3 / all, solver.lu.symbolic_count);
+        result.ok().map(|_| f)
+    };
+    let corner = BendingUnderTensionConfig::default();
+    if !quick {
+        report("straight (F3)", &BendingUnderTensionConfig { geometry: ButGeometry::Straight, ..Default::default() });
+    }
+    report("corner (F2)", &corner);
+    if quick {
+        return;
+    }
+    let short = BendingUnderTensionConfig { pull_distance: 5.0, pull_steps: 50, ..Default::default() };
+    let halved = BendingUnderTensionConfig {
+        sheet_layers: 2 * short.sheet_layers,
+        corner_elements: 2 * short.corner_elements,
+        coarse_element_length: short.coarse_element_length / 2.0,
+        blank_holder_elements_x: 2 * short.blank_holder_elements_x,
+        blank_holder_elements_y: 2 * short.blank_holder_elements_y,
+        ..short.clone()
+    };
+    let f1 = report("corner, 5 mm, default mesh", &short);
+    let f2 = report("corner, 5 mm, every element size halved", &halved);
+    if let (Some(a), Some(b)) = (f1, f2) {
+        println!("  F2 change on halving the element sizes: {:+.2} %", 100.0 * (b - a) / a);
     }
 }
 
@@ -138,7 +163,9 @@ fn main() {
         sliding();
     }
     if all || which.iter().any(|w| w == "but") {
-        bending_under_tension();
+        bending_under_tension(false);
+    } else if which.iter().any(|w| w == "but-quick") {
+        bending_under_tension(true);
     }
     if all || which.iter().any(|w| w == "fmu") {
         fmu();

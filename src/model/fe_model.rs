@@ -85,6 +85,9 @@ pub struct Model {
     trial_residual: Vec<f64>,
     trial_tool_forces: Vec<Vector2<f64>>,
     trial_max_penetration: f64,
+    /// Wall time spent in contact evaluation (search, return mapping, AD tangents), accumulated
+    /// over the model's life: read by the benchmark.
+    pub contact_time: std::time::Duration,
 }
 
 impl Model {
@@ -172,6 +175,7 @@ impl Model {
             contact_buffer: Vec::new(),
             trial_tool_forces: Vec::new(),
             trial_max_penetration: 0.0,
+            contact_time: std::time::Duration::ZERO,
         })
     }
 
@@ -313,7 +317,10 @@ impl NonlinearProblem for Model {
     fn evaluate(&mut self, x: &[f64], residual: &mut [f64], with_tangent: bool) -> Result<Evaluation, ProblemError> {
         self.trial_u.copy_from_slice(x);
         // Contact first: its couplings may have to join the pattern before assembly.
-        let noise = self.evaluate_contact(with_tangent)?;
+        let t0 = std::time::Instant::now();
+        let noise = self.evaluate_contact(with_tangent);
+        self.contact_time += t0.elapsed();
+        let noise = noise?;
         self.trial_residual.iter_mut().for_each(|v| *v = 0.0);
         if with_tangent {
             self.tangent_values.iter_mut().for_each(|v| *v = 0.0);

@@ -395,13 +395,18 @@ impl ButLayout {
 impl BendingUnderTension {
     /// Runs the load program (phase 1 in `load_steps`, phase 2 in `pull_steps` increments),
     /// calling `observe` after every committed increment.
-    pub fn run(&mut self, mut observe: impl FnMut(&Model, ButOutputs, &IncrementRecord)) -> Result<Vec<IncrementRecord>, SolverError> {
+    pub fn run(&mut self, observe: impl FnMut(&Model, ButOutputs, &IncrementRecord)) -> Result<Vec<IncrementRecord>, SolverError> {
         let mut solver = NewtonSolver::new(self.layout.config.newton.clone());
+        self.run_with(&mut solver, observe)
+    }
+
+    /// `run` with the caller's solver (whose timings the benchmark reads).
+    pub fn run_with(&mut self, solver: &mut NewtonSolver, mut observe: impl FnMut(&Model, ButOutputs, &IncrementRecord)) -> Result<Vec<IncrementRecord>, SolverError> {
         let mut records = Vec::new();
         for (t_end, steps) in [(1.0, self.layout.config.load_steps), (2.0, self.layout.config.pull_steps)] {
             let mut stepper = Stepper::new(self.layout.config.step_control(steps));
             let layout = &self.layout;
-            records.extend(stepper.advance(&mut self.model, &mut solver, t_end, |m, rec| observe(m, layout.outputs(m), rec))?);
+            records.extend(stepper.advance(&mut self.model, solver, t_end, |m, rec| observe(m, layout.outputs(m), rec))?);
         }
         Ok(records)
     }

@@ -93,3 +93,26 @@ def test_bending_under_tension_pull_over_the_corner_against_capstan_and_f3():
     final = np.array([last[n] for n in die_wear])
     assert final.max() > 0.0
     assert die_s[int(np.argmax(final))] <= math.pi * 5.0 / 2, die_s[int(np.argmax(final))]
+
+
+def test_bending_under_tension_report_run_converges_through_fmpy():
+    # The report's whole BUT run with the FMU's defaults: 30 mm of pull in 300 steps (output
+    # interval 1/300 s). Every step converged; in steady sliding (past 5 mm) F2 lies between the
+    # capstan value for the softened mu and that for mu0 plus the bending bound (35 N, DESIGN.md);
+    # the largest die wear is on the corner arc at 10, 20 and 30 mm.
+    import bending_under_tension_fmpy as but
+    result = but.simulate()
+    assert result["converged"].all()
+    pull = 1e3 * result["tool_displacement"]
+    assert pull[-1] > 29.8
+    steady = result[pull > 5.0]
+    f_bh = 1507.7
+    low = 2 * steady["mu_avg"] * f_bh * np.exp(steady["mu_avg"] * math.pi / 2)
+    high = 2 * 0.078 * f_bh * math.exp(0.078 * math.pi / 2) + 35.0
+    assert np.all((low < steady["pulling_reaction"]) & (steady["pulling_reaction"] < high))
+    assert np.all(np.abs(steady["blank_holder_normal_force"] - f_bh) < 1e-3 * f_bh)
+    die_wear, die_s, _, _ = but.stations()
+    for target in (10.0, 20.0, 30.0):
+        k = int(np.argmin(np.abs(pull - target)))
+        wear = np.array([result[n][k] for n in die_wear])
+        assert die_s[int(np.argmax(wear))] <= math.pi * 5.0 / 2, (target, die_s[int(np.argmax(wear))])
