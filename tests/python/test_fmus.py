@@ -116,3 +116,20 @@ def test_bending_under_tension_report_run_converges_through_fmpy():
         k = int(np.argmin(np.abs(pull - target)))
         wear = np.array([result[n][k] for n in die_wear])
         assert die_s[int(np.argmax(wear))] <= math.pi * 5.0 / 2, (target, die_s[int(np.argmax(wear))])
+
+
+def test_tool_life_sweep_on_a_local_cluster_matches_the_cases_run_one_by_one():
+    # Issue: 4 cases on a LocalCluster with 2 workers give the table of the same cases run one
+    # by one without Dask (a short stroke, 1.5 mm, keeps the test quick; the FMU is
+    # deterministic, so the values are equal, not just close).
+    from distributed import Client, LocalCluster
+    import tool_life_sweep as tls
+    case_list = tls.cases([1200.0, 1507.7], [0.078, 0.1], [-6.66e-10], 1e-15)
+    with Client(LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)) as client:
+        parallel = tls.sweep(case_list, 1e-5, 0.1, client)
+    serial = tls.sweep(case_list, 1e-5, 0.1)
+    assert len(parallel) == 4
+    for a, b in zip(parallel, serial):
+        for k in tls.COLUMNS:
+            assert a[k] == b[k], (k, a, b)
+    assert all(r["max_die_wear_per_stroke_m"] > 0 and math.isfinite(r["strokes_to_wear_limit"]) for r in serial)
