@@ -1,7 +1,35 @@
-//! `wearsim run sliding-block` end to end: files written, CSV values those of the scenario run
-//! in-process with the same overrides, PNG plots of the expected size.
+//! `wearsim run` end to end: files written, CSV values those of the scenario run in-process and
+//! of the FMU driven with the same inputs, VTU files that read back, PNG plots of the expected
+//! size that are not blank.
 
+use wearsim::cosim::sliding_block_fmu::SlidingBlockFmu;
+use wearsim::cosim::Slave;
 use wearsim::scenarios::sliding_block::{self, SlidingBlockConfig};
+
+/// Width and height from the IHDR chunk, and whether the image has more than one colour
+/// (decoded with the `png` machinery of plotters' image crate would be heavier: a blank white
+/// picture compresses to a tiny IDAT, so its size tells).
+fn png_info(path: &std::path::Path) -> (u32, u32, usize) {
+    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    assert_eq!(&bytes[1..4], b"PNG", "{}", path.display());
+    let w = u32::from_be_bytes(bytes[16..20].try_into().unwrap());
+    let h = u32::from_be_bytes(bytes[20..24].try_into().unwrap());
+    (w, h, bytes.len())
+}
+
+/// A blank 800 x 600 PNG as plotters writes it, for the not-blank check.
+fn blank_png_size() -> usize {
+    let path = std::env::temp_dir().join(format!("wearsim-blank-{}.png", std::process::id()));
+    {
+        use plotters::prelude::*;
+        let root = BitMapBackend::new(&path, (800, 600)).into_drawing_area();
+        root.fill(&WHITE).unwrap();
+        root.present().unwrap();
+    }
+    let n = std::fs::read(&path).unwrap().len();
+    std::fs::remove_file(&path).ok();
+    n
+}
 
 #[test]
 fn wearsim_run_sliding_block_writes_csv_vtu_and_plots_matching_the_library() {
@@ -31,16 +59,67 @@ fn wearsim_run_sliding_block_writes_csv_vtu_and_plots_matching_the_library() {
     assert_eq!(last[1], 20.0);
     assert_eq!(last[2], o.pulling_reaction, "CSV and library disagree");
 
-    for png in ["pulling_reaction.png", "mu_avg.png"] {
-        let bytes = std::fs::read(dir.join(png)).unwrap();
-        assert_eq!(&bytes[1..4], b"PNG");
-        // IHDR width and height (big endian) at offsets 16 and 20.
-        let w = u32::from_be_bytes(bytes[16..20].try_into().unwrap());
-        let h = u32::from_be_bytes(bytes[20..24].try_into().unwrap());
-        assert_eq!((w, h), (800, 600));
+    // The FMU driven with the same load program in the same increments (0.2 s in phase 1,
+    // 0.25 s in phase 2: one internal increment per step) gives the CSV's values. Its drives are
+    // interpolated per step, so Newton stops at another iterate within its tolerance: 1e-8 of
+    // the force scale (200 N) times the noise factor 4, i.e. 8e-6 N (measured: 5e-8 N).
+    let mut fmu = SlidingBlockFmu::new(&text).unwrap();
+    let vr = |name: &str| fmu.table().iter().find(|v| v.name == name).unwrap().value_reference;
+    let (u, f, max_inc, pull, mu) = (vr("tool_displacement"), vr("blank_holder_force"), vr("max_increment"), vr("pulling_reaction"), vr("mu_avg"));
+    fmu.set(max_inc, 0.25).unwrap();
+    fmu.initialize(0.0).unwrap();
+    let mut t = 0.0;
+    for k in 1..=9 {
+        let (h, force, disp) = if k <= 5 { (0.2, 200.0 * k as f64 / 5.0, 0.0) } else { (0.25, 200.0, 0.02 * (k - 5) as f64 / 4.0) };
+        fmu.set(f, force).unwrap();
+        fmu.set(u, disp).unwrap();
+        fmu.do_step(t, h).unwrap();
+        t += h;
+    }
+    let close = |a: f64, b: f64| (a - b).abs() <= 4.0 * 1e-8 * 200.0;
+    assert!(close(fmu.get(pull), last[2]), "FMU {} vs CSV {}", fmu.get(pull), last[2]);
+    let mu_col = header.iter().position(|h| *h == "mu_avg").unwrap();
+    assert!(close(200.0 * fmu.get(mu), 200.0 * last[mu_col]), "FMU {} vs CSV {}", fmu.get(mu), last[mu_col]);
+
+    let blank = blank_png_size();
+    for png in ["pulling_reaction.png", "mu_avg.png", "deformed_mesh.png"] {
+        let (w, h, size) = png_info(&dir.join(png));
+        assert_eq!((w, h), (800, 600), "{png}");
+        assert!(size > 2 * blank, "{png} looks blank ({size} bytes, a blank one has {blank})");
     }
     let vtus = std::fs::read_dir(&dir).unwrap().filter(|e| e.as_ref().unwrap().path().extension().is_some_and(|x| x == "vtu")).count();
     assert!(vtus >= 5, "{vtus} VTU files");
     vtkio::Vtk::import(dir.join("sliding_block_00000.vtu")).expect("VTU reads back");
+    std::fs::remove_dir_all(&out).ok();
+}
+
+
+#[test]
+fn wearsim_run_bending_under_tension_writes_history_wear_profiles_vtu_and_plots() {
+    let out = std::env::temp_dir().join(format!("wearsim-cli-but-{}", std::process::id()));
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_wearsim"))
+        .args(["run", "bending-under-tension", "--out"])
+        .arg(&out)
+        .args(["--set", "pull_distance=1", "--set", "pull_steps=10"])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let dir = out.join("bending-under-tension");
+    let csv = std::fs::read_to_string(dir.join("history.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(&header[..4], &["time", "pull_mm", "pulling_reaction_N_per_mm", "back_tension_N_per_mm"]);
+    let last: Vec<f64> = csv.lines().last().unwrap().split(',').map(|v| v.parse().unwrap()).collect();
+    assert_eq!(last[1], 1.0);
+    // Steady by 1 mm of pull: F2 above the capstan value 265.9 N/mm (DESIGN.md).
+    assert!(last[2] > 265.9, "F2 = {}", last[2]);
+    let wear = std::fs::read_to_string(dir.join("wear_profiles.csv")).unwrap();
+    assert!(wear.lines().count() > 100);
+    let blank = blank_png_size();
+    for png in ["pulling_reaction.png", "mu_avg.png", "die_wear.png", "blank_holder_wear.png", "deformed_mesh.png"] {
+        let (w, h, size) = png_info(&dir.join(png));
+        assert_eq!((w, h), (800, 600), "{png}");
+        assert!(size > 2 * blank, "{png} looks blank");
+    }
+    vtkio::Vtk::import(dir.join("bending_under_tension_00001.vtu")).expect("VTU reads back");
     std::fs::remove_dir_all(&out).ok();
 }

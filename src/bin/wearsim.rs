@@ -4,9 +4,12 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use wearsim::output::plot::{line_plot, Series};
+use indicatif::{ProgressBar, ProgressStyle};
+use wearsim::model::Model;
+use wearsim::output::plot::{line_plot, mesh_plot, Series};
 use wearsim::output::{CsvHistory, PvdSeries};
 use wearsim::output::NodalField;
+use wearsim::scenarios::bending_under_tension::{self, BendingUnderTensionConfig};
 use wearsim::scenarios::sliding_block::{self, SlidingBlockConfig};
 use wearsim::scenarios::strip_bending::{self, StripBending};
 use wearsim::solver::{NewtonSettings, NewtonSolver, StepControl, Stepper};
@@ -37,6 +40,7 @@ enum Command {
 
 const SCENARIOS: &[(&str, &str)] = &[
     ("sliding-block", "report 3.1: block pressed on a rigid plane and pulled 90 mm (resources/sliding_block.json)"),
+    ("bending-under-tension", "report 3.2: strip pulled 30 mm over a die corner under a blank holder (resources/bending_under_tension.json)"),
     ("strip-bending", "cantilever strip 100 x 10 mm in plastic bending (solid solver demo)"),
 ];
 
@@ -53,6 +57,7 @@ fn main() -> ExitCode {
             "strip-bending" if set.is_empty() => run_strip_bending(&out.join("strip-bending")),
             "strip-bending" => Err("strip-bending takes no --set".into()),
             "sliding-block" => run_sliding_block(&out.join("sliding-block"), &set),
+            "bending-under-tension" => run_bending_under_tension(&out.join("bending-under-tension"), &set),
             other => Err(format!("unknown scenario '{other}' (see `wearsim list`)")),
         },
     };
@@ -101,6 +106,44 @@ fn run_strip_bending(dir: &std::path::Path) -> Result<(), String> {
     Ok(())
 }
 
+/// A progress bar over the load parameter [0, `end`] (drawn on a terminal only).
+fn progress(end: f64) -> ProgressBar {
+    let bar = ProgressBar::new(1000);
+    bar.set_style(ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {percent:>3}% {msg}").expect("template").progress_chars("=> "));
+    bar.set_position(0);
+    let _ = end;
+    bar
+}
+
+fn tick(bar: &ProgressBar, end: f64, time: f64, message: String) {
+    bar.set_position((1000.0 * time / end).round().clamp(0.0, 1000.0) as u64);
+    bar.set_message(message);
+}
+
+/// Deformed elements and their mean equivalent plastic strain; the rigid tools as polylines.
+fn deformed_mesh(m: &Model) -> (Vec<[(f64, f64); 4]>, Vec<f64>, Vec<Vec<(f64, f64)>>) {
+    let quads = m.mesh.elements.iter().map(|e| e.map(|n| {
+        let x = m.current_position(n);
+        (x.x, x.y)
+    })).collect();
+    let eps_p = m.points().iter().map(|p| p.iter().map(|g| g.eps_p).sum::<f64>() / 4.0).collect();
+    let t = m.state().time;
+    let tools = m.rigid_tools.iter().map(|tool| (0..tool.nodes.len()).map(|k| {
+        let x = tool.position(k, t);
+        (x.x, x.y)
+    }).collect()).collect();
+    (quads, eps_p, tools)
+}
+
+/// Reads a scenario's resource file with `--set` overrides applied.
+fn scenario_json(file: &str, overrides: &[String]) -> Result<serde_json::Value, String> {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources").join(file);
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut doc: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    apply_overrides(&mut doc, overrides)?;
+    Ok(doc)
+}
+
 /// Applies `key=value` overrides (dotted paths) to a JSON document.
 fn apply_overrides(doc: &mut serde_json::Value, overrides: &[String]) -> Result<(), String> {
     for o in overrides {
@@ -114,11 +157,8 @@ fn apply_overrides(doc: &mut serde_json::Value, overrides: &[String]) -> Result<
 }
 
 fn run_sliding_block(dir: &std::path::Path, overrides: &[String]) -> Result<(), String> {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources/sliding_block.json");
-    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut doc: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-    apply_overrides(&mut doc, overrides)?;
-    let config: SlidingBlockConfig = serde_json::from_value(doc).map_err(|e| format!("{}: {e}", path.display()))?;
+    let doc = scenario_json("sliding_block.json", overrides)?;
+    let config: SlidingBlockConfig = serde_json::from_value(doc).map_err(|e| format!("sliding_block.json: {e}"))?;
     let mut sb = sliding_block::build(&config).map_err(|e| e.to_string())?;
     let n_slave = sb.layout.slave_nodes.len();
     let mut header: Vec<String> = ["time", "pull_displacement_mm", "pulling_reaction_N_per_mm", "normal_reaction_N_per_mm", "mu_avg", "max_penetration_mm", "newton_iterations"]
@@ -134,7 +174,12 @@ fn run_sliding_block(dir: &std::path::Path, overrides: &[String]) -> Result<(), 
     let mut rows = Vec::new();
     let slave_nodes = sb.layout.slave_nodes.clone();
     let mut failure = None;
+    let bar = progress(2.0);
+    let (mut increments, mut iterations) = (0, 0);
     sb.run(|m, o, rec| {
+        increments += 1;
+        iterations += rec.newton.iterations;
+        tick(&bar, 2.0, o.time, format!("increment {increments}, {iterations} Newton iterations, pull {:.2} mm, F {:.3} N/mm", o.pull_displacement, o.pulling_reaction));
         // Contact fields on the slave nodes, zero elsewhere.
         let n_nodes = m.mesh.nodes.len();
         let mut fields = vec![vec![0.0; n_nodes]; 5];
@@ -154,9 +199,9 @@ fn run_sliding_block(dir: &std::path::Path, overrides: &[String]) -> Result<(), 
         row.extend(o.nodes.iter().map(|n| n.wear));
         row.extend(o.nodes.iter().map(|n| n.status.code()));
         rows.push(row);
-        println!("t = {:.4}  pull {:7.3} mm  F = {:8.4} N/mm  mu_avg {:.5}  {} Newton iterations", o.time, o.pull_displacement, o.pulling_reaction, o.mu_avg, rec.newton.iterations);
     })
     .map_err(|e| e.to_string())?;
+    bar.finish();
     if let Some(e) = failure {
         return Err(e);
     }
@@ -170,6 +215,85 @@ fn run_sliding_block(dir: &std::path::Path, overrides: &[String]) -> Result<(), 
     let png_mu = dir.join("mu_avg.png");
     line_plot(&png_mu, "Sliding block: average friction coefficient", "pull displacement [mm]", "mu_avg [-]", &[Series { label: "wearsim", points: &curve(4) }], (800, 600))
         .map_err(|e| e.to_string())?;
-    println!("wrote {}, {}, {} and {}", dir.join("history.csv").display(), pvd.pvd_path().display(), png.display(), png_mu.display());
+    let (quads, eps_p, tools) = deformed_mesh(&sb.model);
+    let png_mesh = dir.join("deformed_mesh.png");
+    let w = config.block_width;
+    let x_end = config.slide_distance + w;
+    mesh_plot(&png_mesh, "Sliding block: equivalent plastic strain", &quads, &eps_p, &tools, (x_end - 1.5 * w, x_end + 0.5 * w, -1.0, config.block_height + 1.0), (800, 600)).map_err(|e| e.to_string())?;
+    println!("wrote {}, {}, {}, {} and {}", dir.join("history.csv").display(), pvd.pvd_path().display(), png.display(), png_mu.display(), png_mesh.display());
+    Ok(())
+}
+
+fn run_bending_under_tension(dir: &std::path::Path, overrides: &[String]) -> Result<(), String> {
+    let doc = scenario_json("bending_under_tension.json", overrides)?;
+    let config: BendingUnderTensionConfig = serde_json::from_value(doc).map_err(|e| format!("bending_under_tension.json: {e}"))?;
+    let mut but = bending_under_tension::build(&config).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let header = ["time", "pull_mm", "pulling_reaction_N_per_mm", "back_tension_N_per_mm", "mu_avg", "blank_holder_normal_force_N_per_mm", "max_penetration_mm", "newton_iterations"];
+    let mut csv = CsvHistory::create(&dir.join("history.csv"), &header).map_err(|e| e.to_string())?;
+    let mut pvd = PvdSeries::new(dir, "bending_under_tension").map_err(|e| e.to_string())?;
+    // A VTU about every 1 mm of pull (and at the end of phase 1).
+    let every = (config.pull_steps as f64 / config.pull_distance.max(1e-9)).ceil().max(1.0) as usize;
+    let bh_nodes: Vec<usize> = but.model.contacts()[but.layout.blank_holder_pair].slaves.iter().filter_map(|s| match s.node {
+        wearsim::contact::NodeRef::Mesh(n) => Some(n),
+        wearsim::contact::NodeRef::Rigid { .. } => None,
+    }).collect();
+    let bar = progress(2.0);
+    let (mut increments, mut iterations) = (0usize, 0usize);
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    let mut failure = None;
+    let result = but.run(|m, o, rec| {
+        increments += 1;
+        iterations += rec.newton.iterations;
+        tick(&bar, 2.0, o.time, format!("increment {increments}, {iterations} Newton iterations, pull {:.2} mm, F2 {:.1} N/mm", o.pull_displacement, o.pulling_reaction));
+        let row = vec![o.time, o.pull_displacement, o.pulling_reaction, o.back_tension, o.mu_avg, o.blank_holder_normal_force, o.max_penetration, rec.newton.iterations as f64];
+        if let Err(e) = csv.push(&row) {
+            failure.get_or_insert(e.to_string());
+        }
+        rows.push(row);
+        if increments % every == 0 || (o.time - 1.0).abs() < 1e-12 {
+            // Blank holder contact pressure and wear on its nodes (the die is rigid).
+            let n_nodes = m.mesh.nodes.len();
+            let (mut pressure, mut wear) = (vec![0.0; n_nodes], vec![0.0; n_nodes]);
+            for (st, n) in o.blank_holder.iter().zip(&bh_nodes) {
+                pressure[*n] = st.t_n;
+                wear[*n] = st.wear;
+            }
+            let extra = [NodalField { name: "contact_pressure", components: 1, values: &pressure }, NodalField { name: "wear", components: 1, values: &wear }];
+            if let Err(e) = pvd.write_step(o.time, m, &extra) {
+                failure.get_or_insert(e.to_string());
+            }
+        }
+    });
+    bar.finish();
+    result.map_err(|e| e.to_string())?;
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    let o = but.outputs();
+    let curve = |col: usize| rows.iter().filter(|r| r[0] > 1.0).map(|r| (r[1], r[col])).collect::<Vec<_>>();
+    let png = dir.join("pulling_reaction.png");
+    line_plot(&png, "Bending under tension: forces", "pull [mm]", "force [N/mm]", &[Series { label: "pulling force F2", points: &curve(2) }, Series { label: "back tension (flat section)", points: &curve(3) }], (800, 600))
+        .map_err(|e| e.to_string())?;
+    let png_mu = dir.join("mu_avg.png");
+    line_plot(&png_mu, "Bending under tension: average friction coefficient", "pull [mm]", "mu_avg [-]", &[Series { label: "wearsim", points: &curve(4) }], (800, 600)).map_err(|e| e.to_string())?;
+    let die: Vec<(f64, f64)> = but.layout.die_s.iter().zip(&o.die).map(|(s, st)| (*s, st.wear)).collect();
+    let bh: Vec<(f64, f64)> = but.layout.blank_holder_x.iter().zip(&o.blank_holder).map(|(x, st)| (*x, st.wear)).collect();
+    let png_die = dir.join("die_wear.png");
+    line_plot(&png_die, "Die wear (K/H sum t_N gamma) at the end", "s along the die from the corner's lower end [mm]", "wear [mm]", &[Series { label: "die", points: &die }], (800, 600)).map_err(|e| e.to_string())?;
+    let png_bh = dir.join("blank_holder_wear.png");
+    line_plot(&png_bh, "Blank holder wear at the end", "x [mm] (corner at 0)", "wear [mm]", &[Series { label: "blank holder", points: &bh }], (800, 600)).map_err(|e| e.to_string())?;
+    let mut wear_csv = CsvHistory::create(&dir.join("wear_profiles.csv"), &["tool_0_die_1_blank_holder", "position_mm", "wear_mm"]).map_err(|e| e.to_string())?;
+    for (tool, profile) in [(0.0, &die), (1.0, &bh)] {
+        for (x, w) in profile.iter() {
+            wear_csv.push(&[tool, *x, *w]).map_err(|e| e.to_string())?;
+        }
+    }
+    let (quads, eps_p, tools) = deformed_mesh(&but.model);
+    let png_mesh = dir.join("deformed_mesh.png");
+    let r = config.die_radius;
+    mesh_plot(&png_mesh, "Bending under tension: equivalent plastic strain", &quads, &eps_p, &tools, (-3.0 * r, 2.5 * r, -3.0 * r, 1.5 * r), (800, 600)).map_err(|e| e.to_string())?;
+    println!("{increments} increments, {iterations} Newton iterations; final F2 {:.2} N/mm, back tension {:.2} N/mm", o.pulling_reaction, o.back_tension);
+    println!("wrote {}, {}, wear_profiles.csv and PNGs (forces, mu_avg, die and blank holder wear, deformed mesh) in {}", dir.join("history.csv").display(), pvd.pvd_path().display(), dir.display());
     Ok(())
 }

@@ -59,3 +59,55 @@ pub fn line_plot(path: &Path, title: &str, x_label: &str, y_label: &str, series:
     root.present().map_err(|e| err(e.to_string()))?;
     Ok(())
 }
+
+/// Colour of `t` in [0, 1] on the viridis scale.
+fn viridis(t: f64) -> RGBColor {
+    use plotters::style::colors::colormaps::{ColorMap, ViridisRGB};
+    ViridisRGB.get_color(t.clamp(0.0, 1.0))
+}
+
+/// A deformed mesh: every quadrilateral filled by its value on a viridis scale (the range is in
+/// the caption), thin outlines, and `tools` drawn as black polylines. `window` = (x0, x1, y0, y1)
+/// in mm; the scale is the same in x and y (the window grows to the picture's aspect).
+pub fn mesh_plot(path: &Path, title: &str, quads: &[[(f64, f64); 4]], values: &[f64], tools: &[Vec<(f64, f64)>], window: (f64, f64, f64, f64), size: (u32, u32)) -> Result<(), OutputError> {
+    register_font();
+    let err = |e: String| OutputError::Format { path: path.into(), message: format!("plot: {e}") };
+    if quads.len() != values.len() || quads.is_empty() {
+        return Err(err("one value per element needed".into()));
+    }
+    let (lo, hi) = values.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
+    let span = if hi > lo { hi - lo } else { 1.0 };
+    let (mut x0, mut x1, mut y0, mut y1) = window;
+    // Equal scales: widen the short side of the window to the plot area's aspect.
+    let (pw, ph) = (size.0 as f64 - 90.0, size.1 as f64 - 90.0);
+    let (wx, wy) = (x1 - x0, y1 - y0);
+    if wx / wy < pw / ph {
+        let grow = (wy * pw / ph - wx) / 2.0;
+        (x0, x1) = (x0 - grow, x1 + grow);
+    } else {
+        let grow = (wx * ph / pw - wy) / 2.0;
+        (y0, y1) = (y0 - grow, y1 + grow);
+    }
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
+    let caption = format!("{title} (from {lo:.3} to {hi:.3})");
+    let mut chart = ChartBuilder::on(&root)
+        .caption(caption, ("sans-serif", 20))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(50)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(|e| err(e.to_string()))?;
+    chart.configure_mesh().disable_mesh().x_desc("x [mm]").y_desc("y [mm]").draw().map_err(|e| err(e.to_string()))?;
+    chart
+        .draw_series(quads.iter().zip(values).map(|(q, v)| Polygon::new(q.to_vec(), viridis((v - lo) / span).filled())))
+        .map_err(|e| err(e.to_string()))?;
+    chart
+        .draw_series(quads.iter().map(|q| PathElement::new(vec![q[0], q[1], q[2], q[3], q[0]], BLACK.mix(0.3).stroke_width(1))))
+        .map_err(|e| err(e.to_string()))?;
+    for t in tools {
+        chart.draw_series(std::iter::once(PathElement::new(t.clone(), BLACK.stroke_width(2)))).map_err(|e| err(e.to_string()))?;
+    }
+    root.present().map_err(|e| err(e.to_string()))?;
+    Ok(())
+}
