@@ -106,12 +106,10 @@ fn run_strip_bending(dir: &std::path::Path) -> Result<(), String> {
     Ok(())
 }
 
-/// A progress bar over the load parameter [0, `end`] (drawn on a terminal only).
-fn progress(end: f64) -> ProgressBar {
+/// A progress bar in 1000 ticks of the load parameter (drawn on a terminal only).
+fn progress() -> ProgressBar {
     let bar = ProgressBar::new(1000);
     bar.set_style(ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {percent:>3}% {msg}").expect("template").progress_chars("=> "));
-    bar.set_position(0);
-    let _ = end;
     bar
 }
 
@@ -120,8 +118,14 @@ fn tick(bar: &ProgressBar, end: f64, time: f64, message: String) {
     bar.set_message(message);
 }
 
-/// Deformed elements and their mean equivalent plastic strain; the rigid tools as polylines.
-fn deformed_mesh(m: &Model) -> (Vec<[(f64, f64); 4]>, Vec<f64>, Vec<Vec<(f64, f64)>>) {
+/// Deformed elements, their mean equivalent plastic strain, the rigid tools as polylines.
+struct DeformedMesh {
+    quads: Vec<[(f64, f64); 4]>,
+    eps_p: Vec<f64>,
+    tools: Vec<Vec<(f64, f64)>>,
+}
+
+fn deformed_mesh(m: &Model) -> DeformedMesh {
     let quads = m.mesh.elements.iter().map(|e| e.map(|n| {
         let x = m.current_position(n);
         (x.x, x.y)
@@ -132,7 +136,7 @@ fn deformed_mesh(m: &Model) -> (Vec<[(f64, f64); 4]>, Vec<f64>, Vec<Vec<(f64, f6
         let x = tool.position(k, t);
         (x.x, x.y)
     }).collect()).collect();
-    (quads, eps_p, tools)
+    DeformedMesh { quads, eps_p, tools }
 }
 
 /// Reads a scenario's resource file with `--set` overrides applied.
@@ -174,7 +178,7 @@ fn run_sliding_block(dir: &std::path::Path, overrides: &[String]) -> Result<(), 
     let mut rows = Vec::new();
     let slave_nodes = sb.layout.slave_nodes.clone();
     let mut failure = None;
-    let bar = progress(2.0);
+    let bar = progress();
     let (mut increments, mut iterations) = (0, 0);
     sb.run(|m, o, rec| {
         increments += 1;
@@ -215,7 +219,7 @@ fn run_sliding_block(dir: &std::path::Path, overrides: &[String]) -> Result<(), 
     let png_mu = dir.join("mu_avg.png");
     line_plot(&png_mu, "Sliding block: average friction coefficient", "pull displacement [mm]", "mu_avg [-]", &[Series { label: "wearsim", points: &curve(4) }], (800, 600))
         .map_err(|e| e.to_string())?;
-    let (quads, eps_p, tools) = deformed_mesh(&sb.model);
+    let DeformedMesh { quads, eps_p, tools } = deformed_mesh(&sb.model);
     let png_mesh = dir.join("deformed_mesh.png");
     let w = config.block_width;
     let x_end = config.slide_distance + w;
@@ -238,7 +242,7 @@ fn run_bending_under_tension(dir: &std::path::Path, overrides: &[String]) -> Res
         wearsim::contact::NodeRef::Mesh(n) => Some(n),
         wearsim::contact::NodeRef::Rigid { .. } => None,
     }).collect();
-    let bar = progress(2.0);
+    let bar = progress();
     let (mut increments, mut iterations) = (0usize, 0usize);
     let mut rows: Vec<Vec<f64>> = Vec::new();
     let mut failure = None;
@@ -289,7 +293,7 @@ fn run_bending_under_tension(dir: &std::path::Path, overrides: &[String]) -> Res
             wear_csv.push(&[tool, *x, *w]).map_err(|e| e.to_string())?;
         }
     }
-    let (quads, eps_p, tools) = deformed_mesh(&but.model);
+    let DeformedMesh { quads, eps_p, tools } = deformed_mesh(&but.model);
     let png_mesh = dir.join("deformed_mesh.png");
     let r = config.die_radius;
     mesh_plot(&png_mesh, "Bending under tension: equivalent plastic strain", &quads, &eps_p, &tools, (-3.0 * r, 2.5 * r, -3.0 * r, 1.5 * r), (800, 600)).map_err(|e| e.to_string())?;
