@@ -121,5 +121,10 @@ fn wearsim_run_bending_under_tension_writes_history_wear_profiles_vtu_and_plots(
         assert!(size > 2 * blank, "{png} looks blank");
     }
     vtkio::Vtk::import(dir.join("bending_under_tension_00001.vtu")).expect("VTU reads back");
+    // The die surface series, with its wear field.
+    let die = vtkio::Vtk::import(dir.join("die_00001.vtu")).expect("die VTU reads back");
+    let vtkio::model::DataSet::UnstructuredGrid { pieces, .. } = die.data else { panic!("not a grid") };
+    let vtkio::model::Piece::Inline(piece) = &pieces[0] else { panic!("not inline") };
+    assert!(piece.data.point.iter().any(|a| matches!(a, vtkio::model::Attribute::DataArray(d) if d.name == "wear")));
     std::fs::remove_dir_all(&out).ok();
 }

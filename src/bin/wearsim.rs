@@ -236,6 +236,12 @@ fn run_bending_under_tension(dir: &std::path::Path, overrides: &[String]) -> Res
     let header = ["time", "pull_mm", "pulling_reaction_N_per_mm", "back_tension_N_per_mm", "mu_avg", "blank_holder_normal_force_N_per_mm", "max_penetration_mm", "newton_iterations"];
     let mut csv = CsvHistory::create(&dir.join("history.csv"), &header).map_err(|e| e.to_string())?;
     let mut pvd = PvdSeries::new(dir, "bending_under_tension").map_err(|e| e.to_string())?;
+    let mut die_pvd = PvdSeries::new(dir, "die").map_err(|e| e.to_string())?;
+    // The die's slave nodes are its tool nodes, in order.
+    let die_tool = match but.model.contacts()[but.layout.die_pair].slaves[0].node {
+        wearsim::contact::NodeRef::Rigid { tool, .. } => tool,
+        wearsim::contact::NodeRef::Mesh(_) => return Err("the die pair's slaves are not a rigid tool".into()),
+    };
     // A VTU about every 1 mm of pull (and at the end of phase 1).
     let every = (config.pull_steps as f64 / config.pull_distance.max(1e-9)).ceil().max(1.0) as usize;
     let bh_nodes: Vec<usize> = but.model.contacts()[but.layout.blank_holder_pair].slaves.iter().filter_map(|s| match s.node {
@@ -265,6 +271,18 @@ fn run_bending_under_tension(dir: &std::path::Path, overrides: &[String]) -> Res
             }
             let extra = [NodalField { name: "contact_pressure", components: 1, values: &pressure }, NodalField { name: "wear", components: 1, values: &wear }];
             if let Err(e) = pvd.write_step(o.time, m, &extra) {
+                failure.get_or_insert(e.to_string());
+            }
+            // The die surface with its contact pressure, slip and wear.
+            let die = &m.rigid_tools[die_tool];
+            let nodes: Vec<(f64, f64)> = (0..die.nodes.len()).map(|k| {
+                let x = die.position(k, m.state().time);
+                (x.x, x.y)
+            }).collect();
+            let field = |f: fn(&wearsim::contact::ContactPointState) -> f64| o.die.iter().map(f).collect::<Vec<f64>>();
+            let (p, slip, w) = (field(|s| s.t_n), field(|s| s.slip), field(|s| s.wear));
+            let die_fields = [NodalField { name: "contact_pressure", components: 1, values: &p }, NodalField { name: "slip", components: 1, values: &slip }, NodalField { name: "wear", components: 1, values: &w }];
+            if let Err(e) = die_pvd.write_polyline_step(o.time, &nodes, &die_fields) {
                 failure.get_or_insert(e.to_string());
             }
         }
@@ -298,6 +316,6 @@ fn run_bending_under_tension(dir: &std::path::Path, overrides: &[String]) -> Res
     let r = config.die_radius;
     mesh_plot(&png_mesh, "Bending under tension: equivalent plastic strain", &quads, &eps_p, &tools, (-3.0 * r, 2.5 * r, -3.0 * r, 1.5 * r), (800, 600)).map_err(|e| e.to_string())?;
     println!("{increments} increments, {iterations} Newton iterations; final F2 {:.2} N/mm, back tension {:.2} N/mm", o.pulling_reaction, o.back_tension);
-    println!("wrote {}, {}, wear_profiles.csv and PNGs (forces, mu_avg, die and blank holder wear, deformed mesh) in {}", dir.join("history.csv").display(), pvd.pvd_path().display(), dir.display());
+    println!("wrote {}, {} (sheet and blank holder), {} (die surface), wear_profiles.csv and PNGs (forces, mu_avg, die and blank holder wear, deformed mesh) in {}", dir.join("history.csv").display(), pvd.pvd_path().display(), die_pvd.pvd_path().display(), dir.display());
     Ok(())
 }

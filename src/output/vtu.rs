@@ -75,6 +75,34 @@ pub fn write_vtu(path: &Path, model: &Model, extra: &[NodalField<'_>]) -> Result
     vtk.export(path).map_err(|e| OutputError::Format { path: path.into(), message: format!("{e:?}") })
 }
 
+/// Writes a tool surface (a rigid tool's nodes in their current position) as line cells with
+/// nodal fields such as contact pressure and wear, to sit beside the mesh in ParaView.
+pub fn write_polyline_vtu(path: &Path, nodes: &[(f64, f64)], extra: &[NodalField<'_>]) -> Result<(), OutputError> {
+    let n = nodes.len();
+    if n < 2 || extra.iter().any(|f| f.values.len() != f.components as usize * n) {
+        return Err(OutputError::Format { path: path.into(), message: "a polyline needs 2 nodes and fields of matching length".into() });
+    }
+    let points: Vec<f64> = nodes.iter().flat_map(|(x, y)| [*x, *y, 0.0]).collect();
+    let connectivity: Vec<u64> = (0..n as u64 - 1).flat_map(|k| [k, k + 1]).collect();
+    let offsets: Vec<u64> = (1..n as u64).map(|k| 2 * k).collect();
+    let point = extra
+        .iter()
+        .map(|f| Attribute::DataArray(DataArray { name: f.name.into(), elem: ElementType::Generic(f.components), data: IOBuffer::F64(f.values.to_vec()) }))
+        .collect();
+    let vtk = Vtk {
+        version: Version::new_xml(1, 0),
+        title: "wearsim tool".into(),
+        byte_order: ByteOrder::LittleEndian,
+        file_path: None,
+        data: DataSet::inline(UnstructuredGridPiece {
+            points: IOBuffer::F64(points),
+            cells: Cells { cell_verts: VertexNumbers::XML { connectivity, offsets }, types: vec![CellType::Line; n - 1] },
+            data: Attributes { point, cell: Vec::new() },
+        }),
+    };
+    vtk.export(path).map_err(|e| OutputError::Format { path: path.into(), message: format!("{e:?}") })
+}
+
 /// A ParaView time series: VTU files in a folder plus the PVD file listing them.
 pub struct PvdSeries {
     dir: PathBuf,
@@ -90,9 +118,18 @@ impl PvdSeries {
 
     /// Writes the step file and rewrites the PVD so that it is valid after every step.
     pub fn write_step(&mut self, time: f64, model: &Model, extra: &[NodalField<'_>]) -> Result<PathBuf, OutputError> {
+        self.push_step(time, |path| write_vtu(path, model, extra))
+    }
+
+    /// A step of a tool surface series (see `write_polyline_vtu`).
+    pub fn write_polyline_step(&mut self, time: f64, nodes: &[(f64, f64)], extra: &[NodalField<'_>]) -> Result<PathBuf, OutputError> {
+        self.push_step(time, |path| write_polyline_vtu(path, nodes, extra))
+    }
+
+    fn push_step(&mut self, time: f64, write: impl FnOnce(&Path) -> Result<(), OutputError>) -> Result<PathBuf, OutputError> {
         let name = format!("{}_{:05}.vtu", self.stem, self.entries.len());
         let path = self.dir.join(&name);
-        write_vtu(&path, model, extra)?;
+        write(&path)?;
         self.entries.push((time, name));
         self.write_pvd()?;
         Ok(path)
