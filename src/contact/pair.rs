@@ -97,8 +97,6 @@ pub struct SlaveNode {
 /// neighbour repeats the segment's node with zero forces and derivatives.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ContactContribution {
-    /// The master segment (1 -> 2) the slave is on.
-    pub segment: usize,
     pub nodes: [NodeRef; 5],
     pub forces: [f64; NTS_COORDS],
     pub jacobian: [[f64; NTS_COORDS]; NTS_COORDS],
@@ -260,7 +258,7 @@ impl ContactPair {
                     let scale = u.iter().chain(&rel).fold(0.0f64, |m, v| m.max(v.abs()));
                     let n = f64::EPSILON * scale * (self.params.penalty_normal + self.params.penalty_tangential) * slave.area;
                     noise_sq += n * n;
-                    out.push(ContactContribution { segment: c.segment, nodes, forces: r.forces, jacobian });
+                    out.push(ContactContribution { nodes, forces: r.forces, jacobian });
                 }
             }
             self.trial[i] = st;

@@ -44,24 +44,6 @@ impl MasterSurface {
         self.prev[s]
     }
 
-    /// The nodes of the segments up to `reach` links before and after segment `s`.
-    pub fn neighbourhood(&self, s: usize, reach: usize) -> Vec<NodeRef> {
-        let mut nodes = self.segments[s].to_vec();
-        for step in [Self::next as fn(&Self, usize) -> Option<usize>, Self::prev] {
-            let mut k = s;
-            for _ in 0..reach {
-                match step(self, k) {
-                    Some(j) => {
-                        nodes.extend(self.segments[j]);
-                        k = j;
-                    }
-                    None => break,
-                }
-            }
-        }
-        nodes
-    }
-
     pub fn nodes(&self) -> impl Iterator<Item = NodeRef> + '_ {
         self.segments.iter().flatten().copied()
     }

@@ -411,9 +411,6 @@ impl NonlinearProblem for Model {
     }
 }
 
-/// Segments either way of a new contact whose master nodes join its sparsity block.
-const COUPLING_REACH: usize = 4;
-
 /// Global dofs of the coordinates of a contact element (none for rigid-tool nodes).
 fn contact_dofs(nodes: &[NodeRef; 5]) -> [Option<usize>; crate::contact::node_to_segment::NTS_COORDS] {
     let mut d = [None; crate::contact::node_to_segment::NTS_COORDS];
@@ -444,12 +441,8 @@ impl Model {
         let mut contacts = std::mem::take(&mut self.contacts);
         let mut noise_sq = 0.0;
         let mut result = Ok(());
-        // Which pair each contribution came from (for the pattern's growth below).
-        let mut pair_ends = Vec::with_capacity(contacts.len());
         for pair in contacts.iter_mut() {
-            let evaluated = pair.evaluate(|n| self.trial_position(n), with_tangent, &mut buffer);
-            pair_ends.push(buffer.len());
-            match evaluated {
+            match pair.evaluate(|n| self.trial_position(n), with_tangent, &mut buffer) {
                 Ok(n) => noise_sq += n * n,
                 Err(e) => {
                     result = Err(ProblemError::Other(format!("contact pair '{}': {e}", pair.name)));
@@ -465,7 +458,7 @@ impl Model {
             *f = Vector2::zeros();
         }
         let mut grow = false;
-        for (i, c) in buffer.iter().enumerate() {
+        for c in &buffer {
             for (k, n) in c.nodes.iter().enumerate() {
                 if let NodeRef::Rigid { tool, .. } = n {
                     self.trial_tool_forces[*tool] += Vector2::new(c.forces[2 * k], c.forces[2 * k + 1]);
@@ -476,17 +469,10 @@ impl Model {
                 let cols = dofs.iter().flatten();
                 let missing = cols.clone().filter_map(|d| self.dofs.row(*d)).any(|r| cols.clone().any(|col| !self.pattern.contains(r, *col)));
                 if missing {
-                    // The slave will slide on: couple it with the master nodes a few segments
-                    // either way at once, so the pattern (and its symbolic LU) changes seldom.
-                    let pair = &self.contacts[pair_ends.partition_point(|end| *end <= i)];
-                    let mut nodes: Vec<NodeRef> = c.nodes.to_vec();
-                    nodes.extend(pair.master.neighbourhood(c.segment, COUPLING_REACH));
-                    let mut cols: Vec<usize> = nodes.iter().flat_map(|n| match n {
-                        NodeRef::Mesh(m) => vec![2 * m, 2 * m + 1],
-                        NodeRef::Rigid { .. } => vec![],
-                    }).collect();
-                    cols.sort_unstable();
-                    cols.dedup();
+                    // Only the element's own couplings: blocks widened to the master nodes a few
+                    // segments either way re-analyse the pattern less often but fill the LU more
+                    // (BUT, 30 mm: 19.0 s as is; 2 segments 20.0 s, 4 23.4 s, 8 31.8 s, measured).
+                    let cols: Vec<usize> = cols.copied().collect();
                     let rows = cols.iter().map(|d| self.dofs.row(*d)).collect();
                     self.committed.coupling_blocks.push(cols.clone());
                     self.blocks.push(crate::fe::assembly::Block { rows, cols });

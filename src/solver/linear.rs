@@ -2,7 +2,8 @@
 //! numeric storage and scratch memory reused across Newton iterations.
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
-use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, NumericLu, SymbolicLu};
+use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, LuSymbolicParams, NumericLu, SymbolicLu};
+use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par};
 
@@ -36,7 +37,12 @@ impl SparseLu {
     pub fn factorize(&mut self, version: u64, symbolic: SymbolicSparseColMatRef<'_, usize>, values: &[f64]) -> Result<(), LinearSolverError> {
         self.factored = false;
         if self.symbolic.as_ref().map(|(v, _)| *v) != Some(version) {
-            let lu = factorize_symbolic_lu(symbolic, Default::default()).map_err(|e| LinearSolverError::Symbolic(format!("{e:?}")))?;
+            // faer's automatic choice picks the simplicial variant for the contact-coupled
+            // tangents of bending under tension, 4x slower there than the supernodal one
+            // (3 mm of pull: 3.3 s against 0.83 s of LU, measured); the strip benchmark gains too
+            // (3.3 to 1.5 ms per factorization).
+            let params = LuSymbolicParams { supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL, ..Default::default() };
+            let lu = factorize_symbolic_lu(symbolic, params).map_err(|e| LinearSolverError::Symbolic(format!("{e:?}")))?;
             let req = lu
                 .factorize_numeric_lu_scratch::<f64>(Par::Seq, Default::default())
                 .or(lu.solve_in_place_scratch::<f64>(1, Par::Seq));
