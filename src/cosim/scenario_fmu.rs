@@ -306,10 +306,7 @@ impl<S: FmuScenario> ScenarioFmu<S> {
     }
 }
 
-impl<S: FmuScenario> Slave for ScenarioFmu<S>
-where
-    S::Config: Send,
-{
+impl<S: FmuScenario> Slave for ScenarioFmu<S> {
     fn model_identifier(&self) -> &'static str {
         S::MODEL_IDENTIFIER
     }
@@ -378,6 +375,8 @@ where
         S::set_drives(sim, t, h, [u0 * 1e3, f0 / w], [u1 * 1e3, f1 / w])?;
         let max = max_increment.min(h);
         let max_increments = self.p.params.max_increments_per_step as usize;
+        // Contact increments take up to about 10 iterations: grow the increment back after
+        // those too, not only after the default 4.
         let control = StepControl { initial_increment: last.min(max), max_increment: max, min_increment: h * 1e-7, max_increments, easy_iterations: 10, ..Default::default() };
         let mut stepper = Stepper::new(control);
         let mut iterations = 0;

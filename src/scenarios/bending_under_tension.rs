@@ -305,8 +305,8 @@ pub fn build(config: &BendingUnderTensionConfig) -> Result<BendingUnderTension, 
     }
     pieces.push(ProfilePiece::Line { from: [0.0, 0.0], to: [-l_fine, 0.0], segments: n_fine });
     // The flat ends below the blank holder's left end: the sheet's tail beyond it carries no
-    // load, and unloaded nodes touching at zero gap under a penalty of 1e12 only chatter
-    // between open and closed in Newton's iterations.
+    // load, and unloaded nodes touching at zero gap only chatter between open and closed in
+    // Newton's iterations (seen with the report's penalties).
     let x_bh_left = -(c.blank_holder_gap + c.blank_holder_length);
     let n_tail = ((l_fine + x_bh_left).abs() / (l_coarse / n_coarse as f64)).round().max(1.0) as usize;
     pieces.push(ProfilePiece::Line { from: [-l_fine, 0.0], to: [x_bh_left, 0.0], segments: n_tail });
