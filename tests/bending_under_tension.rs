@@ -27,20 +27,20 @@ fn run(c: &BendingUnderTensionConfig) -> Vec<ButOutputs> {
 const F3: f64 = 2.0 * 0.078 * 1507.7;
 
 /// The penalty law: the largest penetration is the largest normal traction over eps_N (the issue
-/// allows 1 % above it).
-fn check_penetration(o: &ButOutputs, eps_n: f64) {
-    assert!(o.max_penetration <= 1.01 * o.max_normal_traction / eps_n + 1e-15, "penetration {} for t_N {}", o.max_penetration, o.max_normal_traction);
+/// allows 1 % above it); and the sum of the normal contact forces on the blank holder is the
+/// applied force (issue: 0.1 %). Checked at every phase-2 increment.
+fn check_contact_forces(out: &[ButOutputs], eps_n: f64) {
+    for o in out {
+        assert!((o.blank_holder_normal_force - 1507.7).abs() <= 1e-3 * 1507.7, "{}", o.blank_holder_normal_force);
+        assert!(o.max_penetration <= 1.01 * o.max_normal_traction / eps_n + 1e-15, "penetration {} for t_N {}", o.max_penetration, o.max_normal_traction);
+    }
 }
 
 #[test]
 fn straight_pull_equals_two_mu_blank_holder_force_report_f3() {
     let c = config(ButGeometry::Straight, 2.0);
     let out = run(&c);
-    for o in &out {
-        // Sum of the normal contact forces on the blank holder = the applied force (issue: 0.1 %).
-        assert!((o.blank_holder_normal_force - 1507.7).abs() <= 1e-3 * 1507.7, "{}", o.blank_holder_normal_force);
-        check_penetration(o, c.contact.penalty_normal);
-    }
+    check_contact_forces(&out, c.contact.penalty_normal);
     let last = out.last().unwrap();
     // Steady sliding after 2 mm (issue: within 1 %).
     assert!((last.pulling_reaction - F3).abs() <= 0.01 * F3, "F3 = {} vs {F3}", last.pulling_reaction);
@@ -52,10 +52,7 @@ fn straight_pull_equals_two_mu_blank_holder_force_report_f3() {
 fn corner_pull_carries_f3_as_back_tension_and_needs_more_than_it() {
     let c = config(ButGeometry::Corner, 0.6);
     let out = run(&c);
-    for o in &out {
-        assert!((o.blank_holder_normal_force - 1507.7).abs() <= 1e-3 * 1507.7, "{}", o.blank_holder_normal_force);
-        check_penetration(o, c.contact.penalty_normal);
-    }
+    check_contact_forces(&out, c.contact.penalty_normal);
     let last = out.last().unwrap();
     // The flat section slides as in the straight pull: the strip's tension in the blank holder
     // gap is F3 (within 1 %, as the F3 test).

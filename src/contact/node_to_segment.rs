@@ -36,6 +36,19 @@ pub enum SlipOrigin {
     AfterNode2 { offset: f64 },
 }
 
+/// What the element needs to know of the slave node beyond coordinates: which neighbour
+/// segments exist and the committed frictional history.
+#[derive(Clone, Copy, Debug)]
+pub struct NtsState {
+    /// Whether the segments before node 1 and after node 2 exist (x0 and x3 used).
+    pub neighbours: [bool; 2],
+    pub origin: SlipOrigin,
+    /// Committed tangential traction and internal variable.
+    pub t_t_n: f64,
+    pub alpha_n: f64,
+    pub was_slipping: bool,
+}
+
 #[derive(Clone, Copy, Debug)]
 pub struct NtsParameters<'a> {
     pub penalty_normal: f64,
@@ -82,21 +95,12 @@ fn average<T: Real>(a: (T, T), b: (T, T)) -> (T, T) {
 }
 
 /// The element for reference coordinates `x_ref` (slave, x0, x1, x2, x3) and displacements `u`
-/// (same order); `neighbours` says whether x0 and x3 exist (else they are ignored). `None` when
+/// (same order); `h.neighbours` says whether x0 and x3 exist (else they are ignored). `None` when
 /// the node is not in contact (p_N < 0). Differences are formed as (X_a − X_b) + (u_a − u_b):
 /// with penalties of 1e11 the round-off of absolute positions (~1e-15 mm at 10 mm) would
 /// otherwise be a force noise of 1e-4 N per node.
-#[allow(clippy::too_many_arguments)]
-pub fn nts_element<T: Real>(
-    x_ref: [f64; NTS_COORDS],
-    u: [T; NTS_COORDS],
-    neighbours: [bool; 2],
-    origin: SlipOrigin,
-    t_t_n: f64,
-    alpha_n: f64,
-    was_slipping: bool,
-    p: &NtsParameters<'_>,
-) -> Result<Option<NtsResult<T>>, FrictionError> {
+pub fn nts_element<T: Real>(x_ref: [f64; NTS_COORDS], u: [T; NTS_COORDS], h: &NtsState, p: &NtsParameters<'_>) -> Result<Option<NtsResult<T>>, FrictionError> {
+    let NtsState { neighbours, origin, t_t_n, alpha_n, was_slipping } = *h;
     let diff = |a: usize, b: usize| u[a] - u[b] + (x_ref[a] - x_ref[b]);
     let (tx, ty) = (diff(6, 4), diff(7, 5));
     let l = (tx * tx + ty * ty).sqrt();
@@ -165,19 +169,10 @@ pub fn nts_element<T: Real>(
 }
 
 /// Forces and their exact Jacobian d forces / d x (row-major), via dual numbers.
-#[allow(clippy::too_many_arguments, clippy::type_complexity)]
-pub fn nts_element_with_tangent(
-    x_ref: [f64; NTS_COORDS],
-    u: [f64; NTS_COORDS],
-    neighbours: [bool; 2],
-    origin: SlipOrigin,
-    t_t_n: f64,
-    alpha_n: f64,
-    was_slipping: bool,
-    p: &NtsParameters<'_>,
-) -> Result<Option<(NtsResult<f64>, [[f64; NTS_COORDS]; NTS_COORDS])>, FrictionError> {
+#[allow(clippy::type_complexity)]
+pub fn nts_element_with_tangent(x_ref: [f64; NTS_COORDS], u: [f64; NTS_COORDS], h: &NtsState, p: &NtsParameters<'_>) -> Result<Option<(NtsResult<f64>, [[f64; NTS_COORDS]; NTS_COORDS])>, FrictionError> {
     let ud: [DualSVec64<NTS_COORDS>; NTS_COORDS] = std::array::from_fn(|i| DualSVec64::from_re(u[i]).derivative(i));
-    let Some(r) = nts_element(x_ref, ud, neighbours, origin, t_t_n, alpha_n, was_slipping, p)? else { return Ok(None) };
+    let Some(r) = nts_element(x_ref, ud, h, p)? else { return Ok(None) };
     let mut jac = [[0.0; NTS_COORDS]; NTS_COORDS];
     for (row, f) in r.forces.iter().enumerate() {
         if let Some(d) = f.eps.0.as_ref() {
@@ -204,7 +199,8 @@ mod tests {
     /// Relative error of the dual-number Jacobian against central differences of the forces.
     fn jacobian_error(x: [f64; NTS_COORDS], neighbours: [bool; 2], origin: SlipOrigin, t_t_n: f64, alpha_n: f64, law: &FrictionLaw, expect_slip: bool) -> f64 {
         let p = params(law);
-        let (r, jac) = nts_element_with_tangent(x, [0.0; NTS_COORDS], neighbours, origin, t_t_n, alpha_n, false, &p).unwrap().expect("in contact");
+        let state = NtsState { neighbours, origin, t_t_n, alpha_n, was_slipping: false };
+        let (r, jac) = nts_element_with_tangent(x, [0.0; NTS_COORDS], &state, &p).unwrap().expect("in contact");
         assert_eq!(r.slip, expect_slip);
         let h = 1e-7;
         let (mut num, mut den) = (0.0, 0.0);
@@ -212,8 +208,8 @@ mod tests {
             let (mut up, mut um) = ([0.0; NTS_COORDS], [0.0; NTS_COORDS]);
             up[col] += h;
             um[col] -= h;
-            let fp = nts_element(x, up, neighbours, origin, t_t_n, alpha_n, false, &p).unwrap().unwrap().forces;
-            let fm = nts_element(x, um, neighbours, origin, t_t_n, alpha_n, false, &p).unwrap().unwrap().forces;
+            let fp = nts_element(x, up, &state, &p).unwrap().unwrap().forces;
+            let fm = nts_element(x, um, &state, &p).unwrap().unwrap().forces;
             for row in 0..NTS_COORDS {
                 let fd = (fp[row] - fm[row]) / (2.0 * h);
                 num += (fd - jac[row][col]).powi(2);
@@ -228,6 +224,11 @@ mod tests {
     const X: [f64; NTS_COORDS] = [0.43, 0.0225, -1.0, -0.05, 0.0, 0.0, 1.0, 0.05, 2.0, 0.2];
     const BOTH: [bool; 2] = [true, true];
     const NONE: [bool; 2] = [false, false];
+
+    /// A node touching for the first time (no slip origin, no history).
+    fn first_touch(neighbours: [bool; 2]) -> NtsState {
+        NtsState { neighbours, origin: SlipOrigin::None, t_t_n: 0.0, alpha_n: 0.0, was_slipping: false }
+    }
 
     #[test]
     fn tangent_stick_matches_central_difference() {
@@ -262,7 +263,7 @@ mod tests {
     fn forces_balance_and_normal_force_is_penalty_times_penetration() {
         let law = FrictionLaw::default();
         let p = params(&law);
-        let r = nts_element(X, [0.0f64; NTS_COORDS], NONE, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
+        let r = nts_element(X, [0.0f64; NTS_COORDS], &first_touch(NONE), &p).unwrap().unwrap();
         let sum_x: f64 = r.forces.iter().step_by(2).sum();
         let sum_y: f64 = r.forces.iter().skip(1).step_by(2).sum();
         assert!(sum_x.abs() < 1e-15 && sum_y.abs() < 1e-15);
@@ -271,7 +272,7 @@ mod tests {
         assert!((r.t_n - 1e4 * pen).abs() < 1e-12 && (r.xi - xi).abs() < 1e-15);
         let mut open = X;
         open[1] = -0.2;
-        assert!(nts_element(open, [0.0f64; NTS_COORDS], BOTH, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().is_none());
+        assert!(nts_element(open, [0.0f64; NTS_COORDS], &first_touch(BOTH), &p).unwrap().is_none());
     }
 
     #[test]
@@ -279,8 +280,8 @@ mod tests {
         let law = FrictionLaw::default();
         let p = params(&law);
         let x = [0.43, 0.0225, -1.0, -0.05, 0.0, 0.0, 1.0, 0.05, 2.0, 0.1];
-        let a = nts_element(x, [0.0f64; NTS_COORDS], BOTH, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
-        let b = nts_element(x, [0.0f64; NTS_COORDS], NONE, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
+        let a = nts_element(x, [0.0f64; NTS_COORDS], &first_touch(BOTH), &p).unwrap().unwrap();
+        let b = nts_element(x, [0.0f64; NTS_COORDS], &first_touch(NONE), &p).unwrap().unwrap();
         assert!((a.xi - b.xi).abs() < 1e-14 && (a.t_n - b.t_n).abs() < 1e-9, "{} {} / {} {}", a.xi, b.xi, a.t_n, b.t_n);
     }
 
@@ -295,12 +296,12 @@ mod tests {
         let xs = [1e-9, 1e-3];
         let left = [xs[0], xs[1], -2.0, 0.3, -1.0, 0.1, 0.0, 0.0, 1.0, 0.1];
         let right = [xs[0], xs[1], -1.0, 0.1, 0.0, 0.0, 1.0, 0.1, 2.0, 0.3];
-        let fl = nts_element(left, [0.0f64; NTS_COORDS], BOTH, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
-        let fr = nts_element(right, [0.0f64; NTS_COORDS], BOTH, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
+        let fl = nts_element(left, [0.0f64; NTS_COORDS], &first_touch(BOTH), &p).unwrap().unwrap();
+        let fr = nts_element(right, [0.0f64; NTS_COORDS], &first_touch(BOTH), &p).unwrap().unwrap();
         let (dx, dy) = (fl.forces[0] - fr.forces[0], fl.forces[1] - fr.forces[1]);
         assert!(dx.hypot(dy) < 1e-6 * fl.forces[1].abs(), "{:?} vs {:?}", &fl.forces[..2], &fr.forces[..2]);
-        let sl = nts_element(left, [0.0f64; NTS_COORDS], NONE, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
-        let sr = nts_element(right, [0.0f64; NTS_COORDS], NONE, SlipOrigin::None, 0.0, 0.0, false, &p).unwrap().unwrap();
+        let sl = nts_element(left, [0.0f64; NTS_COORDS], &first_touch(NONE), &p).unwrap().unwrap();
+        let sr = nts_element(right, [0.0f64; NTS_COORDS], &first_touch(NONE), &p).unwrap().unwrap();
         assert!((sl.forces[0] - sr.forces[0]).abs() > 0.1 * sl.forces[1].abs());
     }
 }

@@ -5,7 +5,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::friction::{FrictionError, FrictionLaw};
-use super::node_to_segment::{nts_element, nts_element_with_tangent, NtsParameters, SlipOrigin, NTS_COORDS};
+use super::node_to_segment::{nts_element, nts_element_with_tangent, NtsParameters, NtsState, SlipOrigin, NTS_COORDS};
 use super::surface::{Closest, MasterSurface, NodeRef, SegmentGrid};
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -235,12 +235,11 @@ impl ContactPair {
                     let (xr, un) = at(*n);
                     (x[2 * k], x[2 * k + 1], u[2 * k], u[2 * k + 1]) = (xr.x, xr.y, un.x, un.y);
                 }
-                let neighbours = [before.is_some(), after.is_some()];
-                let was_slipping = old.status == ContactStatus::Slip;
+                let h = NtsState { neighbours: [before.is_some(), after.is_some()], origin, t_t_n: old.t_t, alpha_n: old.alpha, was_slipping: old.status == ContactStatus::Slip };
                 let result = if with_tangent {
-                    nts_element_with_tangent(x, u, neighbours, origin, old.t_t, old.alpha, was_slipping, &p)?
+                    nts_element_with_tangent(x, u, &h, &p)?
                 } else {
-                    nts_element(x, u, neighbours, origin, old.t_t, old.alpha, was_slipping, &p)?.map(|r| (r, [[0.0; NTS_COORDS]; NTS_COORDS]))
+                    nts_element(x, u, &h, &p)?.map(|r| (r, [[0.0; NTS_COORDS]; NTS_COORDS]))
                 };
                 if let Some((r, jacobian)) = result {
                     st.reference = Some((c.segment, r.xi));

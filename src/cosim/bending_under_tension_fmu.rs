@@ -10,7 +10,7 @@
 
 use super::scenario_fmu::{interpolate, FmuScenario, ScenarioFmu};
 use super::variables::{Causality, Decl, VarType, Variability};
-use crate::contact::{ContactParameters, ContactStatus};
+use crate::contact::ContactParameters;
 use crate::material::J2Plasticity;
 use crate::model::{Amplitude, Model};
 use crate::scenarios::bending_under_tension::{self, BendingUnderTension, BendingUnderTensionConfig};
@@ -149,10 +149,7 @@ impl FmuScenario for BendingUnderTensionScenario {
             Output::PullingReaction => l.outputs(m).pulling_reaction * w,
             Output::MuAvg => l.outputs(m).mu_avg,
             Output::BackTension => l.outputs(m).back_tension * w,
-            Output::BlankHolderNormalForce => {
-                let pair = &m.contacts()[l.blank_holder_pair];
-                pair.states().iter().zip(&pair.slaves).filter(|(s, _)| s.status != ContactStatus::Open).map(|(s, sl)| s.t_n * sl.area).sum::<f64>() * w
-            }
+            Output::BlankHolderNormalForce => l.outputs(m).blank_holder_normal_force * w,
             Output::MaxWearDepth => wear(l.die_pair).into_iter().fold(0.0, f64::max) * 1e-3,
             Output::MaxPenetration => m.state().max_penetration * 1e-3,
             Output::WearDepth(s) => interpolate(&l.die_s, &wear(l.die_pair), s) * 1e-3,

@@ -298,9 +298,8 @@ impl<S: FmuScenario> ScenarioFmu<S> {
     }
 
     fn build(&mut self) -> Result<(), String> {
-        let config = self.p.params.config::<S>(&self.base);
-        let mut c = config.clone();
-        self.solver = NewtonSolver::new(S::newton(&mut c).clone());
+        let mut config = self.p.params.config::<S>(&self.base);
+        self.solver = NewtonSolver::new(S::newton(&mut config).clone());
         self.sim = Some(S::build(&config)?);
         Ok(())
     }

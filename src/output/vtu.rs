@@ -61,16 +61,18 @@ pub fn write_vtu(path: &Path, model: &Model, extra: &[NodalField<'_>]) -> Result
         // [xx, yy, zz, xy]
         array("stress", ElementType::Generic(4), stress),
     ];
+    let types = vec![CellType::Quad; mesh.elements.len()];
+    export_grid(path, "wearsim", points, Cells { cell_verts: VertexNumbers::XML { connectivity, offsets }, types }, Attributes { point, cell })
+}
+
+/// Writes one inline unstructured-grid piece as a VTU file.
+fn export_grid(path: &Path, title: &str, points: Vec<f64>, cells: Cells, data: Attributes) -> Result<(), OutputError> {
     let vtk = Vtk {
         version: Version::new_xml(1, 0),
-        title: "wearsim".into(),
+        title: title.into(),
         byte_order: ByteOrder::LittleEndian,
         file_path: None,
-        data: DataSet::inline(UnstructuredGridPiece {
-            points: IOBuffer::F64(points),
-            cells: Cells { cell_verts: VertexNumbers::XML { connectivity, offsets }, types: vec![CellType::Quad; mesh.elements.len()] },
-            data: Attributes { point, cell },
-        }),
+        data: DataSet::inline(UnstructuredGridPiece { points: IOBuffer::F64(points), cells, data }),
     };
     vtk.export(path).map_err(|e| OutputError::Format { path: path.into(), message: format!("{e:?}") })
 }
@@ -89,18 +91,8 @@ pub fn write_polyline_vtu(path: &Path, nodes: &[(f64, f64)], extra: &[NodalField
         .iter()
         .map(|f| Attribute::DataArray(DataArray { name: f.name.into(), elem: ElementType::Generic(f.components), data: IOBuffer::F64(f.values.to_vec()) }))
         .collect();
-    let vtk = Vtk {
-        version: Version::new_xml(1, 0),
-        title: "wearsim tool".into(),
-        byte_order: ByteOrder::LittleEndian,
-        file_path: None,
-        data: DataSet::inline(UnstructuredGridPiece {
-            points: IOBuffer::F64(points),
-            cells: Cells { cell_verts: VertexNumbers::XML { connectivity, offsets }, types: vec![CellType::Line; n - 1] },
-            data: Attributes { point, cell: Vec::new() },
-        }),
-    };
-    vtk.export(path).map_err(|e| OutputError::Format { path: path.into(), message: format!("{e:?}") })
+    let cells = Cells { cell_verts: VertexNumbers::XML { connectivity, offsets }, types: vec![CellType::Line; n - 1] };
+    export_grid(path, "wearsim tool", points, cells, Attributes { point, cell: Vec::new() })
 }
 
 /// A ParaView time series: VTU files in a folder plus the PVD file listing them.
