@@ -1,14 +1,19 @@
-//! Frictional contact with wear: node-to-segment penalty contact, the mu(alpha) frictional
-//! return mapping of the report, Archard wear on the slave nodes.
+//! Frictional contact with wear: node-to-segment and segment-to-segment (mortar) penalty
+//! contact, the mu(alpha) frictional return mapping of the report, Archard wear on the slave
+//! nodes.
 
+pub mod contribution;
 pub mod friction;
+pub mod mortar;
 pub mod node_to_segment;
+pub mod mortar_pair;
 pub mod pair;
 pub mod rigid;
 pub mod surface;
 
 pub use friction::{FrictionError, FrictionLaw, FrictionUpdate};
-pub use pair::{ContactContribution, ContactPair, ContactParameters, ContactPointState, ContactStatus, SlaveNode};
+pub use contribution::{ContactBuffer, ContactContribution};
+pub use pair::{ContactDiscretization, ContactPair, ContactParameters, ContactPointState, ContactStatus, NodeKinematics, SlaveNode};
 pub use rigid::{ProfilePiece, RigidMotion, RigidTool};
 pub use surface::{MasterSurface, NodeRef};
 

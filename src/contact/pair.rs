@@ -1,12 +1,50 @@
 //! A contact pair: slave nodes (with tributary lengths) against a master surface, the per-node
-//! contact history (committed only after convergence) and Archard wear.
+//! contact history (committed only after convergence) and Archard wear. The contact is
+//! discretized node to segment (the report's method, `node_to_segment`) or segment to segment
+//! (`mortar`, condensed onto the slave nodes in `mortar_pair`); either way the friction law, its
+//! history and the wear live on the slave nodes.
 
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
+use super::contribution::ContactBuffer;
 use super::friction::{FrictionError, FrictionLaw};
 use super::node_to_segment::{nts_element, nts_element_with_tangent, NtsParameters, NtsState, SlipOrigin, NTS_COORDS};
 use super::surface::{Closest, MasterSurface, NodeRef, SegmentGrid};
+
+/// How the contact constraint is discretized.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ContactDiscretization {
+    /// Each slave node against the closest master segment (the report's method). Nodal
+    /// pressures follow the master's nodes on non-matching meshes.
+    #[default]
+    NodeToSegment,
+    /// Weighted gaps and slips integrated over the slave surface against the projected master
+    /// (passes the contact patch test; wear converges with the mesh).
+    Mortar,
+}
+
+impl ContactDiscretization {
+    /// 0 node-to-segment, 1 mortar (the FMU parameter `contact_discretization`).
+    pub fn code(self) -> i32 {
+        match self {
+            ContactDiscretization::NodeToSegment => 0,
+            ContactDiscretization::Mortar => 1,
+        }
+    }
+
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            0 => Some(ContactDiscretization::NodeToSegment),
+            1 => Some(ContactDiscretization::Mortar),
+            _ => None,
+        }
+    }
+}
+
+/// Reference position, trial displacement and committed displacement of a contact node.
+pub type NodeKinematics = (Vector2<f64>, Vector2<f64>, Vector2<f64>);
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -19,11 +57,12 @@ pub struct ContactParameters {
     pub wear_coefficient: f64,
     /// Slave nodes farther than this from every master segment are not tracked [mm].
     pub search_radius: f64,
+    pub discretization: ContactDiscretization,
 }
 
 impl Default for ContactParameters {
     fn default() -> Self {
-        ContactParameters { penalty_normal: 1e11, penalty_tangential: 1e11, friction: FrictionLaw::default(), wear_coefficient: 1.0, search_radius: 1.0 }
+        ContactParameters { penalty_normal: 1e11, penalty_tangential: 1e11, friction: FrictionLaw::default(), wear_coefficient: 1.0, search_radius: 1.0, discretization: ContactDiscretization::NodeToSegment }
     }
 }
 
@@ -83,6 +122,11 @@ pub struct ContactPointState {
     pub work: f64,
     /// Archard wear depth z = (K/H)·Σ t_N·γ [mm].
     pub wear: f64,
+    /// Unit vector along which t_t acts on the master: the friction force on the master is
+    /// A·t_t·direction (node to segment: the master segment's direction; mortar: the slave
+    /// nodal tangent).
+    #[serde(default)]
+    pub direction: [f64; 2],
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -92,28 +136,24 @@ pub struct SlaveNode {
     pub area: f64,
 }
 
-/// Forces of one active slave node on [slave, master node 0, 1, 2, 3] (the segment 1 -> 2 and
-/// its neighbours' outer nodes, which shape the smoothed normal) and their Jacobian. A missing
-/// neighbour repeats the segment's node with zero forces and derivatives.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ContactContribution {
-    pub nodes: [NodeRef; 5],
-    pub forces: [f64; NTS_COORDS],
-    pub jacobian: [[f64; NTS_COORDS]; NTS_COORDS],
-}
-
 #[derive(Clone, Debug)]
 pub struct ContactPair {
     pub name: String,
     pub slaves: Vec<SlaveNode>,
     pub master: MasterSurface,
     pub params: ContactParameters,
-    committed: Vec<ContactPointState>,
-    trial: Vec<ContactPointState>,
+    /// Slave surface segments [a, b] as slave indices, the slave body on the left of a -> b
+    /// (needed by the mortar discretization).
+    pub slave_segments: Vec<[usize; 2]>,
+    /// Per slave segment: the slave node before a and after b along the surface, if any.
+    pub(super) slave_neighbours: Vec<[Option<usize>; 2]>,
+    pub(super) committed: Vec<ContactPointState>,
+    pub(super) trial: Vec<ContactPointState>,
     /// Segment lengths at the committed state (arc lengths for slip across segment ends).
     committed_lengths: Vec<f64>,
-    grid: SegmentGrid,
-    ends: Vec<[Vector2<f64>; 2]>,
+    pub(super) grid: SegmentGrid,
+    pub(super) ends: Vec<[Vector2<f64>; 2]>,
+    pub(super) mortar: super::mortar_pair::MortarScratch,
 }
 
 impl ContactPair {
@@ -134,12 +174,33 @@ impl ContactPair {
             committed_lengths,
             grid: SegmentGrid::default(),
             ends: Vec::new(),
+            slave_segments: Vec::new(),
+            slave_neighbours: Vec::new(),
+            mortar: Default::default(),
         };
         // The search structures are built once here so that `closest` works before the first
         // evaluation too.
         pair.ends = pair.master.segments.iter().map(|[a, b]| [pos(*a), pos(*b)]).collect();
         pair.grid.rebuild(&pair.ends, pair.params.search_radius);
         Ok(pair)
+    }
+
+    /// Declares the slave surface: edges [a, b] between slave nodes with the slave body on the
+    /// left of a -> b (open or closed chains), as the mortar discretization needs them.
+    pub fn with_slave_surface(mut self, edges: &[[NodeRef; 2]]) -> Result<Self, FrictionError> {
+        let index = |n: NodeRef| self.slaves.iter().position(|s| s.node == n);
+        let mut segments = Vec::with_capacity(edges.len());
+        for [a, b] in edges {
+            match (index(*a), index(*b)) {
+                (Some(i), Some(j)) if i != j => segments.push([i, j]),
+                _ => return Err(FrictionError::InvalidParameter(format!("contact pair '{}': slave surface edge {a:?} -> {b:?} must join two different slave nodes", self.name))),
+            }
+        }
+        let ending_at = |k: usize| segments.iter().position(|s| s[1] == k);
+        let starting_at = |k: usize| segments.iter().position(|s| s[0] == k);
+        self.slave_neighbours = segments.iter().map(|[a, b]| [ending_at(*a).map(|s| segments[s][0]), starting_at(*b).map(|s| segments[s][1])]).collect();
+        self.slave_segments = segments;
+        Ok(self)
     }
 
     /// The closest master segment within the search radius, unless the point lies past the free
@@ -205,18 +266,29 @@ impl ContactPair {
         SlipOrigin::None
     }
 
-    /// Contact forces for nodes at reference position + displacement `(X, u) = at(node)`,
-    /// appended to `out` for active slave nodes; the trial history is updated. Returns the
-    /// round-off noise of the forces.
-    pub fn evaluate(&mut self, at: impl Fn(NodeRef) -> (Vector2<f64>, Vector2<f64>), with_tangent: bool, out: &mut Vec<ContactContribution>) -> Result<f64, FrictionError> {
+    /// Contact forces for nodes at reference position + displacement, `(X, u, u_committed) =
+    /// at(node)`, appended to `out`; the trial history is updated. Returns the round-off noise
+    /// of the forces.
+    pub fn evaluate(&mut self, at: impl Fn(NodeRef) -> NodeKinematics, with_tangent: bool, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
         let pos = |n: NodeRef| {
-            let (x, u) = at(n);
+            let (x, u, _) = at(n);
             x + u
         };
         self.ends.clear();
         self.ends.extend(self.master.segments.iter().map(|[a, b]| [pos(*a), pos(*b)]));
         let radius = self.params.search_radius;
         self.grid.rebuild(&self.ends, radius);
+        match self.params.discretization {
+            ContactDiscretization::NodeToSegment => self.evaluate_node_to_segment(&at, with_tangent, out),
+            ContactDiscretization::Mortar => self.evaluate_mortar(&at, with_tangent, out),
+        }
+    }
+
+    fn evaluate_node_to_segment(&mut self, at: &impl Fn(NodeRef) -> NodeKinematics, with_tangent: bool, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
+        let pos = |n: NodeRef| {
+            let (x, u, _) = at(n);
+            x + u
+        };
         let mut noise_sq = 0.0;
         for (i, slave) in self.slaves.iter().enumerate() {
             let xs = pos(slave.node);
@@ -232,7 +304,7 @@ impl ContactPair {
                 let p = NtsParameters { penalty_normal: self.params.penalty_normal, penalty_tangential: self.params.penalty_tangential, friction: &self.params.friction, area: slave.area };
                 let (mut x, mut u) = ([0.0; NTS_COORDS], [0.0; NTS_COORDS]);
                 for (k, n) in nodes.iter().enumerate() {
-                    let (xr, un) = at(*n);
+                    let (xr, un, _) = at(*n);
                     (x[2 * k], x[2 * k + 1], u[2 * k], u[2 * k + 1]) = (xr.x, xr.y, un.x, un.y);
                 }
                 let h = NtsState { neighbours: [before.is_some(), after.is_some()], origin, t_t_n: old.t_t, alpha_n: old.alpha, was_slipping: old.status == ContactStatus::Slip };
@@ -252,12 +324,19 @@ impl ContactPair {
                     st.slip = old.slip + r.gamma;
                     st.work = old.work + r.t_t.abs() * r.gamma;
                     st.wear = old.wear + self.params.wear_coefficient * r.t_n * r.gamma;
+                    let (xa, xb) = (pos(a), pos(b));
+                    let e = (xb - xa).normalize();
+                    st.direction = [e.x, e.y];
                     // Forces carry the round-off of eps·|u or X_a − X_b|·penalty·area.
                     let rel = [x[0] - x[4], x[1] - x[5], x[6] - x[4], x[7] - x[5]];
                     let scale = u.iter().chain(&rel).fold(0.0f64, |m, v| m.max(v.abs()));
                     let n = f64::EPSILON * scale * (self.params.penalty_normal + self.params.penalty_tangential) * slave.area;
                     noise_sq += n * n;
-                    out.push(ContactContribution { nodes, forces: r.forces, jacobian });
+                    let c = out.push(&nodes);
+                    c.forces.copy_from_slice(&r.forces);
+                    for (dst, src) in c.jacobian.iter_mut().zip(jacobian.iter().flatten()) {
+                        *dst = *src;
+                    }
                 }
             }
             self.trial[i] = st;
@@ -291,11 +370,11 @@ mod tests {
     }
 
     fn contributions(p: &mut ContactPair, slave: Vector2<f64>) -> usize {
-        let mut out = Vec::new();
+        let mut out = ContactBuffer::default();
         let at = |n: NodeRef| match n {
-            NodeRef::Rigid { node: 0, .. } => (Vector2::new(1.0, 0.0), Vector2::zeros()),
-            NodeRef::Rigid { .. } => (Vector2::zeros(), Vector2::zeros()),
-            NodeRef::Mesh(_) => (slave, Vector2::zeros()),
+            NodeRef::Rigid { node: 0, .. } => (Vector2::new(1.0, 0.0), Vector2::zeros(), Vector2::zeros()),
+            NodeRef::Rigid { .. } => (Vector2::zeros(), Vector2::zeros(), Vector2::zeros()),
+            NodeRef::Mesh(_) => (slave, Vector2::zeros(), Vector2::zeros()),
         };
         p.evaluate(at, false, &mut out).unwrap();
         out.len()

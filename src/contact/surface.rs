@@ -90,6 +90,21 @@ impl SegmentGrid {
         ((p.x / self.cell).floor() as i64, (p.y / self.cell).floor() as i64)
     }
 
+    /// Every segment whose inflated box shares a cell with the box [lo, hi], each once, sorted.
+    pub fn candidates(&self, lo: &Vector2<f64>, hi: &Vector2<f64>, out: &mut Vec<usize>) {
+        out.clear();
+        let (i0, j0) = self.key(lo);
+        let (i1, j1) = self.key(hi);
+        for i in i0..=i1 {
+            for j in j0..=j1 {
+                let start = self.entries.partition_point(|(k, _)| *k < (i, j));
+                out.extend(self.entries[start..].iter().take_while(|(k, _)| *k == (i, j)).map(|(_, s)| *s as usize));
+            }
+        }
+        out.sort_unstable();
+        out.dedup();
+    }
+
     /// Closest segment within `radius` of `p`, if any. Ties (a concave corner) go to the lower
     /// index, so the choice is deterministic.
     pub fn closest(&self, p: &Vector2<f64>, ends: &[[Vector2<f64>; 2]], radius: f64) -> Option<Closest> {

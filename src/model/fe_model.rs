@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::loads::{edge_pressure_forces, Dirichlet, EdgePressure, NodalLoad};
 use crate::fe::assembly::Block;
 use crate::fe::{solid_q4, DofMap, Formulation, Mesh, Q4Geometry, SparsityPattern};
-use crate::contact::{ContactContribution, ContactPair, ContactPointState, NodeRef, RigidTool};
+use crate::contact::{ContactBuffer, ContactPair, ContactPointState, NodeKinematics, NodeRef, RigidTool};
 use crate::fe::solid::Vector8;
 use crate::material::{J2Plasticity, PlasticState};
 use crate::solver::{Evaluation, IncrementalProblem, NonlinearProblem, ProblemError, TangentRef};
@@ -64,7 +64,7 @@ pub struct Model {
     blocks: Vec<Block>,
     pattern: SparsityPattern,
     pattern_version: u64,
-    contact_buffer: Vec<ContactContribution>,
+    contact_buffer: ContactBuffer,
     /// Element blocks first, then one block per pressure edge, then one per constrained dof.
     pressure_block_start: usize,
     constraint_block_start: usize,
@@ -172,7 +172,7 @@ impl Model {
             pressure_block_start,
             rigid_tools: Vec::new(),
             contacts: Vec::new(),
-            contact_buffer: Vec::new(),
+            contact_buffer: ContactBuffer::default(),
             trial_tool_forces: Vec::new(),
             trial_max_penetration: 0.0,
             contact_time: std::time::Duration::ZERO,
@@ -374,20 +374,21 @@ impl NonlinearProblem for Model {
             }
         }
 
-        for c in &self.contact_buffer {
-            let dofs = contact_dofs(&c.nodes);
-            for (i, d) in dofs.iter().enumerate() {
-                if let Some(d) = d {
-                    self.trial_residual[*d] -= c.forces[i];
+        for c in self.contact_buffer.iter() {
+            let n = c.coordinates();
+            for i in 0..n {
+                if let Some(d) = c.dof(i) {
+                    self.trial_residual[d] -= c.forces[i];
                 }
                 external_sq += c.forces[i] * c.forces[i];
             }
             if with_tangent {
-                for (i, r) in dofs.iter().enumerate() {
-                    let Some(r) = r.filter(|r| !self.dofs.is_constrained(*r)) else { continue };
-                    for (j, col) in dofs.iter().enumerate() {
-                        if let Some(col) = col {
-                            self.pattern.add_entry(r, *col, -c.jacobian[i][j], &mut self.tangent_values);
+                for i in 0..n {
+                    let Some(r) = c.dof(i).filter(|r| !self.dofs.is_constrained(*r)) else { continue };
+                    for j in 0..n {
+                        let v = c.jacobian[i * n + j];
+                        if let (Some(col), true) = (c.dof(j), v != 0.0) {
+                            self.pattern.add_entry(r, col, -v, &mut self.tangent_values);
                         }
                     }
                 }
@@ -411,24 +412,18 @@ impl NonlinearProblem for Model {
     }
 }
 
-/// Global dofs of the coordinates of a contact element (none for rigid-tool nodes).
-fn contact_dofs(nodes: &[NodeRef; 5]) -> [Option<usize>; crate::contact::node_to_segment::NTS_COORDS] {
-    let mut d = [None; crate::contact::node_to_segment::NTS_COORDS];
-    for (k, n) in nodes.iter().enumerate() {
-        if let NodeRef::Mesh(i) = n {
-            d[2 * k] = Some(2 * i);
-            d[2 * k + 1] = Some(2 * i + 1);
-        }
-    }
-    d
-}
-
 impl Model {
-    /// (reference position, trial displacement) of a contact node.
-    fn trial_position(&self, n: NodeRef) -> (Vector2<f64>, Vector2<f64>) {
+    /// (reference position, trial displacement, committed displacement) of a contact node.
+    fn trial_position(&self, n: NodeRef) -> NodeKinematics {
         match n {
-            NodeRef::Mesh(i) => (self.mesh.nodes[i], Vector2::new(self.trial_u[2 * i], self.trial_u[2 * i + 1])),
-            NodeRef::Rigid { tool, node } => (self.rigid_tools[tool].nodes[node], self.rigid_tools[tool].displacement(self.trial_time)),
+            NodeRef::Mesh(i) => {
+                let c = &self.committed.displacement;
+                (self.mesh.nodes[i], Vector2::new(self.trial_u[2 * i], self.trial_u[2 * i + 1]), Vector2::new(c[2 * i], c[2 * i + 1]))
+            }
+            NodeRef::Rigid { tool, node } => {
+                let t = &self.rigid_tools[tool];
+                (t.nodes[node], t.displacement(self.trial_time), t.displacement(self.committed.time))
+            }
         }
     }
 
@@ -458,21 +453,22 @@ impl Model {
             *f = Vector2::zeros();
         }
         let mut grow = false;
-        for c in &buffer {
+        for c in buffer.iter() {
             for (k, n) in c.nodes.iter().enumerate() {
                 if let NodeRef::Rigid { tool, .. } = n {
                     self.trial_tool_forces[*tool] += Vector2::new(c.forces[2 * k], c.forces[2 * k + 1]);
                 }
             }
             if with_tangent {
-                let dofs = contact_dofs(&c.nodes);
-                let cols = dofs.iter().flatten();
-                let missing = cols.clone().filter_map(|d| self.dofs.row(*d)).any(|r| cols.clone().any(|col| !self.pattern.contains(r, *col)));
+                let cols = (0..c.coordinates()).filter_map(|k| c.dof(k));
+                let missing = cols.clone().filter_map(|d| self.dofs.row(d)).any(|r| cols.clone().any(|col| !self.pattern.contains(r, col)));
                 if missing {
                     // Only the element's own couplings: blocks widened to the master nodes a few
                     // segments either way re-analyse the pattern less often but fill the LU more
                     // (BUT, 30 mm: 19.0 s as is; 2 segments 20.0 s, 4 23.4 s, 8 31.8 s, measured).
-                    let cols: Vec<usize> = cols.copied().collect();
+                    let mut cols: Vec<usize> = cols.collect();
+                    cols.sort_unstable();
+                    cols.dedup();
                     let rows = cols.iter().map(|d| self.dofs.row(*d)).collect();
                     self.committed.coupling_blocks.push(cols.clone());
                     self.blocks.push(crate::fe::assembly::Block { rows, cols });

@@ -24,7 +24,7 @@
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use crate::contact::{ContactPair, ContactParameters, ContactPointState, ContactStatus, FrictionLaw, MasterSurface, NodeRef, ProfilePiece, RigidMotion, RigidTool, SlaveNode};
+use crate::contact::{ContactDiscretization, ContactPair, ContactParameters, ContactPointState, ContactStatus, FrictionLaw, MasterSurface, NodeRef, ProfilePiece, RigidMotion, RigidTool, SlaveNode};
 use crate::fe::{Formulation, Mesh, Spacing};
 use crate::material::J2Plasticity;
 use crate::model::{Amplitude, Dirichlet, EdgePressure, Model};
@@ -103,6 +103,7 @@ impl Default for BendingUnderTensionConfig {
                 friction: FrictionLaw { mu0: 0.078, ..Default::default() },
                 wear_coefficient: 1.0,
                 search_radius: 0.5,
+                discretization: ContactDiscretization::NodeToSegment,
             },
             // Contact residuals stall near 1e-7 of the force scale (stick/slip and segment flips
             // of single nodes); 1e-6 of 1.2 kN is a force error of about 1 mN.
@@ -322,14 +323,16 @@ pub fn build(config: &BendingUnderTensionConfig) -> Result<BendingUnderTension, 
     let die_tool = model.add_rigid_tool(die);
     let die_slaves = (0..n_die).map(|k| SlaveNode { node: NodeRef::Rigid { tool: die_tool, node: k }, area: die_tributary[k] }).collect();
     let master = |edges: &[[usize; 2]]| MasterSurface::new(edges.iter().map(|[a, b]| [NodeRef::Mesh(*a), NodeRef::Mesh(*b)]).collect());
-    let die_pair = ContactPair::new("die_on_sheet", die_slaves, master(&bottom), c.contact.clone(), |n| model.node_position(n)).map_err(mesh_err)?;
+    let die_edges: Vec<[NodeRef; 2]> = (1..n_die).map(|k| [NodeRef::Rigid { tool: die_tool, node: k - 1 }, NodeRef::Rigid { tool: die_tool, node: k }]).collect();
+    let die_pair = ContactPair::new("die_on_sheet", die_slaves, master(&bottom), c.contact.clone(), |n| model.node_position(n)).and_then(|p| p.with_slave_surface(&die_edges)).map_err(mesh_err)?;
     let die_pair = model.add_contact(die_pair)?;
 
     let mut bh_nodes: Vec<(usize, f64)> = bh_tributary;
     bh_nodes.sort_by(|a, b| model.mesh.nodes[a.0].x.total_cmp(&model.mesh.nodes[b.0].x));
     let blank_holder_x = bh_nodes.iter().map(|(n, _)| model.mesh.nodes[*n].x).collect();
     let bh_slaves = bh_nodes.iter().map(|(n, a)| SlaveNode { node: NodeRef::Mesh(*n), area: *a }).collect();
-    let bh_pair = ContactPair::new("blank_holder_on_sheet", bh_slaves, master(&top), c.contact.clone(), |n| model.node_position(n)).map_err(mesh_err)?;
+    let bh_edges: Vec<[NodeRef; 2]> = bh_bottom_edges.iter().map(|[a, b]| [NodeRef::Mesh(*a), NodeRef::Mesh(*b)]).collect();
+    let bh_pair = ContactPair::new("blank_holder_on_sheet", bh_slaves, master(&top), c.contact.clone(), |n| model.node_position(n)).and_then(|p| p.with_slave_surface(&bh_edges)).map_err(mesh_err)?;
     let blank_holder_pair = model.add_contact(bh_pair)?;
     debug_assert!(pulled.iter().all(|n| *n < n_sheet_nodes));
     Ok(BendingUnderTension {
@@ -339,16 +342,15 @@ pub fn build(config: &BendingUnderTensionConfig) -> Result<BendingUnderTension, 
 }
 
 impl ButLayout {
-    /// Horizontal force of the contact at slave `i` of pair `k` on the sheet: A·t_T·e_x, with e
-    /// the current direction of the master segment (the friction force on the master).
+    /// Horizontal friction force of the contact at slave `i` of pair `k` on the sheet:
+    /// A·t_T·direction_x.
     fn friction_force_x(&self, m: &Model, k: usize, i: usize) -> f64 {
         let pair = &m.contacts()[k];
         let st = &pair.states()[i];
-        let Some((seg, _)) = st.reference.filter(|_| st.status != ContactStatus::Open) else { return 0.0 };
-        let [a, b] = pair.master.segments[seg];
-        let (xa, xb) = (m.node_position(a), m.node_position(b));
-        let e = (xb - xa).normalize();
-        pair.slaves[i].area * st.t_t * e.x
+        if st.status == ContactStatus::Open {
+            return 0.0;
+        }
+        pair.slaves[i].area * st.t_t * st.direction[0]
     }
 
     pub fn outputs(&self, m: &Model) -> ButOutputs {

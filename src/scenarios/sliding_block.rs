@@ -168,7 +168,10 @@ pub fn build(config: &SlidingBlockConfig) -> Result<SlidingBlock, ProblemError> 
     let area_of = |n: usize| tributary.iter().find(|(m, _)| *m == n).map(|(_, a)| *a).unwrap();
     let slave_areas: Vec<f64> = slave_nodes.iter().map(|n| area_of(*n)).collect();
     let slaves = slave_nodes.iter().zip(&slave_areas).map(|(n, a)| SlaveNode { node: NodeRef::Mesh(*n), area: *a }).collect();
-    let pair = ContactPair::new("block_on_surface", slaves, master, c.contact.clone(), |n| model.node_position(n)).map_err(|e| ProblemError::Other(e.to_string()))?;
+    let bottom: Vec<[NodeRef; 2]> = model.mesh.edge_sets["bottom"].iter().map(|[a, b]| [NodeRef::Mesh(*a), NodeRef::Mesh(*b)]).collect();
+    let pair = ContactPair::new("block_on_surface", slaves, master, c.contact.clone(), |n| model.node_position(n))
+        .and_then(|p| p.with_slave_surface(&bottom))
+        .map_err(|e| ProblemError::Other(e.to_string()))?;
     model.add_contact(pair)?;
     Ok(SlidingBlock { model, layout: BlockLayout { config: config.clone(), pulled, slave_nodes, slave_areas } })
 }

@@ -1,0 +1,259 @@
+//! Segment-to-segment (mortar) contact kinematics in 2D, after Yang, Laursen & Meng (2005) and
+//! Popp et al. (2009): the contact integrals are taken over the slave surface against the master
+//! surface projected onto it, and condensed onto the slave nodes.
+//!
+//! One mortar segment is the overlap of a slave segment a -> b (slave body on its left) with one
+//! master segment c -> d (master body on its left). On the slave segment
+//!   x_s(ξ) = (1 − ξ)·x_a + ξ·x_b,  ñ(ξ) = (1 − ξ)·n_a + ξ·n_b,  ν = ñ/|ñ|,
+//! with n_a, n_b the averaged outward nodal normals of the slave surface (continuous over the
+//! slave nodes). The master nodes are projected onto the slave segment along ñ (ξ_c, ξ_d); the
+//! overlap is [max(0, min ξ), min(1, max ξ)]. At each Gauss point of the overlap the ray
+//! x_s(ξ) + λ·ν meets the master segment at x_m(η), and
+//!   gap            g  = (x_m(η) − x_s(ξ))·ν           (< 0: penetration)
+//!   relative slip  Δ  = (Δx_s(ξ) − Δx_m(η))·τ_j,      Δx = x − x_committed, τ_j = (−n_j,y, n_j,x)
+//! so the segment adds, for its slave nodes j = a, b,
+//!   weighted gap   g̃_j += ∫ N_j·g dΓ,     weighted slip  s̃_j += ∫ N_j·Δ dΓ.
+//! The slip is the relative displacement of the material points that face each other now: it
+//! needs no path over master segments and is the same whichever segment a node faces.
+//!
+//! The function is written once for any `Real`: with second-order dual numbers over the free
+//! coordinates it gives the value, gradient and Hessian of the integrals, which make the exact
+//! tangent of the nodal penalty forces (see `pair`).
+
+use super::Real;
+
+/// Coordinates of one mortar segment: slave nodes [previous, a, b, next], master nodes [c, d]
+/// (x and y of each).
+pub const MORTAR_COORDS: usize = 12;
+/// Node slots within the mortar segment's coordinates.
+pub const SLOT_PREV: usize = 0;
+pub const SLOT_A: usize = 1;
+pub const SLOT_B: usize = 2;
+pub const SLOT_NEXT: usize = 3;
+pub const SLOT_C: usize = 4;
+pub const SLOT_D: usize = 5;
+
+/// Three-point Gauss–Legendre rule on [0, 1]: exact for the polynomial part of N_j·g of degree
+/// up to 5 (the gap is linear along a straight pair, the normal field adds a smooth rational
+/// factor).
+const GAUSS: [(f64, f64); 3] = [(0.112_701_665_379_258_3, 5.0 / 18.0), (0.5, 8.0 / 18.0), (0.887_298_334_620_741_7, 5.0 / 18.0)];
+
+/// Integrals of one mortar segment for slave nodes [a, b].
+#[derive(Clone, Copy, Debug)]
+pub struct MortarIntegrals<T> {
+    /// ∫ N_j·g dΓ [mm²].
+    pub gap: [T; 2],
+    /// ∫ N_j·Δ dΓ [mm²].
+    pub slip: [T; 2],
+    /// ∫ N_j dΓ over the overlap [mm] (real part).
+    pub overlap: [f64; 2],
+    /// Unit slave nodal tangents τ_a, τ_b (real part): friction acts on the master along them.
+    pub tangent: [[f64; 2]; 2],
+}
+
+fn cross<T: Real>(a: (T, T), b: (T, T)) -> T {
+    a.0 * b.1 - a.1 * b.0
+}
+
+/// Unit outward normal (t_y, −t_x)/|t| of a segment with its body on the left.
+fn outward<T: Real>(t: (T, T)) -> (T, T) {
+    let l = (t.0 * t.0 + t.1 * t.1).sqrt();
+    (t.1 / l, -t.0 / l)
+}
+
+fn average<T: Real>(a: (T, T), b: (T, T)) -> (T, T) {
+    let (x, y) = (a.0 + b.0, a.1 + b.1);
+    let l = (x * x + y * y).sqrt();
+    (x / l, y / l)
+}
+
+fn pick<T: Real>(take_first: bool, a: T, b: T) -> T {
+    if take_first {
+        a
+    } else {
+        b
+    }
+}
+
+/// ξ where the ray of the slave normal field through x_s(ξ) passes through `x`:
+/// f(ξ) = (x − x_a − ξ·t) × (n_a + ξ·(n_b − n_a)) = 0, a quadratic. Newton on the real parts,
+/// then two steps in `T`: each Newton step doubles the order of exact derivatives, so two give
+/// exact first and second derivatives of the root.
+fn project_on_slave<T: Real>(x: (T, T), pa: (T, T), t: (T, T), na: (T, T), nb: (T, T)) -> Option<T> {
+    let m = (nb.0 - na.0, nb.1 - na.1);
+    let f = |xi: T| cross((x.0 - pa.0 - t.0 * xi, x.1 - pa.1 - t.1 * xi), (na.0 + m.0 * xi, na.1 + m.1 * xi));
+    let df = |xi: T| cross((-t.0, -t.1), (na.0 + m.0 * xi, na.1 + m.1 * xi)) + cross((x.0 - pa.0 - t.0 * xi, x.1 - pa.1 - t.1 * xi), m);
+    let l2 = t.0.re() * t.0.re() + t.1.re() * t.1.re();
+    let mut xi = ((x.0.re() - pa.0.re()) * t.0.re() + (x.1.re() - pa.1.re()) * t.1.re()) / l2;
+    for _ in 0..30 {
+        let x = T::from(xi);
+        let step = f(x).re() / df(x).re();
+        xi -= step;
+        if !xi.is_finite() {
+            return None;
+        }
+        if step.abs() <= 1e-15 * (1.0 + xi.abs()) {
+            break;
+        }
+    }
+    let mut r = T::from(xi);
+    for _ in 0..2 {
+        r -= f(r) / df(r);
+    }
+    r.re().is_finite().then_some(r)
+}
+
+/// The mortar segment of slave a -> b and master c -> d for reference coordinates `x_ref`,
+/// displacements `u` and committed displacements `u_n` (slot order, see `SLOT_*`);
+/// `neighbours` says whether the previous and next slave nodes exist (else ignored). `None`
+/// when the segments do not face each other or do not overlap.
+///
+/// Positions are formed relative to node a's reference position, (X_i − X_a) + u_i, so that the
+/// gaps carry the round-off of the local distances rather than of absolute coordinates.
+pub fn mortar_segment<T: Real>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COORDS], u_n: &[f64; MORTAR_COORDS], neighbours: [bool; 2]) -> Option<MortarIntegrals<T>> {
+    let p = |i: usize| (u[2 * i] + (x_ref[2 * i] - x_ref[2 * SLOT_A]), u[2 * i + 1] + (x_ref[2 * i + 1] - x_ref[2 * SLOT_A + 1]));
+    let du = |i: usize| (u[2 * i] - u_n[2 * i], u[2 * i + 1] - u_n[2 * i + 1]);
+    let (pa, pb, pc, pd) = (p(SLOT_A), p(SLOT_B), p(SLOT_C), p(SLOT_D));
+    let ts = (pb.0 - pa.0, pb.1 - pa.1);
+    let tm = (pd.0 - pc.0, pd.1 - pc.1);
+    let ns = outward(ts);
+    let nm = outward(tm);
+    // Only surfaces that face each other touch (this also keeps the far side of a thin sheet out).
+    if ns.0.re() * nm.0.re() + ns.1.re() * nm.1.re() >= 0.0 {
+        return None;
+    }
+    let na = if neighbours[0] {
+        let pp = p(SLOT_PREV);
+        average(outward((pa.0 - pp.0, pa.1 - pp.1)), ns)
+    } else {
+        ns
+    };
+    let nb = if neighbours[1] {
+        let pn = p(SLOT_NEXT);
+        average(ns, outward((pn.0 - pb.0, pn.1 - pb.1)))
+    } else {
+        ns
+    };
+    let xi_c = project_on_slave(pc, pa, ts, na, nb)?;
+    let xi_d = project_on_slave(pd, pa, ts, na, nb)?;
+    let c_first = xi_c.re() <= xi_d.re();
+    let (lo_m, hi_m) = (pick(c_first, xi_c, xi_d), pick(c_first, xi_d, xi_c));
+    let lo = pick(lo_m.re() > 0.0, lo_m, T::from(0.0));
+    let hi = pick(hi_m.re() < 1.0, hi_m, T::from(1.0));
+    if hi.re() - lo.re() <= 1e-12 {
+        return None;
+    }
+    let ls = (ts.0 * ts.0 + ts.1 * ts.1).sqrt();
+    let tau = [(-na.1, na.0), (-nb.1, nb.0)];
+    let zero = T::from(0.0);
+    let mut out = MortarIntegrals { gap: [zero; 2], slip: [zero; 2], overlap: [0.0; 2], tangent: [[-na.1.re(), na.0.re()], [-nb.1.re(), nb.0.re()]] };
+    let (dua, dub, duc, dud) = (du(SLOT_A), du(SLOT_B), du(SLOT_C), du(SLOT_D));
+    let denom_m = |nu: (T, T)| cross(tm, nu);
+    for (zeta, w) in GAUSS {
+        let xi = lo + (hi - lo) * zeta;
+        let wk = (hi - lo) * ls * w;
+        let xs = (pa.0 + ts.0 * xi, pa.1 + ts.1 * xi);
+        let nt = (na.0 + (nb.0 - na.0) * xi, na.1 + (nb.1 - na.1) * xi);
+        let nl = (nt.0 * nt.0 + nt.1 * nt.1).sqrt();
+        let nu = (nt.0 / nl, nt.1 / nl);
+        let eta = cross((xs.0 - pc.0, xs.1 - pc.1), nu) / denom_m(nu);
+        let xm = (pc.0 + tm.0 * eta, pc.1 + tm.1 * eta);
+        let g = (xm.0 - xs.0) * nu.0 + (xm.1 - xs.1) * nu.1;
+        let one = T::from(1.0);
+        let dus = (dua.0 * (one - xi) + dub.0 * xi, dua.1 * (one - xi) + dub.1 * xi);
+        let dum = (duc.0 * (one - eta) + dud.0 * eta, duc.1 * (one - eta) + dud.1 * eta);
+        let rel = (dus.0 - dum.0, dus.1 - dum.1);
+        let shape = [one - xi, xi];
+        for j in 0..2 {
+            let wn = wk * shape[j];
+            out.gap[j] += wn * g;
+            out.slip[j] += wn * (rel.0 * tau[j].0 + rel.1 * tau[j].1);
+            out.overlap[j] += wn.re();
+        }
+    }
+    Some(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use num_dual::Dual2SVec64;
+
+    /// Slave a -> b on y = 0 from x = 0 to x = 1 (body above, on the left), neighbours continuing
+    /// the line; master c -> d a distance `gap` below, walked in −x (body below).
+    fn flat(gap: f64) -> [f64; MORTAR_COORDS] {
+        [-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 2.0, 0.0, 0.7, -gap, -0.3, -gap]
+    }
+
+    #[test]
+    fn flat_overlap_integrates_a_uniform_gap_exactly() {
+        // Master node c projects to ξ = 0.7, d to ξ = −0.3 (before a): overlap [0, 0.7].
+        // ∫ N_a g over it = g·∫_0^0.7 (1−ξ)dξ = g·0.455, ∫ N_b g = g·0.245 (exact).
+        let x = flat(0.01);
+        let r = mortar_segment::<f64>(&x, &[0.0; MORTAR_COORDS], &[0.0; MORTAR_COORDS], [true, true]).unwrap();
+        // Positive gap: the master lies 0.01 below, along the slave's outward normal (down).
+        assert!((r.gap[0] - 0.01 * 0.455).abs() < 1e-15, "{:?}", r.gap);
+        assert!((r.gap[1] - 0.01 * 0.245).abs() < 1e-15, "{:?}", r.gap);
+        assert!((r.overlap[0] + r.overlap[1] - 0.7).abs() < 1e-14);
+    }
+
+    #[test]
+    fn slip_is_the_weighted_relative_displacement() {
+        // Master moved by +0.1 in x since the committed state, slave fixed: Δ·τ with τ = slave
+        // direction (1, 0): relative slip (0 − 0.1)·1 = −0.1 at every point.
+        let x = flat(0.0);
+        let mut u = [0.0; MORTAR_COORDS];
+        u[2 * SLOT_C] = 0.1;
+        u[2 * SLOT_D] = 0.1;
+        let r = mortar_segment::<f64>(&x, &u, &[0.0; MORTAR_COORDS], [true, true]).unwrap();
+        assert!((r.slip[0] / r.overlap[0] + 0.1).abs() < 1e-14 && (r.slip[1] / r.overlap[1] + 0.1).abs() < 1e-14);
+    }
+
+    #[test]
+    fn second_derivatives_match_central_differences_of_the_gradient() {
+        // A curved slave (neighbours bent by 0.1 rad) over an inclined master: the Hessian of
+        // φ = Σ λ_j·g̃_j + μ_j·s̃_j from Dual2 against central differences of its Dual gradient,
+        // h = 1e-6: agreement to 1e-6 relative to the largest entry.
+        let x = [-1.0, 0.1, 0.0, 0.0, 1.0, 0.0, 2.0, 0.1, 0.8, -0.05, -0.3, -0.02];
+        let u0 = [0.01, -0.02, 0.003, 0.001, -0.002, 0.004, 0.0, 0.01, 0.02, 0.01, -0.01, 0.0];
+        let un = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.03, 0.0, -0.05, 0.01];
+        let (lam, mu) = ([3.0, -2.0], [0.7, 1.3]);
+        let phi = |u: &[Dual2SVec64<MORTAR_COORDS>; MORTAR_COORDS]| {
+            let r = mortar_segment(&x, u, &un, [true, true]).unwrap();
+            r.gap[0] * lam[0] + r.gap[1] * lam[1] + r.slip[0] * mu[0] + r.slip[1] * mu[1]
+        };
+        let seed = |u: [f64; MORTAR_COORDS]| std::array::from_fn(|i| Dual2SVec64::<MORTAR_COORDS>::from_re(u[i]).derivative(i));
+        let grad = |u: [f64; MORTAR_COORDS]| phi(&seed(u)).v1.unwrap_generic(nalgebra::U1, nalgebra::Const::<MORTAR_COORDS>);
+        let hess = phi(&seed(u0)).v2.unwrap_generic(nalgebra::Const::<MORTAR_COORDS>, nalgebra::Const::<MORTAR_COORDS>);
+        // The gradient itself against differences of the value.
+        let value = |u: [f64; MORTAR_COORDS]| phi(&seed(u)).re;
+        let g0 = grad(u0);
+        let h = 1e-6;
+        let (mut worst, mut largest) = (0.0f64, 0.0f64);
+        let (mut worst_g, mut largest_g) = (0.0f64, 0.0f64);
+        for k in 0..MORTAR_COORDS {
+            let (mut up, mut um) = (u0, u0);
+            up[k] += h;
+            um[k] -= h;
+            let fd = (grad(up) - grad(um)) / (2.0 * h);
+            for i in 0..MORTAR_COORDS {
+                worst = worst.max((fd[i] - hess[(i, k)]).abs());
+                largest = largest.max(hess[(i, k)].abs());
+            }
+            let fdg = (value(up) - value(um)) / (2.0 * h);
+            worst_g = worst_g.max((fdg - g0[k]).abs());
+            largest_g = largest_g.max(g0[k].abs());
+        }
+        assert!(worst < 1e-6 * largest, "Hessian error {worst:e} of {largest:e}");
+        assert!(worst_g < 1e-6 * largest_g, "gradient error {worst_g:e} of {largest_g:e}");
+    }
+
+    #[test]
+    fn surfaces_that_do_not_face_each_other_do_not_touch() {
+        let mut x = flat(0.01);
+        // Master walked the other way: its body is above, like the slave's.
+        x.swap(8, 10);
+        x.swap(9, 11);
+        assert!(mortar_segment::<f64>(&x, &[0.0; MORTAR_COORDS], &[0.0; MORTAR_COORDS], [true, true]).is_none());
+    }
+}

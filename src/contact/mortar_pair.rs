@@ -1,0 +1,422 @@
+//! Mortar contact condensed onto the slave nodes of a pair (Popp et al. 2009, penalty form as
+//! Fischer & Wriggers 2005):
+//!   weighted gap   g̃_j = Σ_segments ∫ N_j·g dΓ,   pressure  t_N,j = eps_N·<−g̃_j>/A_j,
+//!   weighted slip  s̃_j = Σ_segments ∫ N_j·Δ dΓ,   Δs_j = s̃_j/A_j,
+//! with A_j the slave node's tributary length. At each slave node the report's frictional return
+//! mapping turns the trial traction t_T,n + eps_T·Δs_j into t_T,j (mu(alpha), stick or slip), and
+//! Archard wear grows by (K/H)·t_N,j·γ_j. The contact forces are
+//!   f = Σ_j t_N,j·∇g̃_j − t_T,j·∇s̃_j
+//! (the normal part is the gradient of Σ_j eps_N·<−g̃_j>²/(2·A_j)), and their tangent
+//!   K = Σ_j [∇g̃_j ⊗ ∇t_N,j − ∇s̃_j ⊗ ∇t_T,j] + ∇²(Σ_j t_N,j·g̃_j − t_T,j·s̃_j)|_{t frozen}.
+//! The second term is the Hessian of one scalar per mortar segment: dual numbers of second order
+//! over the segment's free coordinates (4 for a rigid slave, 8 for a rigid master, else 12) give
+//! it exactly; the first term is a rank-two update per slave node.
+//!
+//! A uniform contact pressure passes between non-matching meshes exactly (the contact patch
+//! test), because every slave node weighs the gap over its whole support.
+
+use nalgebra::{Const, U1};
+use num_dual::{Dual2SVec64, DualSVec64};
+
+use super::contribution::ContactBuffer;
+use super::friction::FrictionError;
+use super::mortar::{mortar_segment, MortarIntegrals, MORTAR_COORDS, SLOT_A};
+use super::pair::{ContactPair, ContactPointState, ContactStatus, NodeKinematics};
+use super::surface::NodeRef;
+
+/// Sparse gradient over node coordinates.
+type Gradient = Vec<(NodeRef, [f64; 2])>;
+
+fn add_to(g: &mut Gradient, node: NodeRef, v: [f64; 2]) {
+    match g.iter_mut().find(|(n, _)| *n == node) {
+        Some((_, w)) => {
+            w[0] += v[0];
+            w[1] += v[1];
+        }
+        None => g.push((node, v)),
+    }
+}
+
+/// Work arrays of the mortar evaluation, kept between evaluations (no allocation once warm).
+#[derive(Clone, Debug, Default)]
+pub struct MortarScratch {
+    /// (slave segment, master segment) pairs that overlap in the last evaluation.
+    pairs: Vec<(usize, usize)>,
+    candidates: Vec<usize>,
+    gap: Vec<f64>,
+    slip: Vec<f64>,
+    overlap: Vec<f64>,
+    tangent: Vec<[f64; 2]>,
+    /// Largest coordinate difference or displacement met by each slave node [mm] (round-off).
+    scale: Vec<f64>,
+    /// Active nodes' pressure, tangential traction and d t_T / d(t_trial, t_N).
+    active: Vec<bool>,
+    t_n: Vec<f64>,
+    t_t: Vec<f64>,
+    dt_t: Vec<[f64; 2]>,
+    grad_gap: Vec<Gradient>,
+    grad_slip: Vec<Gradient>,
+    nodes: Vec<NodeRef>,
+}
+
+impl MortarScratch {
+    fn reset(&mut self, n: usize) {
+        self.pairs.clear();
+        for v in [&mut self.gap, &mut self.slip, &mut self.overlap, &mut self.scale, &mut self.t_n, &mut self.t_t] {
+            v.clear();
+            v.resize(n, 0.0);
+        }
+        self.tangent.clear();
+        self.tangent.resize(n, [0.0; 2]);
+        self.active.clear();
+        self.active.resize(n, false);
+        self.dt_t.clear();
+        self.dt_t.resize(n, [0.0; 2]);
+        self.grad_gap.resize_with(n, Vec::new);
+        self.grad_slip.resize_with(n, Vec::new);
+        self.grad_gap.iter_mut().chain(self.grad_slip.iter_mut()).for_each(|g| g.clear());
+    }
+}
+
+/// Value gradients of [g̃_a, g̃_b, s̃_a, s̃_b] and the Hessian of φ = Σ λ_j·g̃_j + μ_j·s̃_j of one
+/// mortar segment, in its 12 coordinates.
+struct SegmentDerivatives {
+    grad: [[f64; MORTAR_COORDS]; 4],
+    hessian: [[f64; MORTAR_COORDS]; MORTAR_COORDS],
+}
+
+fn outputs<T: Copy>(r: &MortarIntegrals<T>) -> [T; 4] {
+    [r.gap[0], r.gap[1], r.slip[0], r.slip[1]]
+}
+
+/// Derivatives over the coordinates `free` (the others are constants).
+fn segment_derivatives<const N: usize>(free: [usize; N], x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], nb: [bool; 2], weights: [f64; 4], hessian: bool) -> Option<SegmentDerivatives> {
+    let mut d = SegmentDerivatives { grad: [[0.0; MORTAR_COORDS]; 4], hessian: [[0.0; MORTAR_COORDS]; MORTAR_COORDS] };
+    if hessian {
+        let ud: [Dual2SVec64<N>; MORTAR_COORDS] = std::array::from_fn(|i| match free.iter().position(|f| *f == i) {
+            Some(k) => Dual2SVec64::from_re(u[i]).derivative(k),
+            None => Dual2SVec64::from_re(u[i]),
+        });
+        let r = mortar_segment(x, &ud, un, nb)?;
+        let o = outputs(&r);
+        let mut phi = Dual2SVec64::<N>::from_re(0.0);
+        for (q, v) in o.iter().enumerate() {
+            let g = v.v1.clone().unwrap_generic(U1, Const::<N>);
+            for (k, f) in free.iter().enumerate() {
+                d.grad[q][*f] = g[k];
+            }
+            phi += *v * weights[q];
+        }
+        let h = phi.v2.unwrap_generic(Const::<N>, Const::<N>);
+        for (k, fk) in free.iter().enumerate() {
+            for (l, fl) in free.iter().enumerate() {
+                d.hessian[*fk][*fl] = h[(k, l)];
+            }
+        }
+    } else {
+        let ud: [DualSVec64<N>; MORTAR_COORDS] = std::array::from_fn(|i| match free.iter().position(|f| *f == i) {
+            Some(k) => DualSVec64::from_re(u[i]).derivative(k),
+            None => DualSVec64::from_re(u[i]),
+        });
+        let r = mortar_segment(x, &ud, un, nb)?;
+        for (q, v) in outputs(&r).iter().enumerate() {
+            let g = v.eps.clone().unwrap_generic(Const::<N>, U1);
+            for (k, f) in free.iter().enumerate() {
+                d.grad[q][*f] = g[k];
+            }
+        }
+    }
+    Some(d)
+}
+
+const SLAVE_FREE: [usize; 8] = [0, 1, 2, 3, 4, 5, 6, 7];
+const MASTER_FREE: [usize; 4] = [8, 9, 10, 11];
+const ALL_FREE: [usize; 12] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11];
+
+impl ContactPair {
+    /// Slave indices [previous, a, b, next] of slave segment k (a missing neighbour repeats a / b).
+    fn segment_slaves(&self, k: usize) -> ([usize; 4], [bool; 2]) {
+        let [a, b] = self.slave_segments[k];
+        let [p, n] = self.slave_neighbours[k];
+        ([p.unwrap_or(a), a, b, n.unwrap_or(b)], [p.is_some(), n.is_some()])
+    }
+
+    fn segment_nodes(&self, k: usize, m: usize) -> ([NodeRef; 6], [bool; 2]) {
+        let (s, nb) = self.segment_slaves(k);
+        let [c, d] = self.master.segments[m];
+        ([self.slaves[s[0]].node, self.slaves[s[1]].node, self.slaves[s[2]].node, self.slaves[s[3]].node, c, d], nb)
+    }
+
+    pub(super) fn evaluate_mortar(&mut self, at: &impl Fn(NodeRef) -> NodeKinematics, with_tangent: bool, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
+        if self.slave_segments.is_empty() && !self.slaves.is_empty() {
+            return Err(FrictionError::InvalidParameter(format!("contact pair '{}': mortar contact needs the slave surface's segments", self.name)));
+        }
+        let n = self.slaves.len();
+        let mut s = std::mem::take(&mut self.mortar);
+        s.reset(n);
+        let gather = |nodes: &[NodeRef; 6]| {
+            let (mut x, mut u, mut un) = ([0.0; MORTAR_COORDS], [0.0; MORTAR_COORDS], [0.0; MORTAR_COORDS]);
+            for (k, node) in nodes.iter().enumerate() {
+                let (xr, ud, uc) = at(*node);
+                (x[2 * k], x[2 * k + 1], u[2 * k], u[2 * k + 1], un[2 * k], un[2 * k + 1]) = (xr.x, xr.y, ud.x, ud.y, uc.x, uc.y);
+            }
+            (x, u, un)
+        };
+        let radius = self.params.search_radius;
+        // Pass 1: the integrals, plain f64.
+        for k in 0..self.slave_segments.len() {
+            let [a, b] = self.slave_segments[k];
+            let pos = |j: usize| {
+                let (x, u, _) = at(self.slaves[j].node);
+                x + u
+            };
+            let (xa, xb) = (pos(a), pos(b));
+            self.grid.candidates(&xa.inf(&xb), &xa.sup(&xb), &mut s.candidates);
+            for ci in 0..s.candidates.len() {
+                let m = s.candidates[ci];
+                let (nodes, nb) = self.segment_nodes(k, m);
+                let (x, u, un) = gather(&nodes);
+                let Some(r) = mortar_segment::<f64>(&x, &u, &un, nb) else { continue };
+                let length = r.overlap[0] + r.overlap[1];
+                // Facing surface farther than the search radius: not this contact.
+                if ((r.gap[0] + r.gap[1]) / length).abs() > radius {
+                    continue;
+                }
+                let scale = (0..MORTAR_COORDS).map(|i| u[i].abs().max((x[i] - x[2 * SLOT_A + i % 2]).abs())).fold(0.0, f64::max);
+                for (q, j) in [a, b].into_iter().enumerate() {
+                    s.gap[j] += r.gap[q];
+                    s.slip[j] += r.slip[q];
+                    s.overlap[j] += r.overlap[q];
+                    s.tangent[j] = r.tangent[q];
+                    s.scale[j] = s.scale[j].max(scale);
+                }
+                s.pairs.push((k, m));
+            }
+        }
+
+        // Nodal pressures and the frictional return mapping at the slave nodes.
+        let (eps_n, eps_t) = (self.params.penalty_normal, self.params.penalty_tangential);
+        let friction = &self.params.friction;
+        let mut noise_sq = 0.0;
+        for j in 0..n {
+            let old = self.committed[j];
+            let mut st = ContactPointState { reference: None, status: ContactStatus::Open, penetration: 0.0, t_n: 0.0, t_t: 0.0, mu: friction.mu(old.alpha), ..old };
+            let area = self.slaves[j].area;
+            let weighted_gap = s.gap[j] / area;
+            // Touching (g̃ = 0) counts as closed so that the penalty stiffness is there from the start.
+            if s.overlap[j] > 0.0 && weighted_gap <= 0.0 {
+                let t_n = eps_n * -weighted_gap;
+                let t_trial = old.t_t + eps_t * s.slip[j] / area;
+                let round_off = 16.0 * f64::EPSILON * s.scale[j] * eps_t;
+                let fr = friction.update(DualSVec64::<2>::from_re(t_trial).derivative(0), DualSVec64::<2>::from_re(t_n).derivative(1), old.alpha, eps_t, old.status == ContactStatus::Slip, round_off)?;
+                let dt = fr.traction.eps.unwrap_generic(Const::<2>, U1);
+                st.status = if fr.slip { ContactStatus::Slip } else { ContactStatus::Stick };
+                st.penetration = -weighted_gap;
+                st.t_n = t_n;
+                st.t_t = fr.traction.re;
+                st.alpha = fr.alpha;
+                st.mu = friction.mu(fr.alpha);
+                st.slip = old.slip + fr.gamma;
+                st.work = old.work + st.t_t.abs() * fr.gamma;
+                st.wear = old.wear + self.params.wear_coefficient * t_n * fr.gamma;
+                st.direction = s.tangent[j];
+                s.active[j] = true;
+                s.t_n[j] = t_n;
+                s.t_t[j] = st.t_t;
+                s.dt_t[j] = [dt[0], dt[1]];
+                let noise = f64::EPSILON * s.scale[j] * (eps_n + eps_t) * area;
+                noise_sq += noise * noise;
+            }
+            self.trial[j] = st;
+        }
+
+        // Pass 2: forces and the Hessian part of the tangent per mortar segment.
+        for pi in 0..s.pairs.len() {
+            let (k, m) = s.pairs[pi];
+            let [a, b] = self.slave_segments[k];
+            if !s.active[a] && !s.active[b] {
+                continue;
+            }
+            let (nodes, nb) = self.segment_nodes(k, m);
+            let (x, u, un) = gather(&nodes);
+            let weights = [s.t_n[a], s.t_n[b], -s.t_t[a], -s.t_t[b]];
+            let slave_free = nodes[..4].iter().any(|n| matches!(n, NodeRef::Mesh(_)));
+            let master_free = nodes[4..].iter().any(|n| matches!(n, NodeRef::Mesh(_)));
+            let d = match (slave_free, master_free) {
+                (false, false) => continue,
+                (false, true) => segment_derivatives(MASTER_FREE, &x, &u, &un, nb, weights, with_tangent),
+                (true, false) => segment_derivatives(SLAVE_FREE, &x, &u, &un, nb, weights, with_tangent),
+                (true, true) => segment_derivatives(ALL_FREE, &x, &u, &un, nb, weights, with_tangent),
+            };
+            let Some(d) = d else { continue };
+            let c = out.push(&nodes);
+            for i in 0..MORTAR_COORDS {
+                c.forces[i] = (0..4).map(|q| weights[q] * d.grad[q][i]).sum();
+            }
+            if with_tangent {
+                for (dst, src) in c.jacobian.iter_mut().zip(d.hessian.iter().flatten()) {
+                    *dst = *src;
+                }
+                for (q, j) in [a, b].into_iter().enumerate() {
+                    if !s.active[j] {
+                        continue;
+                    }
+                    for (slot, node) in nodes.iter().enumerate() {
+                        let (gg, gs) = ([d.grad[q][2 * slot], d.grad[q][2 * slot + 1]], [d.grad[2 + q][2 * slot], d.grad[2 + q][2 * slot + 1]]);
+                        if gg != [0.0; 2] {
+                            add_to(&mut s.grad_gap[j], *node, gg);
+                        }
+                        if gs != [0.0; 2] {
+                            add_to(&mut s.grad_slip[j], *node, gs);
+                        }
+                    }
+                }
+            }
+        }
+
+        // The rank-two part per active slave node: ∇g̃ ⊗ ∇t_N − ∇s̃ ⊗ ∇t_T, with
+        // ∇t_N = −(eps_N/A)·∇g̃ and ∇t_T = (∂t_T/∂t_trial)·(eps_T/A)·∇s̃ + (∂t_T/∂t_N)·∇t_N.
+        if with_tangent {
+            for j in 0..n {
+                if !s.active[j] {
+                    continue;
+                }
+                s.nodes.clear();
+                for (node, _) in s.grad_gap[j].iter().chain(&s.grad_slip[j]) {
+                    if !s.nodes.contains(node) {
+                        s.nodes.push(*node);
+                    }
+                }
+                let area = self.slaves[j].area;
+                let dim = 2 * s.nodes.len();
+                let dense = |g: &Gradient, nodes: &[NodeRef]| {
+                    let mut v = vec![0.0; 2 * nodes.len()];
+                    for (node, w) in g {
+                        let k = nodes.iter().position(|x| x == node).expect("listed");
+                        v[2 * k] += w[0];
+                        v[2 * k + 1] += w[1];
+                    }
+                    v
+                };
+                let gg = dense(&s.grad_gap[j], &s.nodes);
+                let gs = dense(&s.grad_slip[j], &s.nodes);
+                let [d_trial, d_n] = s.dt_t[j];
+                let c = out.push(&s.nodes);
+                for r in 0..dim {
+                    for col in 0..dim {
+                        let dtn = -eps_n / area * gg[col];
+                        let dtt = d_trial * eps_t / area * gs[col] + d_n * dtn;
+                        c.jacobian[r * dim + col] = gg[r] * dtn - gs[r] * dtt;
+                    }
+                }
+            }
+        }
+        self.mortar = s;
+        Ok(noise_sq.sqrt())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::{ContactDiscretization, ContactParameters, FrictionLaw, MasterSurface, SlaveNode};
+    use nalgebra::Vector2;
+
+    /// A deformable slave strip of `ns` segments over a deformable master strip of `nm`
+    /// segments (non-matching), both perturbed, with friction history (committed tractions
+    /// `slip_history`·(i − 2), master moved by `master_moved` in −x since): the assembled contact
+    /// forces' Jacobian against central differences.
+    fn assembled_jacobian_error(omega: f64, slip_history: f64, master_moved: f64) -> (f64, usize, usize) {
+        let ns = 5;
+        let nm = 7;
+        // Slave nodes 0..=ns along y ≈ 0 from x = 0 to 2.5 (body above), master nodes after them.
+        let mut xs: Vec<Vector2<f64>> = (0..=ns).map(|i| Vector2::new(0.5 * i as f64, 0.01 * (i as f64 * 1.3).sin())).collect();
+        let master_x: Vec<Vector2<f64>> = (0..=nm).map(|i| Vector2::new(2.9 - 0.47 * i as f64, 0.004 - 0.003 * (i as f64 * 0.7).cos())).collect();
+        let n_slave = xs.len();
+        xs.extend(master_x);
+        let slaves = (0..n_slave).map(|i| SlaveNode { node: NodeRef::Mesh(i), area: if i == 0 || i == ns { 0.25 } else { 0.5 } }).collect();
+        let master = MasterSurface::new((0..nm).map(|i| [NodeRef::Mesh(n_slave + i), NodeRef::Mesh(n_slave + i + 1)]).collect());
+        let params = ContactParameters {
+            penalty_normal: 1e4,
+            penalty_tangential: 3e3,
+            friction: FrictionLaw { mu0: 0.2, alpha_coefficients: [-1e-2, 0.0, 0.0, 0.0, 0.0], omega, ..Default::default() },
+            search_radius: 0.5,
+            discretization: ContactDiscretization::Mortar,
+            ..Default::default()
+        };
+        let pos = |n: NodeRef| match n {
+            NodeRef::Mesh(i) => xs[i],
+            NodeRef::Rigid { .. } => unreachable!(),
+        };
+        let mut pair = ContactPair::new("test", slaves, master, params, pos).unwrap().with_slave_surface(&(0..ns).map(|i| [NodeRef::Mesh(i), NodeRef::Mesh(i + 1)]).collect::<Vec<_>>()).unwrap();
+        // Committed history: some slip and traction so that nodes slip or stick.
+        let mut states = pair.states().to_vec();
+        for (i, st) in states.iter_mut().enumerate() {
+            st.t_t = slip_history * (i as f64 - 2.0);
+            st.alpha = 0.3 * i as f64;
+            st.status = if i % 2 == 0 { ContactStatus::Slip } else { ContactStatus::Stick };
+        }
+        let lengths = pair.committed_lengths().to_vec();
+        pair.set_states(states, lengths).unwrap();
+        let n_nodes = xs.len();
+        let u0: Vec<f64> = (0..2 * n_nodes).map(|k| 1e-3 * ((k as f64 * 0.77).sin()) - if k % 2 == 1 && k / 2 < n_slave { 2e-3 } else { 0.0 }).collect();
+        let u_committed: Vec<f64> = (0..2 * n_nodes).map(|k| if k / 2 >= n_slave && k % 2 == 0 { -master_moved } else { 0.0 }).collect();
+        let forces = |pair: &mut ContactPair, u: &[f64], tangent: bool| {
+            let at = |n: NodeRef| match n {
+                NodeRef::Mesh(i) => (xs[i], Vector2::new(u[2 * i], u[2 * i + 1]), Vector2::new(u_committed[2 * i], u_committed[2 * i + 1])),
+                NodeRef::Rigid { .. } => unreachable!(),
+            };
+            let mut out = ContactBuffer::default();
+            pair.evaluate(at, tangent, &mut out).unwrap();
+            let mut f = vec![0.0; 2 * n_nodes];
+            let mut k = vec![0.0; 4 * n_nodes * n_nodes];
+            for c in out.iter() {
+                for i in 0..c.coordinates() {
+                    let di = c.dof(i).unwrap();
+                    f[di] += c.forces[i];
+                    for j in 0..c.coordinates() {
+                        k[di * 2 * n_nodes + c.dof(j).unwrap()] += c.jacobian_at(i, j);
+                    }
+                }
+            }
+            (f, k)
+        };
+        let (_, k) = forces(&mut pair, &u0, true);
+        let active = pair.trial_states().iter().filter(|s| s.status != ContactStatus::Open).count();
+        let slipping = pair.trial_states().iter().filter(|s| s.status == ContactStatus::Slip).count();
+        let h = 1e-7;
+        let (mut worst, mut largest) = (0.0f64, 0.0f64);
+        let dim = 2 * n_nodes;
+        for col in 0..dim {
+            let (mut up, mut um) = (u0.clone(), u0.clone());
+            up[col] += h;
+            um[col] -= h;
+            let (fp, _) = forces(&mut pair, &up, false);
+            let (fm, _) = forces(&mut pair, &um, false);
+            for row in 0..dim {
+                let fd = (fp[row] - fm[row]) / (2.0 * h);
+                worst = worst.max((fd - k[row * dim + col]).abs());
+                largest = largest.max(k[row * dim + col].abs());
+            }
+        }
+        (worst / largest, active, slipping)
+    }
+
+    #[test]
+    fn mortar_tangent_stick_and_slip_matches_central_differences() {
+        // Deformable slave on a deformable non-matching master; tolerance 1e-6 relative to the
+        // largest entry (central differences with h = 1e-7 on penalties of 1e4: ~1e-8).
+        let (mut stick_seen, mut slip_seen) = (false, false);
+        // The master moved 1e-7 mm since the committed state (trial tractions far inside the
+        // cone: stick) or 0.02 mm (slip).
+        for (omega, history, moved) in [(0.0, 0.0, 1e-7), (1.0, 0.0, 1e-7), (0.0, 2.0, 0.02), (1.0, 2.0, 0.02)] {
+            let (err, active, slipping) = assembled_jacobian_error(omega, history, moved);
+            println!("ω = {omega}, history {history}: {active} active nodes, {slipping} slipping, relative tangent error {err:.2e}");
+            stick_seen |= slipping < active;
+            slip_seen |= slipping > 0;
+            assert!(active >= 3, "ω = {omega}: only {active} active nodes");
+            assert!(err < 1e-6, "ω = {omega}, history {history}: relative tangent error {err:e}");
+        }
+        assert!(stick_seen && slip_seen, "both sticking and slipping nodes must be checked");
+    }
+}
