@@ -105,6 +105,85 @@ fn bending_under_tension(quick: bool) {
     }
 }
 
+/// `but-mesh [nts|mortar] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
+/// refinement; F2, the die wear profile's peak, place, total and roughness, the L1 distance
+/// between refinements, the cost. Writes docs/figures/but_die_wear_mesh_<contact>.{csv,png}.
+fn but_mesh(args: &[String]) {
+    use wearsim::contact::ContactDiscretization;
+    use wearsim::cosim::bending_under_tension_fmu::BendingUnderTensionScenario;
+    use wearsim::cosim::scenario_fmu::FmuScenario;
+    use wearsim::scenarios::bending_under_tension::{build, BendingUnderTensionConfig};
+    use wearsim::scenarios::wear_profile::WearProfile;
+    let mut discretization = ContactDiscretization::Mortar;
+    let mut factors = vec![1usize, 2, 4];
+    for a in args {
+        match a.as_str() {
+            "nts" => discretization = ContactDiscretization::NodeToSegment,
+            "mortar" => discretization = ContactDiscretization::Mortar,
+            list => factors = list.split(',').filter_map(|f| f.parse().ok()).collect(),
+        }
+    }
+    let name = if discretization == ContactDiscretization::Mortar { "mortar" } else { "nts" };
+    let mut base = BendingUnderTensionConfig::default();
+    base.contact.discretization = discretization;
+    let mut profiles: Vec<(usize, f64, WearProfile)> = Vec::new();
+    for f in &factors {
+        let config = BendingUnderTensionScenario::refine(&base, *f);
+        let mut but = build(&config).expect("model");
+        let n_dofs = but.model.dofs().n_dofs();
+        let mut solver = NewtonSolver::new(config.newton.clone());
+        let t0 = Instant::now();
+        let mut f2 = 0.0;
+        let mut count = 0;
+        let result = but.run_with(&mut solver, |_, o, _| {
+            f2 = o.pulling_reaction;
+            count += 1;
+            if count % 50 == 0 {
+                eprintln!("  refinement {f}: pull {:.2} mm, F2 {:.2} N/mm, {:.0} s", o.pull_displacement, o.pulling_reaction, t0.elapsed().as_secs_f64());
+            }
+        });
+        let wall = t0.elapsed().as_secs_f64();
+        let o = but.outputs();
+        let profile = WearProfile::new(but.layout.die_s.clone(), o.die.iter().map(|s| s.wear).collect());
+        let flat_start = std::f64::consts::FRAC_PI_2 * config.die_radius + config.blank_holder_gap;
+        let (peak, at) = profile.peak();
+        let timings = solver.timings;
+        match &result {
+            Ok(records) => {
+                let iterations: usize = records.iter().map(|r| r.newton.iterations).sum();
+                println!("BUT {name}, refinement {f} ({n_dofs} dofs): {} increments, {:.2} Newton iterations per increment, wall {wall:.2} s (assembly {:.2} s, contact {:.2} s, linear {:.2} s, {} symbolic analyses)", records.len(), iterations as f64 / records.len() as f64, timings.assembly.as_secs_f64(), but.model.contact_time.as_secs_f64(), timings.linear.as_secs_f64(), solver.lu.symbolic_count);
+            }
+            Err(e) => println!("BUT {name}, refinement {f}: stopped at pull {:.3} mm: {e}", o.pull_displacement),
+        }
+        println!("  F2 {f2:.2} N/mm; die wear: peak {peak:.4} at s = {at:.3} mm, total {:.4}, roughness on the flat {:.4}", profile.total(), profile.roughness(flat_start..f64::INFINITY));
+        profiles.push((*f, f2, profile));
+    }
+    for w in profiles.windows(2) {
+        let ((fa, f2a, a), (fb, f2b, b)) = (&w[0], &w[1]);
+        let ((pa, sa), (pb, sb)) = (a.peak(), b.peak());
+        println!(
+            "  refinement {fa} -> {fb}: F2 {:+.2} %, peak wear {:+.1} % (s {sa:.3} -> {sb:.3} mm), total wear {:+.2} %, L1 distance {:.1} %",
+            100.0 * (f2b - f2a) / f2a,
+            100.0 * (pb - pa) / pa,
+            100.0 * (b.total() - a.total()) / a.total(),
+            100.0 * a.l1_distance(b)
+        );
+    }
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/figures");
+    std::fs::create_dir_all(&dir).expect("docs/figures");
+    let mut csv = String::from("refinement,s_mm,wear\n");
+    for (f, _, p) in &profiles {
+        for (s, w) in p.s.iter().zip(&p.wear) {
+            csv.push_str(&format!("{f},{s},{w}\n"));
+        }
+    }
+    std::fs::write(dir.join(format!("but_die_wear_mesh_{name}.csv")), csv).expect("csv");
+    let points: Vec<(String, Vec<(f64, f64)>)> = profiles.iter().map(|(f, _, p)| (format!("refinement {f}"), p.s.iter().copied().zip(p.wear.iter().copied()).collect())).collect();
+    let series: Vec<wearsim::output::plot::Series<'_>> = points.iter().map(|(label, pts)| wearsim::output::plot::Series { label, points: pts }).collect();
+    let title = format!("BUT die wear after 30 mm ({name} contact)");
+    wearsim::output::plot::line_plot(&dir.join(format!("but_die_wear_mesh_{name}.png")), &title, "s along the die from the corner's lower end [mm]", "wear (K/H = 1) [N/mm]", &series, (900, 600)).expect("png");
+}
+
 fn fmu() {
     use wearsim::cosim::FMUS;
     let json = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/sliding_block.json")).expect("resource");
@@ -166,6 +245,9 @@ fn main() {
         bending_under_tension(false);
     } else if which.iter().any(|w| w == "but-quick") {
         bending_under_tension(true);
+    }
+    if let Some(k) = which.iter().position(|w| w == "but-mesh") {
+        but_mesh(&which[k + 1..]);
     }
     if all || which.iter().any(|w| w == "fmu") {
         fmu();

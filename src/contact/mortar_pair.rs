@@ -89,40 +89,32 @@ fn outputs<T: Copy>(r: &MortarIntegrals<T>) -> [T; 4] {
     [r.gap[0], r.gap[1], r.slip[0], r.slip[1]]
 }
 
-/// Derivatives over the coordinates `free` (the others are constants).
+/// Gradients over all 12 coordinates (first-order duals: the forces on rigid-tool nodes too)
+/// and, with `hessian`, the Hessian of φ over the coordinates `free` (the others have no dofs).
 fn segment_derivatives<const N: usize>(free: [usize; N], x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], nb: [bool; 2], weights: [f64; 4], hessian: bool) -> Option<SegmentDerivatives> {
     let mut d = SegmentDerivatives { grad: [[0.0; MORTAR_COORDS]; 4], hessian: [[0.0; MORTAR_COORDS]; MORTAR_COORDS] };
+    let ud: [DualSVec64<MORTAR_COORDS>; MORTAR_COORDS] = std::array::from_fn(|i| DualSVec64::from_re(u[i]).derivative(i));
+    let r = mortar_segment(x, &ud, un, nb)?;
+    for (q, v) in outputs(&r).iter().enumerate() {
+        let g = v.eps.clone().unwrap_generic(Const::<MORTAR_COORDS>, U1);
+        for i in 0..MORTAR_COORDS {
+            d.grad[q][i] = g[i];
+        }
+    }
     if hessian {
         let ud: [Dual2SVec64<N>; MORTAR_COORDS] = std::array::from_fn(|i| match free.iter().position(|f| *f == i) {
             Some(k) => Dual2SVec64::from_re(u[i]).derivative(k),
             None => Dual2SVec64::from_re(u[i]),
         });
         let r = mortar_segment(x, &ud, un, nb)?;
-        let o = outputs(&r);
         let mut phi = Dual2SVec64::<N>::from_re(0.0);
-        for (q, v) in o.iter().enumerate() {
-            let g = v.v1.clone().unwrap_generic(U1, Const::<N>);
-            for (k, f) in free.iter().enumerate() {
-                d.grad[q][*f] = g[k];
-            }
+        for (q, v) in outputs(&r).iter().enumerate() {
             phi += *v * weights[q];
         }
         let h = phi.v2.unwrap_generic(Const::<N>, Const::<N>);
         for (k, fk) in free.iter().enumerate() {
             for (l, fl) in free.iter().enumerate() {
                 d.hessian[*fk][*fl] = h[(k, l)];
-            }
-        }
-    } else {
-        let ud: [DualSVec64<N>; MORTAR_COORDS] = std::array::from_fn(|i| match free.iter().position(|f| *f == i) {
-            Some(k) => DualSVec64::from_re(u[i]).derivative(k),
-            None => DualSVec64::from_re(u[i]),
-        });
-        let r = mortar_segment(x, &ud, un, nb)?;
-        for (q, v) in outputs(&r).iter().enumerate() {
-            let g = v.eps.clone().unwrap_generic(Const::<N>, U1);
-            for (k, f) in free.iter().enumerate() {
-                d.grad[q][*f] = g[k];
             }
         }
     }

@@ -3,3 +3,4 @@
 pub mod bending_under_tension;
 pub mod sliding_block;
 pub mod strip_bending;
+pub mod wear_profile;
