@@ -2,7 +2,7 @@
 //! a deformable master surface) against central differences of the assembled residual.
 
 use nalgebra::Vector2;
-use wearsim::contact::{ContactPair, ContactParameters, FrictionLaw, MasterSurface, NodeRef, SlaveNode};
+use wearsim::contact::{ContactDiscretization, ContactPair, ContactParameters, FrictionLaw, MasterSurface, NodeRef, SlaveNode};
 use wearsim::fe::{Formulation, Mesh, Spacing};
 use wearsim::material::J2Plasticity;
 use wearsim::model::{Amplitude, Dirichlet, EdgePressure, Model};
@@ -10,7 +10,7 @@ use wearsim::solver::{IncrementalProblem, NewtonSettings, NewtonSolver, Nonlinea
 
 /// Upper block (slave bottom) pressed on and dragged over a lower block (master top), whose
 /// top nodes are offset so that slave nodes sit inside master segments.
-fn two_blocks(omega: f64) -> Model {
+fn two_blocks(omega: f64, discretization: ContactDiscretization) -> Model {
     let mut mesh = Mesh::rectangle(Vector2::new(0.0, -2.0), 8.0, 2.0, 7, 2, Spacing::Uniform, Spacing::Uniform).unwrap();
     let upper = Mesh::rectangle(Vector2::new(2.3, 0.0), 3.0, 1.5, 3, 2, Spacing::Uniform, Spacing::Uniform).unwrap();
     mesh.append(&upper, "upper_");
@@ -30,9 +30,11 @@ fn two_blocks(omega: f64) -> Model {
         penalty_tangential: 2e5,
         friction: FrictionLaw { mu0: 0.15, alpha_coefficients: [-2e-3, 0.0, 0.0, 0.0, 0.0], omega, ..Default::default() },
         search_radius: 0.5,
+        discretization,
         ..Default::default()
     };
-    let pair = ContactPair::new("upper_on_lower", slaves, master, params, |n| model.node_position(n)).unwrap();
+    let edges: Vec<[NodeRef; 2]> = model.mesh.edge_sets["upper_bottom"].iter().map(|[a, b]| [NodeRef::Mesh(*a), NodeRef::Mesh(*b)]).collect();
+    let pair = ContactPair::new("upper_on_lower", slaves, master, params, |n| model.node_position(n)).unwrap().with_slave_surface(&edges).unwrap();
     model.add_contact(pair).unwrap();
     model
 }
@@ -66,11 +68,20 @@ fn tangent_error(model: &mut Model, time: f64, x: &[f64]) -> f64 {
 
 #[test]
 fn assembled_contact_tangent_on_deformable_master_matches_central_differences() {
+    assembled_tangent_check(ContactDiscretization::NodeToSegment);
+}
+
+#[test]
+fn assembled_mortar_contact_tangent_on_deformable_master_matches_central_differences() {
+    assembled_tangent_check(ContactDiscretization::Mortar);
+}
+
+fn assembled_tangent_check(discretization: ContactDiscretization) {
     // Tolerance 1e-6 relative to the largest entry (issue); stick after pressing, slip while
     // dragging, both friction laws; the trial state is taken partway into an increment so that
     // every node is away from the stick/slip and open/closed switches.
     for omega in [0.0, 1.0] {
-        let mut model = two_blocks(omega);
+        let mut model = two_blocks(omega, discretization);
         let mut solver = NewtonSolver::new(NewtonSettings::default());
         let control = StepControl { initial_increment: 0.25, max_increment: 0.25, min_increment: 1e-4, ..Default::default() };
         Stepper::new(control.clone()).advance(&mut model, &mut solver, 1.0, |_, _| {}).unwrap();
@@ -82,8 +93,34 @@ fn assembled_contact_tangent_on_deformable_master_matches_central_differences() 
         let _ = probe.solve(&mut model, &mut x);
         let slipping = model.contacts()[0].trial_states().iter().filter(|s| s.status == wearsim::contact::ContactStatus::Slip).count();
         let err = tangent_error(&mut model, 1.2, &x);
-        println!("ω = {omega}: {stick} stick nodes after pressing, {slipping} slipping in the probe, tangent error {err:.2e}");
+        println!("{discretization:?}, ω = {omega}: {stick} stick nodes after pressing, {slipping} slipping in the probe, tangent error {err:.2e}");
         assert!(slipping > 0, "the probe state must slip");
         assert!(err < 1e-6, "ω = {omega}: relative tangent error {err}");
     }
+}
+
+#[test]
+fn newton_converges_quadratically_with_mortar_contact_while_sliding() {
+    // Asymptotic rate log(r_{k+1}) / log(r_k) >= 1.8 (issue), r the relative residual, on the
+    // last pair still above round-off (r_k² > 1e-13) once r_k < 1e-2, as in the plastic bending
+    // test of tests/solid.rs; plastic blocks, frictional slip, mortar contact, no line search.
+    let mut model = two_blocks(1.0, ContactDiscretization::Mortar);
+    let settings = NewtonSettings { residual_tolerance: 1e-11, line_search: false, ..Default::default() };
+    let mut solver = NewtonSolver::new(settings);
+    let control = StepControl { initial_increment: 0.25, max_increment: 0.25, min_increment: 1e-4, ..Default::default() };
+    let records = Stepper::new(control).advance(&mut model, &mut solver, 1.4, |_, _| {}).unwrap();
+    let slipping = model.contact_states(0).iter().filter(|s| s.status == wearsim::contact::ContactStatus::Slip).count();
+    assert!(slipping > 0, "the last increment must slide");
+    let mut checked = 0;
+    for rec in records.iter().filter(|r| r.time > 1.0) {
+        let r = &rec.newton.relative_residuals;
+        let pair = (0..r.len() - 1).rev().find(|&k| r[k] < 1e-2 && r[k] * r[k] > 1e-13);
+        if let Some(k) = pair {
+            let rate = r[k + 1].ln() / r[k].ln();
+            println!("t = {:.3}: relative residuals {:?}, rate {rate:.2}", rec.time, r.iter().map(|v| format!("{v:.1e}")).collect::<Vec<_>>());
+            assert!(rate >= 1.8, "increment at t = {}: residuals {r:?}, rate {rate}", rec.time);
+            checked += 1;
+        }
+    }
+    assert!(checked >= 3, "too few increments showed an asymptotic pair: {checked}");
 }
