@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wearsim bending under tension" guid="{60dab343-5e0d-7a56-f296-418ac38b6953}" description="Report 3.2: a strip pressed by a deformable blank holder on a rigid die and pulled over its corner radius, with mu(alpha) friction and Archard wear on die and blank holder" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wearsim bending under tension" guid="{252900c7-0fec-dd33-963c-4bc09ff18e06}" description="Report 3.2: a strip pressed by a deformable blank holder on a rigid die and pulled over its corner radius, with mu(alpha) friction and Archard wear on die and blank holder" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BendingUnderTension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/Pa">
@@ -1303,7 +1303,7 @@
     <ScalarVariable name="blank_holder_normal_force" valueReference="425" description="sum of the normal contact forces on the blank holder" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="max_wear_depth" valueReference="426" description="largest wear depth over the die nodes" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_wear_depth" valueReference="426" description="largest wear depth over all tool nodes (die and blank holder), whatever the stations" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="max_penetration" valueReference="427" description="largest penetration of a tool node" causality="output" variability="continuous" initial="calculated">
@@ -1377,6 +1377,9 @@
     </ScalarVariable>
     <ScalarVariable name="newton_tolerance" valueReference="450" description="relative residual tolerance of Newton&apos;s method" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_discretization" valueReference="451" description="0: node-to-segment (the report&apos;s method), 1: segment-to-segment mortar" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

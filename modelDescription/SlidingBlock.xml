@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wearsim sliding block" guid="{7bdf3cd4-0347-6c4a-2889-e01c2e5f7ccb}" description="Report 3.1: a deformable block pressed on a rigid plane and pulled along it, with mu(alpha) friction and Archard wear" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wearsim sliding block" guid="{8cb0a45c-fea1-86ef-994c-03cf7a5cfc9c}" description="Report 3.1: a deformable block pressed on a rigid plane and pulled along it, with mu(alpha) friction and Archard wear" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SlidingBlock" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/Pa">
@@ -186,6 +186,9 @@
     </ScalarVariable>
     <ScalarVariable name="newton_tolerance" valueReference="52" description="relative residual tolerance of Newton&apos;s method" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_discretization" valueReference="53" description="0: node-to-segment (the report&apos;s method), 1: segment-to-segment mortar" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

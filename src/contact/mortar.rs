@@ -38,6 +38,9 @@ pub const SLOT_D: usize = 5;
 /// factor).
 const GAUSS: [(f64, f64); 3] = [(0.112_701_665_379_258_3, 5.0 / 18.0), (0.5, 8.0 / 18.0), (0.887_298_334_620_741_7, 5.0 / 18.0)];
 
+/// Extension of a master segment past the free end of its chain, relative to its length.
+pub const END_EXTENSION: f64 = 1e-2;
+
 /// Integrals of one mortar segment for slave nodes [a, b].
 #[derive(Clone, Copy, Debug)]
 pub struct MortarIntegrals<T> {
@@ -105,12 +108,18 @@ fn project_on_slave<T: Real>(x: (T, T), pa: (T, T), t: (T, T), na: (T, T), nb: (
 
 /// The mortar segment of slave a -> b and master c -> d for reference coordinates `x_ref`,
 /// displacements `u` and committed displacements `u_n` (slot order, see `SLOT_*`);
-/// `neighbours` says whether the previous and next slave nodes exist (else ignored). `None`
-/// when the segments do not face each other or do not overlap.
+/// `neighbours` says whether the previous and next slave nodes exist (else ignored);
+/// `free_ends` whether c starts and d ends an open master chain. `None` when the segments do
+/// not face each other or do not overlap.
+///
+/// At a free end the master is extended by `END_EXTENSION` of its length, as node to segment
+/// does: a slave node that overhangs the end by round-off or Poisson expansion stays inside
+/// the overlap. A clip that moves within a slave segment would make the slip integral's
+/// derivative carry t_T·Δs of the whole increment through the moving bound.
 ///
 /// Positions are formed relative to node a's reference position, (X_i − X_a) + u_i, so that the
 /// gaps carry the round-off of the local distances rather than of absolute coordinates.
-pub fn mortar_segment<T: Real>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COORDS], u_n: &[f64; MORTAR_COORDS], neighbours: [bool; 2]) -> Option<MortarIntegrals<T>> {
+pub fn mortar_segment<T: Real>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COORDS], u_n: &[f64; MORTAR_COORDS], neighbours: [bool; 2], free_ends: [bool; 2]) -> Option<MortarIntegrals<T>> {
     let p = |i: usize| (u[2 * i] + (x_ref[2 * i] - x_ref[2 * SLOT_A]), u[2 * i + 1] + (x_ref[2 * i + 1] - x_ref[2 * SLOT_A + 1]));
     let du = |i: usize| (u[2 * i] - u_n[2 * i], u[2 * i + 1] - u_n[2 * i + 1]);
     let (pa, pb, pc, pd) = (p(SLOT_A), p(SLOT_B), p(SLOT_C), p(SLOT_D));
@@ -134,13 +143,22 @@ pub fn mortar_segment<T: Real>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COOR
     } else {
         ns
     };
-    let xi_c = project_on_slave(pc, pa, ts, na, nb)?;
-    let xi_d = project_on_slave(pd, pa, ts, na, nb)?;
+    // A master node's projection must be computed the same way from both segments it ends
+    // (bit for bit), so only free ends are moved.
+    let end_c = if free_ends[0] { (pc.0 - tm.0 * END_EXTENSION, pc.1 - tm.1 * END_EXTENSION) } else { pc };
+    let end_d = if free_ends[1] { (pd.0 + tm.0 * END_EXTENSION, pd.1 + tm.1 * END_EXTENSION) } else { pd };
+    let xi_c = project_on_slave(end_c, pa, ts, na, nb)?;
+    let xi_d = project_on_slave(end_d, pa, ts, na, nb)?;
     let c_first = xi_c.re() <= xi_d.re();
     let (lo_m, hi_m) = (pick(c_first, xi_c, xi_d), pick(c_first, xi_d, xi_c));
-    let lo = pick(lo_m.re() > 0.0, lo_m, T::from(0.0));
-    let hi = pick(hi_m.re() < 1.0, hi_m, T::from(1.0));
-    if hi.re() - lo.re() <= 1e-12 {
+    // Ties go to the master projection, in both clips: a master node that projects exactly
+    // onto a slave node (equal meshes) then bounds both of its segments' overlaps alike.
+    let lo = pick(lo_m.re() >= 0.0, lo_m, T::from(0.0));
+    let hi = pick(hi_m.re() <= 1.0, hi_m, T::from(1.0));
+    // An overlap of zero length is kept when its bounds move: where a master node projects onto
+    // a slave node, the integrals' boundary terms of the two master segments cancel only if both
+    // are there.
+    if hi.re() < lo.re() {
         return None;
     }
     let ls = (ts.0 * ts.0 + ts.1 * ts.1).sqrt();
@@ -190,7 +208,7 @@ mod tests {
         // Master node c projects to ξ = 0.7, d to ξ = −0.3 (before a): overlap [0, 0.7].
         // ∫ N_a g over it = g·∫_0^0.7 (1−ξ)dξ = g·0.455, ∫ N_b g = g·0.245 (exact).
         let x = flat(0.01);
-        let r = mortar_segment::<f64>(&x, &[0.0; MORTAR_COORDS], &[0.0; MORTAR_COORDS], [true, true]).unwrap();
+        let r = mortar_segment::<f64>(&x, &[0.0; MORTAR_COORDS], &[0.0; MORTAR_COORDS], [true, true], [false, false]).unwrap();
         // Positive gap: the master lies 0.01 below, along the slave's outward normal (down).
         assert!((r.gap[0] - 0.01 * 0.455).abs() < 1e-15, "{:?}", r.gap);
         assert!((r.gap[1] - 0.01 * 0.245).abs() < 1e-15, "{:?}", r.gap);
@@ -205,7 +223,7 @@ mod tests {
         let mut u = [0.0; MORTAR_COORDS];
         u[2 * SLOT_C] = 0.1;
         u[2 * SLOT_D] = 0.1;
-        let r = mortar_segment::<f64>(&x, &u, &[0.0; MORTAR_COORDS], [true, true]).unwrap();
+        let r = mortar_segment::<f64>(&x, &u, &[0.0; MORTAR_COORDS], [true, true], [false, false]).unwrap();
         assert!((r.slip[0] / r.overlap[0] + 0.1).abs() < 1e-14 && (r.slip[1] / r.overlap[1] + 0.1).abs() < 1e-14);
     }
 
@@ -219,7 +237,7 @@ mod tests {
         let un = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.03, 0.0, -0.05, 0.01];
         let (lam, mu) = ([3.0, -2.0], [0.7, 1.3]);
         let phi = |u: &[Dual2SVec64<MORTAR_COORDS>; MORTAR_COORDS]| {
-            let r = mortar_segment(&x, u, &un, [true, true]).unwrap();
+            let r = mortar_segment(&x, u, &un, [true, true], [false, false]).unwrap();
             r.gap[0] * lam[0] + r.gap[1] * lam[1] + r.slip[0] * mu[0] + r.slip[1] * mu[1]
         };
         let seed = |u: [f64; MORTAR_COORDS]| std::array::from_fn(|i| Dual2SVec64::<MORTAR_COORDS>::from_re(u[i]).derivative(i));
@@ -254,6 +272,6 @@ mod tests {
         // Master walked the other way: its body is above, like the slave's.
         x.swap(8, 10);
         x.swap(9, 11);
-        assert!(mortar_segment::<f64>(&x, &[0.0; MORTAR_COORDS], &[0.0; MORTAR_COORDS], [true, true]).is_none());
+        assert!(mortar_segment::<f64>(&x, &[0.0; MORTAR_COORDS], &[0.0; MORTAR_COORDS], [true, true], [false, false]).is_none());
     }
 }

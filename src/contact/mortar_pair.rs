@@ -91,10 +91,10 @@ fn outputs<T: Copy>(r: &MortarIntegrals<T>) -> [T; 4] {
 
 /// Gradients over all 12 coordinates (first-order duals: the forces on rigid-tool nodes too)
 /// and, with `hessian`, the Hessian of φ over the coordinates `free` (the others have no dofs).
-fn segment_derivatives<const N: usize>(free: [usize; N], x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], nb: [bool; 2], weights: [f64; 4], hessian: bool) -> Option<SegmentDerivatives> {
+fn segment_derivatives<const N: usize>(free: [usize; N], x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], (nb, ends): ([bool; 2], [bool; 2]), weights: [f64; 4], hessian: bool) -> Option<SegmentDerivatives> {
     let mut d = SegmentDerivatives { grad: [[0.0; MORTAR_COORDS]; 4], hessian: [[0.0; MORTAR_COORDS]; MORTAR_COORDS] };
     let ud: [DualSVec64<MORTAR_COORDS>; MORTAR_COORDS] = std::array::from_fn(|i| DualSVec64::from_re(u[i]).derivative(i));
-    let r = mortar_segment(x, &ud, un, nb)?;
+    let r = mortar_segment(x, &ud, un, nb, ends)?;
     for (q, v) in outputs(&r).iter().enumerate() {
         let g = v.eps.clone().unwrap_generic(Const::<MORTAR_COORDS>, U1);
         for i in 0..MORTAR_COORDS {
@@ -106,7 +106,7 @@ fn segment_derivatives<const N: usize>(free: [usize; N], x: &[f64; MORTAR_COORDS
             Some(k) => Dual2SVec64::from_re(u[i]).derivative(k),
             None => Dual2SVec64::from_re(u[i]),
         });
-        let r = mortar_segment(x, &ud, un, nb)?;
+        let r = mortar_segment(x, &ud, un, nb, ends)?;
         let mut phi = Dual2SVec64::<N>::from_re(0.0);
         for (q, v) in outputs(&r).iter().enumerate() {
             phi += *v * weights[q];
@@ -133,10 +133,13 @@ impl ContactPair {
         ([p.unwrap_or(a), a, b, n.unwrap_or(b)], [p.is_some(), n.is_some()])
     }
 
-    fn segment_nodes(&self, k: usize, m: usize) -> ([NodeRef; 6], [bool; 2]) {
+    /// The six nodes of mortar segment (k, m), and which slave neighbours exist and which master
+    /// ends are free chain ends.
+    fn segment_nodes(&self, k: usize, m: usize) -> ([NodeRef; 6], ([bool; 2], [bool; 2])) {
         let (s, nb) = self.segment_slaves(k);
         let [c, d] = self.master.segments[m];
-        ([self.slaves[s[0]].node, self.slaves[s[1]].node, self.slaves[s[2]].node, self.slaves[s[3]].node, c, d], nb)
+        let ends = [self.master.prev(m).is_none(), self.master.next(m).is_none()];
+        ([self.slaves[s[0]].node, self.slaves[s[1]].node, self.slaves[s[2]].node, self.slaves[s[3]].node, c, d], (nb, ends))
     }
 
     pub(super) fn evaluate_mortar(&mut self, at: &impl Fn(NodeRef) -> NodeKinematics, with_tangent: bool, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
@@ -166,12 +169,12 @@ impl ContactPair {
             self.grid.candidates(&xa.inf(&xb), &xa.sup(&xb), &mut s.candidates);
             for ci in 0..s.candidates.len() {
                 let m = s.candidates[ci];
-                let (nodes, nb) = self.segment_nodes(k, m);
+                let (nodes, (nb, ends)) = self.segment_nodes(k, m);
                 let (x, u, un) = gather(&nodes);
-                let Some(r) = mortar_segment::<f64>(&x, &u, &un, nb) else { continue };
+                let Some(r) = mortar_segment::<f64>(&x, &u, &un, nb, ends) else { continue };
                 let length = r.overlap[0] + r.overlap[1];
                 // Facing surface farther than the search radius: not this contact.
-                if ((r.gap[0] + r.gap[1]) / length).abs() > radius {
+                if length > 0.0 && ((r.gap[0] + r.gap[1]) / length).abs() > radius {
                     continue;
                 }
                 let scale = (0..MORTAR_COORDS).map(|i| u[i].abs().max((x[i] - x[2 * SLOT_A + i % 2]).abs())).fold(0.0, f64::max);
@@ -196,7 +199,9 @@ impl ContactPair {
             let area = self.slaves[j].area;
             let weighted_gap = s.gap[j] / area;
             // Touching (g̃ = 0) counts as closed so that the penalty stiffness is there from the start.
-            if s.overlap[j] > 0.0 && weighted_gap <= 0.0 {
+            // A node whose support overlaps the master only by round-off (a master node on its
+            // support's end) is not in contact.
+            if s.overlap[j] > 1e-9 * area && weighted_gap <= 0.0 {
                 let t_n = eps_n * -weighted_gap;
                 let t_trial = old.t_t + eps_t * s.slip[j] / area;
                 let round_off = 16.0 * f64::EPSILON * s.scale[j] * eps_t;
@@ -410,5 +415,45 @@ mod tests {
             assert!(err < 1e-6, "ω = {omega}, history {history}: relative tangent error {err:e}");
         }
         assert!(stick_seen && slip_seen, "both sticking and slipping nodes must be checked");
+    }
+
+    #[test]
+    fn friction_force_is_exact_on_matching_meshes_after_a_long_slip_increment() {
+        // Slave and master nodes at the same x (equal meshes, as a block on a surface of the
+        // same element size after an integer slide): each master node projects exactly onto a
+        // slave node. The tangential force on the slave must be Σ A_j·t_T,j·τ_j (1e-12
+        // relative), whatever the slip increment; an overlap bound taken on one side of the tie
+        // only would add t_T·Δs terms (measured without the tie rule: +12.5 against −6.0 N/mm).
+        let n = 6;
+        let xs: Vec<Vector2<f64>> = (0..=n).map(|i| Vector2::new(i as f64, 0.0)).chain((0..=n).map(|i| Vector2::new((n - i) as f64, 0.0))).collect();
+        let slaves = (0..=n).map(|i| SlaveNode { node: NodeRef::Mesh(i), area: if i == 0 || i == n { 0.5 } else { 1.0 } }).collect();
+        let master = MasterSurface::new((0..n).map(|i| [NodeRef::Mesh(n + 1 + i), NodeRef::Mesh(n + 2 + i)]).collect());
+        let params = ContactParameters { penalty_normal: 1e6, penalty_tangential: 1e4, friction: FrictionLaw { mu0: 0.1, ..Default::default() }, search_radius: 0.5, discretization: ContactDiscretization::Mortar, ..Default::default() };
+        let mut pair = ContactPair::new("matching", slaves, master, params, |m| match m {
+            NodeRef::Mesh(i) => xs[i],
+            NodeRef::Rigid { .. } => unreachable!(),
+        })
+        .unwrap()
+        .with_slave_surface(&(0..n).map(|i| [NodeRef::Mesh(i), NodeRef::Mesh(i + 1)]).collect::<Vec<_>>())
+        .unwrap();
+        // The slave is pressed 1e-5 mm into the master and has slid 3.7 mm in +x this increment.
+        let at = |m: NodeRef| match m {
+            NodeRef::Mesh(i) if i <= n => (xs[i], Vector2::new(0.0, -1e-5), Vector2::new(-3.7, -1e-5)),
+            NodeRef::Mesh(i) => (xs[i], Vector2::zeros(), Vector2::zeros()),
+            NodeRef::Rigid { .. } => unreachable!(),
+        };
+        let mut out = ContactBuffer::default();
+        pair.evaluate(at, false, &mut out).unwrap();
+        let mut fx = 0.0;
+        for c in out.iter() {
+            for k in 0..c.coordinates() {
+                if k % 2 == 0 && c.dof(k).is_some_and(|d| d / 2 <= n) {
+                    fx += c.forces[k];
+                }
+            }
+        }
+        let expected: f64 = pair.trial_states().iter().zip(&pair.slaves).map(|(s, sl)| -sl.area * s.t_t * s.direction[0]).sum();
+        assert!(pair.trial_states().iter().all(|s| s.status == ContactStatus::Slip));
+        assert!((fx - expected).abs() <= 1e-12 * expected.abs(), "{fx} vs {expected}");
     }
 }

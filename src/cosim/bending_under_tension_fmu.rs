@@ -135,7 +135,7 @@ impl FmuScenario for BendingUnderTensionScenario {
         }
         v.push(decl("back_tension".into(), Continuous, None, Some("N"), None, "tension of the strip between the blank holder and the corner (the friction of the flat section)", Output::BackTension));
         v.push(decl("blank_holder_normal_force".into(), Continuous, None, Some("N"), None, "sum of the normal contact forces on the blank holder", Output::BlankHolderNormalForce));
-        v.push(decl("max_wear_depth".into(), Continuous, None, Some("m"), Some("mm"), "largest wear depth over the die nodes", Output::MaxWearDepth));
+        v.push(decl("max_wear_depth".into(), Continuous, None, Some("m"), Some("mm"), "largest wear depth over all tool nodes (die and blank holder), whatever the stations", Output::MaxWearDepth));
         v.push(decl("max_penetration".into(), Continuous, None, Some("m"), Some("mm"), "largest penetration of a tool node", Output::MaxPenetration));
         v
     }
@@ -150,7 +150,7 @@ impl FmuScenario for BendingUnderTensionScenario {
             Output::MuAvg => l.outputs(m).mu_avg,
             Output::BackTension => l.outputs(m).back_tension * w,
             Output::BlankHolderNormalForce => l.outputs(m).blank_holder_normal_force * w,
-            Output::MaxWearDepth => wear(l.die_pair).into_iter().fold(0.0, f64::max) * 1e-3,
+            Output::MaxWearDepth => wear(l.die_pair).into_iter().chain(wear(l.blank_holder_pair)).fold(0.0, f64::max) * 1e-3,
             Output::MaxPenetration => m.state().max_penetration * 1e-3,
             Output::WearDepth(s) => interpolate(&l.die_s, &wear(l.die_pair), s) * 1e-3,
             Output::BlankHolderWearDepth(x) => interpolate(&l.blank_holder_x, &wear(l.blank_holder_pair), x) * 1e-3,

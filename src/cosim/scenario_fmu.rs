@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use super::serialization::{read_envelope, write_envelope};
 use super::variables::{Causality, Decl, VarType, Variability, VariableTable};
 use super::Slave;
-use crate::contact::ContactParameters;
+use crate::contact::{ContactDiscretization, ContactParameters};
 use crate::material::{Hardening, J2Plasticity};
 use crate::model::{Model, ModelState};
 use crate::solver::{NewtonSettings, NewtonSolver, StepControl, Stepper};
@@ -78,6 +78,7 @@ pub enum Param {
     MaxIncrement,
     MaxIncrementsPerStep,
     NewtonTolerance,
+    ContactDiscretization,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -110,6 +111,9 @@ pub struct Parameters {
     pub max_increment: f64,
     pub max_increments_per_step: i32,
     pub newton_tolerance: f64,
+    /// 0 node-to-segment, 1 mortar (`ContactDiscretization::code`).
+    #[serde(default)]
+    pub contact_discretization: i32,
 }
 
 impl Parameters {
@@ -143,6 +147,7 @@ impl Parameters {
             max_increment: 0.1,
             max_increments_per_step: 10_000,
             newton_tolerance,
+            contact_discretization: contact.discretization.code(),
         }
     }
 
@@ -157,6 +162,7 @@ impl Parameters {
         contact.wear_coefficient = self.k_over_h * 1e6;
         contact.penalty_normal = self.penalty_normal * 1e-9;
         contact.penalty_tangential = self.penalty_tangential * 1e-9;
+        contact.discretization = ContactDiscretization::from_code(self.contact_discretization).unwrap_or_default();
         let m = S::material(&mut c);
         m.young = self.young * 1e-6;
         m.poisson = self.poisson;
@@ -185,6 +191,7 @@ impl Parameters {
             Param::MaxIncrement => self.max_increment = positive(v).map_err(|e| format!("max_increment {e}"))?,
             Param::MaxIncrementsPerStep => self.max_increments_per_step = if v.fract() == 0.0 && v >= 1.0 && v <= i32::MAX as f64 { v as i32 } else { return Err(format!("max_increments_per_step must be an integer >= 1 (got {v})")) },
             Param::NewtonTolerance => self.newton_tolerance = if v.is_finite() && v > 0.0 && v < 0.1 { v } else { return Err(format!("newton_tolerance must lie in (0, 0.1) (got {v})")) },
+            Param::ContactDiscretization => self.contact_discretization = if v == 0.0 || v == 1.0 { v as i32 } else { return Err(format!("contact_discretization must be 0 (node-to-segment) or 1 (mortar) (got {v})")) },
         }
         Ok(())
     }
@@ -207,6 +214,7 @@ impl Parameters {
             Param::MaxIncrement => self.max_increment,
             Param::MaxIncrementsPerStep => self.max_increments_per_step as f64,
             Param::NewtonTolerance => self.newton_tolerance,
+            Param::ContactDiscretization => self.contact_discretization as f64,
         }
     }
 }
@@ -247,6 +255,7 @@ pub fn variables<S: FmuScenario>(base: &S::Config, defaults: &Parameters) -> Var
     t.push(real("max_increment", p.max_increment, Some("s"), "largest internal increment of the load parameter (time)", Param::MaxIncrement));
     t.push(integer("max_increments_per_step", p.max_increments_per_step as f64, 1.0, None, "a step needing more internal increments returns fmi2Discard (bounded work per doStep)", Param::MaxIncrementsPerStep));
     t.push(real("newton_tolerance", p.newton_tolerance, None, "relative residual tolerance of Newton's method", Param::NewtonTolerance));
+    t.push(integer("contact_discretization", p.contact_discretization as f64, 0.0, Some(1.0), "0: node-to-segment (the report's method), 1: segment-to-segment mortar", Param::ContactDiscretization));
     t
 }
 
