@@ -110,7 +110,7 @@ fn wearsim_run_bending_under_tension_writes_history_wear_profiles_vtu_and_plots(
     assert_eq!(&header[..4], &["time", "pull_mm", "pulling_reaction_N_per_mm", "back_tension_N_per_mm"]);
     let last: Vec<f64> = csv.lines().last().unwrap().split(',').map(|v| v.parse().unwrap()).collect();
     assert_eq!(last[1], 1.0);
-    // Steady by 1 mm of pull: F2 above the capstan value 265.9 N/mm (DESIGN.md).
+    // Steady by 1 mm of pull: F2 above the capstan value 265.9 N/mm (docs/verification.md).
     assert!(last[2] > 265.9, "F2 = {}", last[2]);
     let wear = std::fs::read_to_string(dir.join("wear_profiles.csv")).unwrap();
     assert!(wear.lines().count() > 100);
@@ -127,4 +127,11 @@ fn wearsim_run_bending_under_tension_writes_history_wear_profiles_vtu_and_plots(
     let vtkio::model::Piece::Inline(piece) = &pieces[0] else { panic!("not inline") };
     assert!(piece.data.point.iter().any(|a| matches!(a, vtkio::model::Attribute::DataArray(d) if d.name == "wear")));
     std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn wearsim_version_prints_the_crate_version() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_wearsim")).arg("--version").output().unwrap();
+    assert!(out.status.success());
+    assert_eq!(String::from_utf8(out.stdout).unwrap().trim(), concat!("wearsim ", env!("CARGO_PKG_VERSION")));
 }

@@ -15,7 +15,7 @@ use wearsim::scenarios::strip_bending::{self, StripBending};
 use wearsim::solver::{NewtonSettings, NewtonSolver, StepControl, Stepper};
 
 #[derive(Parser)]
-#[command(name = "wearsim", about = "Finite-element frictional contact with tool wear")]
+#[command(name = "wearsim", version, about = "Finite-element frictional contact with tool wear")]
 struct Cli {
     #[command(subcommand)]
     command: Command,
