@@ -1,12 +1,17 @@
-//! FMU packager: `package_fmu --write-model-descriptions` regenerates modelDescription/<Id>.xml;
-//! `package_fmu --out dist [--lib target/release/libwearsim.so]` writes dist/<Id>.fmu for every FMU.
+//! FMU packager: `package_fmu --write-model-descriptions` regenerates modelDescription/<Id>.xml
+//! and the FMU reference docs/fmus/<Id>.html; `package_fmu --out dist [--lib
+//! target/fmu/libwearsim.so]` writes dist/<Id>.fmu for every FMU, with the reference as its
+//! documentation/index.html (both refused when the checked-in copies are stale).
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use wearsim::cosim::{model_description, FMUS};
+use wearsim::cosim::{fmu_reference, model_description, FmuKind, FMUS};
 use zip::write::SimpleFileOptions;
+
+const LICENSE_MIT: &str = include_str!("../../LICENSE-MIT");
+const LICENSE_APACHE: &str = include_str!("../../LICENSE-APACHE");
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -16,14 +21,23 @@ fn read(path: &Path) -> Result<Vec<u8>, String> {
     std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
+/// The generated files of an FMU: (path in the repository, contents).
+fn generated(kind: &FmuKind, resource_json: &str) -> Result<[(PathBuf, String); 2], String> {
+    let id = kind.model_identifier;
+    Ok([
+        (root().join("modelDescription").join(format!("{id}.xml")), model_description(kind, resource_json)?),
+        (root().join("docs").join("fmus").join(format!("{id}.html")), fmu_reference(kind, resource_json)?),
+    ])
+}
+
 fn write_model_descriptions() -> Result<(), String> {
     for kind in FMUS {
         let json = String::from_utf8(read(&root().join("resources").join(kind.resource_file))?).map_err(|e| e.to_string())?;
-        let xml = model_description(kind, &json)?;
-        let path = root().join("modelDescription").join(format!("{}.xml", kind.model_identifier));
-        std::fs::create_dir_all(path.parent().unwrap()).map_err(|e| e.to_string())?;
-        std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()))?;
-        println!("wrote {}", path.display());
+        for (path, text) in generated(kind, &json)? {
+            std::fs::create_dir_all(path.parent().unwrap()).map_err(|e| e.to_string())?;
+            std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+            println!("wrote {}", path.display());
+        }
     }
     Ok(())
 }
@@ -34,26 +48,23 @@ fn package(out: &Path, lib: &Path) -> Result<(), String> {
     for kind in FMUS {
         let id = kind.model_identifier;
         let resource = read(&root().join("resources").join(kind.resource_file))?;
-        let xml = model_description(kind, std::str::from_utf8(&resource).map_err(|e| e.to_string())?)?;
-        let checked_in = root().join("modelDescription").join(format!("{id}.xml"));
-        if read(&checked_in)? != xml.as_bytes() {
-            return Err(format!("{} is stale: run `cargo run --bin package_fmu -- --write-model-descriptions`", checked_in.display()));
+        let [(xml_path, xml), (doc_path, doc)] = generated(kind, std::str::from_utf8(&resource).map_err(|e| e.to_string())?)?;
+        for (checked_in, text) in [(&xml_path, &xml), (&doc_path, &doc)] {
+            if read(checked_in)? != text.as_bytes() {
+                return Err(format!("{} is stale: run `cargo run --bin package_fmu -- --write-model-descriptions`", checked_in.display()));
+            }
         }
         let path = out.join(format!("{id}.fmu"));
         let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
         let mut zip = zip::ZipWriter::new(file);
         let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-        let doc = format!(
-            "<html><body><h1>{id}</h1><p>{}</p><p>wearsim {}: FMI 2.0 Co-Simulation. Inputs tool_displacement [m] and blank_holder_force [N], outputs pulling_reaction [N], mu_avg and wear_depth[i] [m]; defaults in resources/{}.</p></body></html>\n",
-            kind.description,
-            env!("CARGO_PKG_VERSION"),
-            kind.resource_file
-        );
         let entries: Vec<(String, &[u8])> = vec![
             ("modelDescription.xml".into(), xml.as_bytes()),
             (format!("binaries/linux64/{id}.so"), &binary),
             (format!("resources/{}", kind.resource_file), &resource),
             ("documentation/index.html".into(), doc.as_bytes()),
+            ("documentation/LICENSE-MIT".into(), LICENSE_MIT.as_bytes()),
+            ("documentation/LICENSE-APACHE".into(), LICENSE_APACHE.as_bytes()),
         ];
         for (name, data) in entries {
             let o = if name.ends_with(".so") { opts.unix_permissions(0o755) } else { opts };
@@ -73,7 +84,7 @@ fn main() -> ExitCode {
         write_model_descriptions()
     } else {
         let out = value("--out").unwrap_or_else(|| root().join("dist"));
-        let lib = value("--lib").unwrap_or_else(|| root().join("target/release/libwearsim.so"));
+        let lib = value("--lib").unwrap_or_else(|| root().join("target/fmu/libwearsim.so"));
         package(&out, &lib)
     };
     match result {

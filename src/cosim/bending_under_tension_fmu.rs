@@ -8,6 +8,7 @@
 //! s <= πR/2 = 7.85 mm, the flat beyond); `blank_holder_wear_depth[j]` is the blank holder's
 //! wear at `blank_holder_station_x[j]`. Finer meshes (`mesh_refinement`) are interpolated.
 
+use super::fmu_reference::{Arrow, RigNotes};
 use super::scenario_fmu::{interpolate, FmuScenario, ScenarioFmu};
 use super::variables::{Causality, Decl, VarType, Variability};
 use crate::contact::ContactParameters;
@@ -159,3 +160,45 @@ impl FmuScenario for BendingUnderTensionScenario {
         }
     }
 }
+
+/// The FMU reference's text about this rig (`fmu_reference`).
+pub const REFERENCE_NOTES: RigNotes = RigNotes {
+    rig: "Report §3.2, bending under tension. A strip 1 mm thick (3 layers of mixed Q1/P0 plane-strain elements, the report's
+steel) lies on the flat of a rigid die. As in the report it is pre-curved around the die's corner of radius R = 5 mm, and it
+hangs down as a leg 5 mm long. A deformable blank holder, 125 mm x 4 mm in 69 x 1 elements, presses the strip on the flat and
+ends 2 mm before the corner. tool_displacement pulls the leg's lower end down. blank_holder_force acts on the blank holder's
+top as a uniform pressure, and the press guides that top (no horizontal motion).
+
+The tools are the slave sides, so the wear history lives on the die and the blank holder; the strip's surfaces are the masters.
+Contact is node-to-segment with a smoothed normal field. Friction follows mu(alpha) = mu0 + a1 alpha, with mu0 = 0.078 and
+alpha the density of frictional work. The penalties are 1e6 / 1e4 N/mm^3 (1e15 / 1e13 Pa/m), not the report's 1e12 / 1e10: with
+mm coordinates, the report's values put a contact at a penetration near the round-off of the coordinates, and Newton's method
+no longer converges.
+
+pulling_reaction is the report's F2 and back_tension is the tension of the strip between the blank holder and the corner, i.e.
+the friction of the flat section (the report's F3 = 2 mu F_BH). In steady sliding with the defaults, F2 = 278.2 N against the
+capstan value 2 mu F_BH exp(mu pi/2) = 265.9 N, and the back tension is 233.5 N against F3 = 235.2 N. The difference in F2 is the
+bending of the strip. With geometry: straight in the resource file the strip is drawn straight through the flat section and
+pulling_reaction is F3.",
+    load_program: "The report's program, examples/bending_under_tension_load_program.csv: blank_holder_force ramps to 1507.7 N over
+[0, 0.05] s, then tool_displacement goes to 0.03 m (30 mm of pull) over [0.05, 1.05] s with the force held. Inputs are linear
+between the rows. The default experiment's step of 1/300 s gives the report's 300 steps of pull. tool_displacement may not
+exceed the 30 mm the strip is meshed for (pull_distance in the resource file): a larger value makes the step fail with
+fmi2Discard, and the state stays unchanged.",
+    load_program_csv: include_str!("../../examples/bending_under_tension_load_program.csv"),
+    stations: "wear_depth[i] is the die's wear depth at wear_station_s[i], the arc length along the die surface from the lower end
+of the corner. The corner arc is s <= pi R / 2 = 7.85 mm and the flat lies beyond, out to the blank holder's left end.
+max_wear_depth is the largest die wear. blank_holder_wear_depth[j] is the blank holder's wear at blank_holder_station_x[j]; x = 0
+is where the corner starts, and the blank holder spans x from -127 mm to -2 mm. With mesh_refinement = 1 the stations are the
+slave nodes of the default mesh; finer meshes are interpolated linearly. Station positions are constant outputs, so a master
+can read them once.
+
+The depth is (K/H) sum t_N dgamma, where dgamma is the frictional slip of each increment's return mapping. With the default
+K_over_H = 1e-6 1/Pa (1 in solver units), wear_depth read in mm is the report's unscaled wear measure sum q ds in MPa mm. Set
+K_over_H to your tool's K/H for a physical depth.",
+    window: [-25.0, 12.0, -15.0, 9.0],
+    arrows: &[
+        Arrow { from: [5.5, -10.4], to: [5.5, -14.0], label: "tool_displacement" },
+        Arrow { from: [-15.0, 8.6], to: [-15.0, 5.3], label: "blank_holder_force" },
+    ],
+};

@@ -4,6 +4,7 @@
 //! calls into calls on `Instance`.
 
 pub mod bending_under_tension_fmu;
+pub mod fmu_reference;
 pub mod instance;
 pub mod model_description;
 pub mod resources;
@@ -36,6 +37,8 @@ pub struct FmuKind {
     pub create: fn(&str) -> Result<Box<dyn Slave>, String>,
     /// (start, stop, step) of the DefaultExperiment.
     pub default_experiment: (f64, f64, f64),
+    /// The rig, its load program and its wear stations, for the FMU reference.
+    pub notes: &'static fmu_reference::RigNotes,
 }
 
 pub const FMUS: &[FmuKind] = &[
@@ -46,6 +49,7 @@ pub const FMUS: &[FmuKind] = &[
         resource_file: sliding_block_fmu::RESOURCE_FILE,
         create: |json| sliding_block_fmu::SlidingBlockFmu::new(json).map(|s| Box::new(s) as Box<dyn Slave>),
         default_experiment: (0.0, 2.0, 0.1),
+        notes: &sliding_block_fmu::REFERENCE_NOTES,
     },
     FmuKind {
         model_identifier: bending_under_tension_fmu::MODEL_IDENTIFIER,
@@ -56,6 +60,7 @@ pub const FMUS: &[FmuKind] = &[
         // The report's load program: blank holder force on [0, 0.05] s, 30 mm pull on
         // [0.05, 1.05] s in 300 steps.
         default_experiment: (0.0, 1.05, 1.0 / 300.0),
+        notes: &bending_under_tension_fmu::REFERENCE_NOTES,
     },
 ];
 
@@ -71,6 +76,31 @@ pub fn model_description(kind: &FmuKind, resource_json: &str) -> Result<String, 
     match kind.model_identifier {
         sliding_block_fmu::MODEL_IDENTIFIER => xml::<sliding_block_fmu::SlidingBlockScenario>(kind, resource_json),
         bending_under_tension_fmu::MODEL_IDENTIFIER => xml::<bending_under_tension_fmu::BendingUnderTensionScenario>(kind, resource_json),
+        other => Err(format!("unknown FMU {other}")),
+    }
+}
+
+/// The FMU reference page (documentation/index.html, docs/fmus/<Id>.html) of an FMU, from the
+/// same variable table as its modelDescription.xml and the model its resource file builds.
+pub fn fmu_reference(kind: &FmuKind, resource_json: &str) -> Result<String, String> {
+    fn html<S: scenario_fmu::FmuScenario>(kind: &FmuKind, resource_json: &str) -> Result<String, String> {
+        let fmu = scenario_fmu::ScenarioFmu::<S>::new(resource_json)?;
+        let guid = fmu.table().guid(kind.model_identifier);
+        let sim = S::build(&S::parse(resource_json)?)?;
+        let info = fmu_reference::ReferenceInfo {
+            model_identifier: kind.model_identifier,
+            model_name: kind.model_name,
+            description: kind.description,
+            guid: &guid,
+            resource_file: kind.resource_file,
+            default_experiment: kind.default_experiment,
+            notes: kind.notes,
+        };
+        fmu_reference::fmu_reference_html(&info, fmu.table(), S::model(&sim)).map_err(|e| e.to_string())
+    }
+    match kind.model_identifier {
+        sliding_block_fmu::MODEL_IDENTIFIER => html::<sliding_block_fmu::SlidingBlockScenario>(kind, resource_json),
+        bending_under_tension_fmu::MODEL_IDENTIFIER => html::<bending_under_tension_fmu::BendingUnderTensionScenario>(kind, resource_json),
         other => Err(format!("unknown FMU {other}")),
     }
 }

@@ -3,7 +3,7 @@
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 
-use super::variables::{Causality, Initial, VarType, Variability, VariableTable};
+use super::variables::{Causality, Initial, VarType, Variability, Variable, VariableTable};
 
 pub struct DescriptionInfo<'a> {
     pub model_identifier: &'a str,
@@ -16,7 +16,7 @@ pub struct DescriptionInfo<'a> {
 }
 
 /// SI base-unit exponents (kg, m, s) and display units of the units the FMUs use.
-fn unit_definition(name: &str) -> (&'static [(&'static str, &'static str)], Option<(&'static str, &'static str)>) {
+pub fn unit_definition(name: &str) -> (&'static [(&'static str, &'static str)], Option<(&'static str, &'static str)>) {
     match name {
         "m" => (&[("m", "1")], Some(("mm", "1000"))),
         "N" => (&[("kg", "1"), ("m", "1"), ("s", "-2")], None),
@@ -30,8 +30,54 @@ fn unit_definition(name: &str) -> (&'static [(&'static str, &'static str)], Opti
 }
 
 /// Shortest text that reads back as the same double.
-fn fmt(v: f64) -> String {
+pub fn fmt(v: f64) -> String {
     format!("{v:?}")
+}
+
+/// What modelDescription.xml says about one variable, as the texts it writes: the FMU
+/// reference (`fmu_reference`) prints the same texts, so the two cannot disagree.
+pub struct VariableTexts {
+    pub causality: &'static str,
+    pub variability: &'static str,
+    pub initial: Option<&'static str>,
+    /// The type element: Real, Integer or Boolean.
+    pub ty: &'static str,
+    pub min: Option<String>,
+    pub max: Option<String>,
+    pub start: Option<String>,
+}
+
+pub fn variable_texts<B>(v: &Variable<B>) -> VariableTexts {
+    let number = |x: f64| if v.ty == VarType::Integer { (x as i64).to_string() } else { fmt(x) };
+    VariableTexts {
+        causality: match v.causality {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        },
+        variability: match v.variability {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Continuous => "continuous",
+            Variability::Discrete => "discrete",
+        },
+        initial: v.initial.map(|i| match i {
+            Initial::Exact => "exact",
+            Initial::Calculated => "calculated",
+        }),
+        ty: match v.ty {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+        },
+        min: v.min.map(number),
+        max: v.max.map(number),
+        start: v.start.map(|s| match v.ty {
+            VarType::Real => fmt(s),
+            VarType::Integer => (s as i64).to_string(),
+            VarType::Boolean => (if s != 0.0 { "true" } else { "false" }).to_string(),
+        }),
+    }
 }
 
 pub fn model_description_xml<B: Clone>(info: &DescriptionInfo<'_>, vars: &VariableTable<B>) -> Result<String, quick_xml::Error> {
@@ -102,55 +148,32 @@ pub fn model_description_xml<B: Clone>(info: &DescriptionInfo<'_>, vars: &Variab
 
     w.write_event(Event::Start(BytesStart::new("ModelVariables")))?;
     for v in vars.iter() {
+        let t = variable_texts(v);
         let mut sv = BytesStart::new("ScalarVariable");
         let vr = v.value_reference.to_string();
         sv.push_attribute(("name", v.name.as_str()));
         sv.push_attribute(("valueReference", vr.as_str()));
         sv.push_attribute(("description", v.description.as_str()));
-        sv.push_attribute(("causality", match v.causality {
-            Causality::Parameter => "parameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-        }));
-        sv.push_attribute(("variability", match v.variability {
-            Variability::Constant => "constant",
-            Variability::Fixed => "fixed",
-            Variability::Continuous => "continuous",
-            Variability::Discrete => "discrete",
-        }));
-        if let Some(i) = v.initial {
-            sv.push_attribute(("initial", match i {
-                Initial::Exact => "exact",
-                Initial::Calculated => "calculated",
-            }));
+        sv.push_attribute(("causality", t.causality));
+        sv.push_attribute(("variability", t.variability));
+        if let Some(i) = t.initial {
+            sv.push_attribute(("initial", i));
         }
         w.write_event(Event::Start(sv))?;
-        let tag = match v.ty {
-            VarType::Real => "Real",
-            VarType::Integer => "Integer",
-            VarType::Boolean => "Boolean",
-        };
-        let mut el = BytesStart::new(tag);
-        let start = v.start.map(|s| match v.ty {
-            VarType::Real => fmt(s),
-            VarType::Integer => (s as i64).to_string(),
-            VarType::Boolean => (if s != 0.0 { "true" } else { "false" }).to_string(),
-        });
+        let mut el = BytesStart::new(t.ty);
         if let Some(u) = v.unit {
             el.push_attribute(("unit", u));
         }
         if let Some(d) = v.display_unit {
             el.push_attribute(("displayUnit", d));
         }
-        let number = |x: f64| if v.ty == VarType::Integer { (x as i64).to_string() } else { fmt(x) };
-        let (min, max) = (v.min.map(number), v.max.map(number));
-        if let Some(m) = &min {
+        if let Some(m) = &t.min {
             el.push_attribute(("min", m.as_str()));
         }
-        if let Some(m) = &max {
+        if let Some(m) = &t.max {
             el.push_attribute(("max", m.as_str()));
         }
-        if let Some(s) = &start {
+        if let Some(s) = &t.start {
             el.push_attribute(("start", s.as_str()));
         }
         w.write_event(Event::Empty(el))?;

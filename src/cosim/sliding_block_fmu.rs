@@ -9,6 +9,7 @@
 //! `wear_station_x[i]`, i mm from the block's left end in the reference configuration;
 //! with `mesh_refinement` = 1 the stations are the slave nodes, finer meshes are interpolated.
 
+use super::fmu_reference::{Arrow, RigNotes};
 use super::scenario_fmu::{interpolate, FmuScenario, ScenarioFmu};
 use super::variables::{Causality, Decl, VarType, Variability};
 use crate::contact::ContactParameters;
@@ -125,3 +126,32 @@ impl FmuScenario for SlidingBlockScenario {
         }
     }
 }
+
+/// The FMU reference's text about this rig (`fmu_reference`).
+pub const REFERENCE_NOTES: RigNotes = RigNotes {
+    rig: "Report §3.1. A deformable block 10 mm wide and 5 mm high (10 x 2 mixed Q1/P0 plane-strain elements of the report's
+steel: E = 210 GPa, nu = 0.3, sigma_y = 536 (0.0033 + eps_p)^0.21 MPa) is pressed on a rigid plane 100 mm long and pulled
+along it by its top edge. The block's bottom is the slave surface, so the wear is the block's, as in the report's wear map; the
+plane is the master.
+
+Friction follows mu(alpha) = mu0 + a1 alpha, with mu0 = 0.1 and alpha the density of frictional work (omega = 1). The default
+slope is the report's 0.666e-3 per kN/mm, which is mu_a1 = -6.66e-10 m/N. The penalties are the report's, 1e11 N/mm^3 in
+both directions (1e20 Pa/m): penetrations stay near 2e-10 mm against a rigid flat.
+
+Pulling at the top edge, 5 mm above the interface, makes an overturning moment. The contact pressure is then trapezoidal rather
+than uniform, and the friction law is checked node by node in the tests.",
+    load_program: "The report's program, examples/sliding_block_load_program.csv: blank_holder_force ramps to 200 N over [0, 1] s (20 MPa
+on the 10 mm block with the default width of 1 mm), then tool_displacement goes to 0.09 m (90 mm) over [1, 2] s with the force
+held. Inputs are linear between the rows. The default experiment's step of 0.1 s gives the report's 10 steps of slide.",
+    load_program_csv: include_str!("../../examples/sliding_block_load_program.csv"),
+    stations: "wear_depth[i] is the Archard wear depth of the block's bottom at wear_station_x[i] = (i - 1) mm from the block's left
+end, in the reference configuration (i = 1..11). With mesh_refinement = 1 the stations are the 11 bottom nodes; finer meshes
+are interpolated linearly. The depth is (K/H) sum t_N dgamma, where dgamma is the frictional slip of each increment's return
+mapping. With the default K_over_H = 1e-6 1/Pa (1 in solver units), wear_depth read in mm is the report's unscaled wear
+measure sum q ds in MPa mm. Set K_over_H to your tool's K/H for a physical depth.",
+    window: [-3.0, 30.0, -3.0, 11.0],
+    arrows: &[
+        Arrow { from: [10.5, 5.0], to: [16.0, 5.0], label: "tool_displacement" },
+        Arrow { from: [2.0, 9.5], to: [2.0, 5.3], label: "blank_holder_force" },
+    ],
+};
