@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Release build of the FMU binary, then every FMU packaged into dist/ (Rust packager, zip crate).
+# The FMU binary in the `fmu` profile (release without debug info, stripped, fat LTO; see
+# Cargo.toml), then every FMU packaged into dist/ by the Rust packager (release build, zip crate).
 set -euo pipefail
 cd "$(dirname "$0")"
-cargo build --release --lib --bin package_fmu
-target/release/package_fmu --out dist --lib target/release/libwearsim.so
+cargo build --profile fmu --lib
+cargo build --release --bin package_fmu
+target/release/package_fmu --out dist --lib target/fmu/libwearsim.so
