@@ -1,4 +1,4 @@
-//! Bending under tension (report §3.2) against the closed forms of DESIGN.md.
+//! Bending under tension (report §3.2) against the closed forms of docs/verification.md.
 
 use wearsim::contact::{ContactStatus, NodeRef};
 use wearsim::scenarios::bending_under_tension::{build, BendingUnderTensionConfig, ButGeometry, ButOutputs};
@@ -23,7 +23,7 @@ fn run(c: &BendingUnderTensionConfig) -> Vec<ButOutputs> {
     pulled
 }
 
-/// Report §3.2 / DESIGN.md: F3 = 2·mu·F_BH = 2 · 0.078 · 1507.7 = 235.2 N/mm.
+/// Report §3.2 / docs/verification.md: F3 = 2·mu·F_BH = 2 · 0.078 · 1507.7 = 235.2 N/mm.
 const F3: f64 = 2.0 * 0.078 * 1507.7;
 
 /// The penalty law: the largest penetration is the largest normal traction over eps_N (the issue

@@ -118,7 +118,7 @@ fn two_instances_in_two_threads_give_identical_results() {
 
 #[test]
 fn results_do_not_depend_on_the_communication_step() {
-    // DESIGN.md: the same load path in 20 or in 200 doSteps gives the same forces and wear
+    // docs/verification.md: the same load path in 20 or in 200 doSteps gives the same forces and wear
     // within a fraction of a percent (0.2 % here).
     let import: Fmi2Import = fmi::import::from_path(fmu_path()).unwrap();
     let coarse = *run(&import, "coarse", 20).last().unwrap();

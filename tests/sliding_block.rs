@@ -1,4 +1,4 @@
-//! Report §3.1, the sliding block, against the closed forms of DESIGN.md.
+//! Report §3.1, the sliding block, against the closed forms of docs/verification.md.
 
 use wearsim::contact::{ContactStatus, FrictionLaw};
 use wearsim::scenarios::sliding_block::{self, Pull, SlidingBlockConfig, SlidingBlockOutputs};
@@ -29,7 +29,7 @@ fn interior_mean(o: &SlidingBlockOutputs, f: impl Fn(&wearsim::contact::ContactP
 #[test]
 fn sliding_block_omega0_pulling_reaction_follows_linear_law() {
     // ω = 0: alpha is the slip, mu(s) = mu0 − c·s exactly, whatever the pressure distribution
-    // (DESIGN.md), so the report's top pull is fine. c = 6.66e-4 /mm; tolerance 0.5 % (issue).
+    // (docs/verification.md), so the report's top pull is fine. c = 6.66e-4 /mm; tolerance 0.5 % (issue).
     let mut cfg = resource_config();
     cfg.contact.friction = linear_law(0.1, 6.66e-4, 0.0);
     let mut checked = 0;
@@ -47,7 +47,7 @@ fn sliding_block_omega0_pulling_reaction_follows_linear_law() {
 #[test]
 fn sliding_block_omega1_uniform_pressure_follows_backward_euler_exponential() {
     // ω = 1, uniform pressure (every node pulled, no overturning moment): after increments of
-    // slip Δs_k, mu = mu0·Π(1 + c·p·Δs_k)^-1 (DESIGN.md, backward Euler of dmu/ds = −c·p·mu).
+    // slip Δs_k, mu = mu0·Π(1 + c·p·Δs_k)^-1 (docs/verification.md, backward Euler of dmu/ds = −c·p·mu).
     // Pulling reaction and mu_avg = mu·200 within 0.5 %, interior wear = (K/H)·p·s within 1 %,
     // penetration <= 1.01·p/eps_N (issue).
     let mut cfg = resource_config();
@@ -85,7 +85,7 @@ fn sliding_block_omega1_uniform_pressure_follows_backward_euler_exponential() {
 fn sliding_block_omega1_top_pull_each_node_follows_its_own_pressure() {
     // With the report's top pull the pressure is trapezoidal (overturning moment), so the law is
     // checked node by node: mu_i,k = mu_i,k-1 / (1 + c·p_i,k·Δs_i,k) with each node's own
-    // pressure (DESIGN.md), 0.5 %. The total follows mu(s)·200 only to second order.
+    // pressure (docs/verification.md), 0.5 %. The total follows mu(s)·200 only to second order.
     let mut cfg = resource_config();
     let c = 6.66e-4;
     cfg.contact.friction = linear_law(0.1, c, 1.0);

@@ -81,7 +81,7 @@ mod tests {
 
     #[test]
     fn report_power_law_initial_yield_is_about_161_mpa() {
-        // DESIGN.md: 536·0.0033^0.21 ≈ 161 MPa.
+        // docs/verification.md: 536·0.0033^0.21 ≈ 161 MPa.
         let s0 = Hardening::default().initial_yield_stress();
         assert!((s0 - 536.0 * 0.0033f64.powf(0.21)).abs() < 1e-12);
         assert!((s0 - 161.0).abs() < 1.0, "{s0}");

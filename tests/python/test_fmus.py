@@ -42,7 +42,7 @@ def load_program():
 def test_sliding_block_reproduces_closed_form_pulling_reaction():
     # Report 3.1 load program: 200 N normal force on [0, 1], 90 mm pull on [1, 2]. With omega = 1
     # and the default slope a1 = -6.66e-10 m/N, mu(s) = mu0 (1 + c p ds)^-n ~ mu0 exp(-c p s)
-    # (DESIGN.md), p = 20 MPa; pulling reaction = mu(s) * 200 N within 0.5 % (issue).
+    # (docs/verification.md), p = 20 MPa; pulling reaction = mu(s) * 200 N within 0.5 % (issue).
     result = simulate_fmu(SLIDING_BLOCK, start_time=0.0, stop_time=2.0, output_interval=0.1, input=load_program(),
                           output=["pulling_reaction", "mu_avg", "normal_force", "max_wear_depth"])
     c, p, mu0 = 6.66e-7, 20.0, 0.1  # per N/mm, MPa
@@ -76,7 +76,7 @@ def test_bending_under_tension_pull_over_the_corner_against_capstan_and_f3():
     # Report 3.2 load program for 3 mm of pull (45 steps of 1/300 s), c = 0 so that mu = 0.078:
     # back tension = F3 = 2 mu F_BH = 235.2 N within 1 % (issue); F2 between the capstan value
     # 2 mu F_BH exp(mu pi/2) = 265.9 N and that plus the rigid-plastic bending bound
-    # sigma' t^2 / (2R + t) <= 35 N (DESIGN.md); blank holder contact force = 1507.7 N within
+    # sigma' t^2 / (2R + t) <= 35 N (docs/verification.md); blank holder contact force = 1507.7 N within
     # 0.1 % once applied; every step converged; the largest die wear on the corner arc.
     import bending_under_tension_fmpy as but
     result = but.simulate(stop_time=0.15, start_values={"mu_a1": 0.0})
@@ -98,7 +98,7 @@ def test_bending_under_tension_pull_over_the_corner_against_capstan_and_f3():
 def test_bending_under_tension_report_run_converges_through_fmpy():
     # The report's whole BUT run with the FMU's defaults: 30 mm of pull in 300 steps (output
     # interval 1/300 s). Every step converged; in steady sliding (past 5 mm) F2 lies between the
-    # capstan value for the softened mu and that for mu0 plus the bending bound (35 N, DESIGN.md);
+    # capstan value for the softened mu and that for mu0 plus the bending bound (35 N, docs/verification.md);
     # the largest die wear is on the corner arc at 10, 20 and 30 mm.
     import bending_under_tension_fmpy as but
     result = but.simulate()
