@@ -16,7 +16,7 @@ pub struct DescriptionInfo<'a> {
 }
 
 /// SI base-unit exponents (kg, m, s) and display units of the units the FMUs use.
-pub fn unit_definition(name: &str) -> (&'static [(&'static str, &'static str)], Option<(&'static str, &'static str)>) {
+fn unit_definition(name: &str) -> (&'static [(&'static str, &'static str)], Option<(&'static str, &'static str)>) {
     match name {
         "m" => (&[("m", "1")], Some(("mm", "1000"))),
         "N" => (&[("kg", "1"), ("m", "1"), ("s", "-2")], None),
@@ -30,7 +30,7 @@ pub fn unit_definition(name: &str) -> (&'static [(&'static str, &'static str)], 
 }
 
 /// Shortest text that reads back as the same double.
-pub fn fmt(v: f64) -> String {
+pub(crate) fn fmt(v: f64) -> String {
     format!("{v:?}")
 }
 
