@@ -174,7 +174,7 @@ mod tests {
 
     #[test]
     fn return_mapping_omega0_matches_closed_form() {
-        // DESIGN.md: γ = Φ_trial / (eps_T − c·t_N) for linear mu and ω = 0; 1e-12 relative.
+        // docs/verification.md: γ = Φ_trial / (eps_T − c·t_N) for linear mu and ω = 0; 1e-12 relative.
         let (eps_t, t_n, c, alpha_n) = (1e4, 20.0, 1e-3, 5.0);
         let law = linear(0.1, c, 0.0);
         let t_trial = 3.7;
