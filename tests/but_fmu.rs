@@ -14,7 +14,15 @@ fn vr(fmu: &BendingUnderTensionFmu, name: &str) -> u32 {
 
 /// Blank holder force in 2 steps, then 5 steps of 0.1 mm of pull.
 fn loaded() -> BendingUnderTensionFmu {
+    loaded_with(&[])
+}
+
+/// `loaded`, with parameters set before initialization.
+fn loaded_with(params: &[(&str, f64)]) -> BendingUnderTensionFmu {
     let mut fmu = BendingUnderTensionFmu::new(&resource()).unwrap();
+    for (name, v) in params {
+        fmu.set(vr(&fmu, name), *v).unwrap();
+    }
     let (u, f) = (vr(&fmu, "tool_displacement"), vr(&fmu, "blank_holder_force"));
     fmu.initialize(0.0).unwrap();
     let h = 0.01;
@@ -65,4 +73,24 @@ fn serialized_state_continues_bit_for_bit_in_a_fresh_instance() {
         let k = vr(&a, name);
         assert_eq!(a.get(k).to_bits(), b.get(k).to_bits(), "{name}");
     }
+}
+
+#[test]
+fn contact_discretization_parameter_selects_mortar_and_refuses_other_codes() {
+    // Mortar through the FMU parameter: the blank holder's normal contact force equals the
+    // applied 1507.7 N within 0.1 % (equilibrium), F2 is in the node-to-segment run's range
+    // (within 2 %) but not bit-equal to it (the parameter took effect); codes other than 0 and 1
+    // are refused.
+    let nts = loaded();
+    let mortar = loaded_with(&[("contact_discretization", 1.0)]);
+    let get = |f: &BendingUnderTensionFmu, name: &str| f.get(vr(f, name));
+    assert_eq!(get(&mortar, "contact_discretization"), 1.0);
+    let bh = get(&mortar, "blank_holder_normal_force");
+    assert!((bh - 1507.7).abs() < 1e-3 * 1507.7, "blank holder force {bh}");
+    let (fm, fn_) = (get(&mortar, "pulling_reaction"), get(&nts, "pulling_reaction"));
+    println!("after 0.5 mm: F2 mortar {fm:.3} N, node to segment {fn_:.3} N");
+    assert!((fm - fn_).abs() < 0.02 * fn_ && fm != fn_, "{fm} vs {fn_}");
+    let mut fresh = BendingUnderTensionFmu::new(&resource()).unwrap();
+    let k = vr(&fresh, "contact_discretization");
+    assert!(fresh.set(k, 2.0).is_err() && fresh.set(k, 0.5).is_err());
 }
