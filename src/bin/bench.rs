@@ -105,9 +105,10 @@ fn bending_under_tension(quick: bool) {
     }
 }
 
-/// `but-mesh [nts|mortar] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
+/// `but-mesh [nts|mortar] [chords] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
 /// refinement; F2, the die wear profile's peak, place, total and roughness, the L1 distance
-/// between refinements, the cost. Writes docs/figures/but_die_wear_mesh_<contact>.{csv,png}.
+/// between refinements, the cost. Writes docs/figures/but_die_wear_<contact>_r<refinement>.csv
+/// and the plots of every refinement on file, but_die_wear_<contact>{,_corner}.png.
 fn but_mesh(args: &[String]) {
     use wearsim::contact::ContactDiscretization;
     use wearsim::cosim::bending_under_tension_fmu::BendingUnderTensionScenario;
@@ -116,16 +117,24 @@ fn but_mesh(args: &[String]) {
     use wearsim::scenarios::wear_profile::WearProfile;
     let mut discretization = ContactDiscretization::Mortar;
     let mut factors = vec![1usize, 2, 4];
+    let mut chords = false;
     for a in args {
         match a.as_str() {
             "nts" => discretization = ContactDiscretization::NodeToSegment,
             "mortar" => discretization = ContactDiscretization::Mortar,
+            // Mortar with the sheet's die side as chords (no Hermite smoothing).
+            "chords" => chords = true,
             list => factors = list.split(',').filter_map(|f| f.parse().ok()).collect(),
         }
     }
-    let name = if discretization == ContactDiscretization::Mortar { "mortar" } else { "nts" };
+    let name = match (discretization, chords) {
+        (ContactDiscretization::NodeToSegment, _) => "nts",
+        (ContactDiscretization::Mortar, false) => "mortar",
+        (ContactDiscretization::Mortar, true) => "mortar_chords",
+    };
     let mut base = BendingUnderTensionConfig::default();
     base.contact.discretization = discretization;
+    base.die_master_smoothing = !chords;
     let mut profiles: Vec<(usize, f64, WearProfile)> = Vec::new();
     for f in &factors {
         let config = BendingUnderTensionScenario::refine(&base, *f);
@@ -169,19 +178,30 @@ fn but_mesh(args: &[String]) {
             100.0 * a.l1_distance(b)
         );
     }
+    // One CSV per refinement, so that long runs can be made one at a time; the plots show every
+    // refinement on file.
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/figures");
     std::fs::create_dir_all(&dir).expect("docs/figures");
-    let mut csv = String::from("refinement,s_mm,wear\n");
     for (f, _, p) in &profiles {
+        let mut csv = String::from("s_mm,wear\n");
         for (s, w) in p.s.iter().zip(&p.wear) {
-            csv.push_str(&format!("{f},{s},{w}\n"));
+            csv.push_str(&format!("{s},{w}\n"));
         }
+        std::fs::write(dir.join(format!("but_die_wear_{name}_r{f}.csv")), csv).expect("csv");
     }
-    std::fs::write(dir.join(format!("but_die_wear_mesh_{name}.csv")), csv).expect("csv");
-    let points: Vec<(String, Vec<(f64, f64)>)> = profiles.iter().map(|(f, _, p)| (format!("refinement {f}"), p.s.iter().copied().zip(p.wear.iter().copied()).collect())).collect();
-    let series: Vec<wearsim::output::plot::Series<'_>> = points.iter().map(|(label, pts)| wearsim::output::plot::Series { label, points: pts }).collect();
-    let title = format!("BUT die wear after 30 mm ({name} contact)");
-    wearsim::output::plot::line_plot(&dir.join(format!("but_die_wear_mesh_{name}.png")), &title, "s along the die from the corner's lower end [mm]", "wear (K/H = 1) [N/mm]", &series, (900, 600)).expect("png");
+    let mut on_file: Vec<(usize, Vec<(f64, f64)>)> = Vec::new();
+    for f in 1..=8 {
+        let Ok(text) = std::fs::read_to_string(dir.join(format!("but_die_wear_{name}_r{f}.csv"))) else { continue };
+        let pts = text.lines().skip(1).filter_map(|l| l.split_once(',')).filter_map(|(a, b)| Some((a.parse().ok()?, b.parse().ok()?))).collect();
+        on_file.push((f, pts));
+    }
+    let labels: Vec<String> = on_file.iter().map(|(f, _)| format!("refinement {f}")).collect();
+    for (suffix, window) in [("", f64::INFINITY), ("_corner", 15.0)] {
+        let clipped: Vec<Vec<(f64, f64)>> = on_file.iter().map(|(_, pts)| pts.iter().copied().filter(|(s, _)| *s <= window).collect()).collect();
+        let series: Vec<wearsim::output::plot::Series<'_>> = labels.iter().zip(&clipped).map(|(label, pts)| wearsim::output::plot::Series { label, points: pts }).collect();
+        let title = format!("BUT die wear after 30 mm ({name} contact)");
+        wearsim::output::plot::line_plot(&dir.join(format!("but_die_wear_{name}{suffix}.png")), &title, "s along the die from the corner's lower end [mm]", "wear (K/H = 1) [N/mm]", &series, (900, 600)).expect("png");
+    }
 }
 
 fn fmu() {

@@ -16,6 +16,13 @@
 //! The slip is the relative displacement of the material points that face each other now: it
 //! needs no path over master segments and is the same whichever segment a node faces.
 //!
+//! Optionally (`Topology::smooth_master`) the master segment is the cubic Hermite curve
+//! x_m(η) = h00·x_c + h10·L·T_c + h01·x_d + h11·L·T_d through its nodes, T the unit tangents of the
+//! averaged nodal normals, L the chord: a faceted sheet wrapped on a die corner then presents a
+//! surface within O(h⁴/R³) of the arc instead of chords that sag by h²/8R (6 µm for h = 0.49 mm,
+//! R = 5 mm, against a penalty penetration of 0.02 µm at 20 MPa). Displacements along the
+//! master stay linear in η (those of the finite elements).
+//!
 //! The function is written once for any `Real`: with second-order dual numbers over the free
 //! coordinates it gives the value, gradient and Hessian of the integrals, which make the exact
 //! tangent of the nodal penalty forces (see `pair`).
@@ -23,8 +30,8 @@
 use super::Real;
 
 /// Coordinates of one mortar segment: slave nodes [previous, a, b, next], master nodes [c, d]
-/// (x and y of each).
-pub const MORTAR_COORDS: usize = 12;
+/// and the master's neighbours [before c, after d] (x and y of each).
+pub const MORTAR_COORDS: usize = 16;
 /// Node slots within the mortar segment's coordinates.
 pub const SLOT_PREV: usize = 0;
 pub const SLOT_A: usize = 1;
@@ -32,6 +39,22 @@ pub const SLOT_B: usize = 2;
 pub const SLOT_NEXT: usize = 3;
 pub const SLOT_C: usize = 4;
 pub const SLOT_D: usize = 5;
+pub const SLOT_C_PREV: usize = 6;
+pub const SLOT_D_NEXT: usize = 7;
+
+/// Which neighbours of a mortar segment exist, and how the master is represented.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct Topology {
+    /// The slave nodes before a and after b.
+    pub slave_neighbours: [bool; 2],
+    /// c starts, d ends an open master chain.
+    pub free_ends: [bool; 2],
+    /// The master nodes before c and after d.
+    pub master_neighbours: [bool; 2],
+    /// The master segment is a cubic Hermite curve through c and d with the tangents of the
+    /// averaged nodal normals (C¹ over the master's nodes), not the chord.
+    pub smooth_master: bool,
+}
 
 /// Three-point Gauss–Legendre rule on [0, 1]: exact for the polynomial part of N_j·g of degree
 /// up to 5 (the gap is linear along a straight pair, the normal field adds a smooth rational
@@ -107,10 +130,9 @@ fn project_on_slave<T: Real>(x: (T, T), pa: (T, T), t: (T, T), na: (T, T), nb: (
 }
 
 /// The mortar segment of slave a -> b and master c -> d for reference coordinates `x_ref`,
-/// displacements `u` and committed displacements `u_n` (slot order, see `SLOT_*`);
-/// `neighbours` says whether the previous and next slave nodes exist (else ignored);
-/// `free_ends` whether c starts and d ends an open master chain. `None` when the segments do
-/// not face each other or do not overlap.
+/// displacements `u` and committed displacements `u_n` (slot order, see `SLOT_*`; absent
+/// neighbours, see `Topology`, are ignored). `None` when the segments do not face each other or
+/// do not overlap.
 ///
 /// At a free end the master is extended by `END_EXTENSION` of its length, as node to segment
 /// does: a slave node that overhangs the end by round-off or Poisson expansion stays inside
@@ -119,7 +141,8 @@ fn project_on_slave<T: Real>(x: (T, T), pa: (T, T), t: (T, T), na: (T, T), nb: (
 ///
 /// Positions are formed relative to node a's reference position, (X_i − X_a) + u_i, so that the
 /// gaps carry the round-off of the local distances rather than of absolute coordinates.
-pub fn mortar_segment<T: Real>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COORDS], u_n: &[f64; MORTAR_COORDS], neighbours: [bool; 2], free_ends: [bool; 2]) -> Option<MortarIntegrals<T>> {
+pub fn mortar_segment<T: Real>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COORDS], u_n: &[f64; MORTAR_COORDS], topology: &Topology) -> Option<MortarIntegrals<T>> {
+    let Topology { slave_neighbours: neighbours, free_ends, master_neighbours, smooth_master } = *topology;
     let p = |i: usize| (u[2 * i] + (x_ref[2 * i] - x_ref[2 * SLOT_A]), u[2 * i + 1] + (x_ref[2 * i + 1] - x_ref[2 * SLOT_A + 1]));
     let du = |i: usize| (u[2 * i] - u_n[2 * i], u[2 * i + 1] - u_n[2 * i + 1]);
     let (pa, pb, pc, pd) = (p(SLOT_A), p(SLOT_B), p(SLOT_C), p(SLOT_D));
@@ -162,6 +185,37 @@ pub fn mortar_segment<T: Real>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COOR
         return None;
     }
     let ls = (ts.0 * ts.0 + ts.1 * ts.1).sqrt();
+    // The master curve: x_m(η) and dx_m/dη (the chord, or the Hermite cubic).
+    let lm = (tm.0 * tm.0 + tm.1 * tm.1).sqrt();
+    let tangent_of = |n: (T, T)| (-n.1 * lm, n.0 * lm);
+    let (tc, td) = if smooth_master {
+        let nc = if master_neighbours[0] {
+            let q = p(SLOT_C_PREV);
+            average(outward((pc.0 - q.0, pc.1 - q.1)), nm)
+        } else {
+            nm
+        };
+        let nd = if master_neighbours[1] {
+            let q = p(SLOT_D_NEXT);
+            average(nm, outward((q.0 - pd.0, q.1 - pd.1)))
+        } else {
+            nm
+        };
+        (tangent_of(nc), tangent_of(nd))
+    } else {
+        (tm, tm)
+    };
+    let curve = |eta: T| {
+        if !smooth_master {
+            return ((pc.0 + tm.0 * eta, pc.1 + tm.1 * eta), tm);
+        }
+        let (e2, e3) = (eta * eta, eta * eta * eta);
+        let (h00, h10, h01, h11) = (e3 * 2.0 - e2 * 3.0 + 1.0, e3 - e2 * 2.0 + eta, e2 * 3.0 - e3 * 2.0, e3 - e2);
+        let (d00, d10, d01, d11) = (e2 * 6.0 - eta * 6.0, e2 * 3.0 - eta * 4.0 + 1.0, eta * 6.0 - e2 * 6.0, e2 * 3.0 - eta * 2.0);
+        let x = (pc.0 * h00 + tc.0 * h10 + pd.0 * h01 + td.0 * h11, pc.1 * h00 + tc.1 * h10 + pd.1 * h01 + td.1 * h11);
+        let dx = (pc.0 * d00 + tc.0 * d10 + pd.0 * d01 + td.0 * d11, pc.1 * d00 + tc.1 * d10 + pd.1 * d01 + td.1 * d11);
+        (x, dx)
+    };
     let tau = [(-na.1, na.0), (-nb.1, nb.0)];
     let zero = T::from(0.0);
     let mut out = MortarIntegrals { gap: [zero; 2], slip: [zero; 2], overlap: [0.0; 2], tangent: [[-na.1.re(), na.0.re()], [-nb.1.re(), nb.0.re()]] };
@@ -174,8 +228,34 @@ pub fn mortar_segment<T: Real>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COOR
         let nt = (na.0 + (nb.0 - na.0) * xi, na.1 + (nb.1 - na.1) * xi);
         let nl = (nt.0 * nt.0 + nt.1 * nt.1).sqrt();
         let nu = (nt.0 / nl, nt.1 / nl);
-        let eta = cross((xs.0 - pc.0, xs.1 - pc.1), nu) / denom_m(nu);
-        let xm = (pc.0 + tm.0 * eta, pc.1 + tm.1 * eta);
+        // Where the ray meets the master: exact for the chord; Newton from the chord's value on
+        // the real parts, then two steps in `T` (exact first and second derivatives), for the
+        // cubic.
+        let mut eta = cross((xs.0 - pc.0, xs.1 - pc.1), nu) / denom_m(nu);
+        if smooth_master {
+            let f = |e: T| {
+                let (x, dx) = curve(e);
+                (cross((x.0 - xs.0, x.1 - xs.1), nu), cross(dx, nu))
+            };
+            let mut e = eta.re();
+            for _ in 0..30 {
+                let (v, d) = f(T::from(e));
+                let step = v.re() / d.re();
+                e -= step;
+                if !e.is_finite() {
+                    return None;
+                }
+                if step.abs() <= 1e-15 * (1.0 + e.abs()) {
+                    break;
+                }
+            }
+            eta = T::from(e);
+            for _ in 0..2 {
+                let (v, d) = f(eta);
+                eta -= v / d;
+            }
+        }
+        let (xm, _) = curve(eta);
         let g = (xm.0 - xs.0) * nu.0 + (xm.1 - xs.1) * nu.1;
         let one = T::from(1.0);
         let dus = (dua.0 * (one - xi) + dub.0 * xi, dua.1 * (one - xi) + dub.1 * xi);
@@ -200,7 +280,7 @@ mod tests {
     /// Slave a -> b on y = 0 from x = 0 to x = 1 (body above, on the left), neighbours continuing
     /// the line; master c -> d a distance `gap` below, walked in −x (body below).
     fn flat(gap: f64) -> [f64; MORTAR_COORDS] {
-        [-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 2.0, 0.0, 0.7, -gap, -0.3, -gap]
+        [-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 2.0, 0.0, 0.7, -gap, -0.3, -gap, 1.7, -gap, -1.3, -gap]
     }
 
     #[test]
@@ -208,7 +288,7 @@ mod tests {
         // Master node c projects to ξ = 0.7, d to ξ = −0.3 (before a): overlap [0, 0.7].
         // ∫ N_a g over it = g·∫_0^0.7 (1−ξ)dξ = g·0.455, ∫ N_b g = g·0.245 (exact).
         let x = flat(0.01);
-        let r = mortar_segment::<f64>(&x, &[0.0; MORTAR_COORDS], &[0.0; MORTAR_COORDS], [true, true], [false, false]).unwrap();
+        let r = mortar_segment::<f64>(&x, &[0.0; MORTAR_COORDS], &[0.0; MORTAR_COORDS], &Topology { slave_neighbours: [true, true], ..Default::default() }).unwrap();
         // Positive gap: the master lies 0.01 below, along the slave's outward normal (down).
         assert!((r.gap[0] - 0.01 * 0.455).abs() < 1e-15, "{:?}", r.gap);
         assert!((r.gap[1] - 0.01 * 0.245).abs() < 1e-15, "{:?}", r.gap);
@@ -223,47 +303,87 @@ mod tests {
         let mut u = [0.0; MORTAR_COORDS];
         u[2 * SLOT_C] = 0.1;
         u[2 * SLOT_D] = 0.1;
-        let r = mortar_segment::<f64>(&x, &u, &[0.0; MORTAR_COORDS], [true, true], [false, false]).unwrap();
+        let r = mortar_segment::<f64>(&x, &u, &[0.0; MORTAR_COORDS], &Topology { slave_neighbours: [true, true], ..Default::default() }).unwrap();
         assert!((r.slip[0] / r.overlap[0] + 0.1).abs() < 1e-14 && (r.slip[1] / r.overlap[1] + 0.1).abs() < 1e-14);
     }
 
     #[test]
     fn second_derivatives_match_central_differences_of_the_gradient() {
-        // A curved slave (neighbours bent by 0.1 rad) over an inclined master: the Hessian of
-        // φ = Σ λ_j·g̃_j + μ_j·s̃_j from Dual2 against central differences of its Dual gradient,
+        // A curved slave (neighbours bent by 0.1 rad) over an inclined, bent master, chord and
+        // Hermite master: the Hessian of φ = Σ λ_j·g̃_j + μ_j·s̃_j from Dual2 against central
+        // differences of its Dual2 gradient, and that gradient against differences of the value,
         // h = 1e-6: agreement to 1e-6 relative to the largest entry.
-        let x = [-1.0, 0.1, 0.0, 0.0, 1.0, 0.0, 2.0, 0.1, 0.8, -0.05, -0.3, -0.02];
-        let u0 = [0.01, -0.02, 0.003, 0.001, -0.002, 0.004, 0.0, 0.01, 0.02, 0.01, -0.01, 0.0];
-        let un = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.03, 0.0, -0.05, 0.01];
+        let x = [-1.0, 0.1, 0.0, 0.0, 1.0, 0.0, 2.0, 0.1, 0.8, -0.05, -0.3, -0.02, 1.9, -0.15, -1.4, -0.1];
+        let u0 = [0.01, -0.02, 0.003, 0.001, -0.002, 0.004, 0.0, 0.01, 0.02, 0.01, -0.01, 0.0, 0.003, -0.002, 0.001, 0.004];
+        let un = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.03, 0.0, -0.05, 0.01, -0.02, 0.0, -0.04, 0.0];
         let (lam, mu) = ([3.0, -2.0], [0.7, 1.3]);
-        let phi = |u: &[Dual2SVec64<MORTAR_COORDS>; MORTAR_COORDS]| {
-            let r = mortar_segment(&x, u, &un, [true, true], [false, false]).unwrap();
-            r.gap[0] * lam[0] + r.gap[1] * lam[1] + r.slip[0] * mu[0] + r.slip[1] * mu[1]
-        };
-        let seed = |u: [f64; MORTAR_COORDS]| std::array::from_fn(|i| Dual2SVec64::<MORTAR_COORDS>::from_re(u[i]).derivative(i));
-        let grad = |u: [f64; MORTAR_COORDS]| phi(&seed(u)).v1.unwrap_generic(nalgebra::U1, nalgebra::Const::<MORTAR_COORDS>);
-        let hess = phi(&seed(u0)).v2.unwrap_generic(nalgebra::Const::<MORTAR_COORDS>, nalgebra::Const::<MORTAR_COORDS>);
-        // The gradient itself against differences of the value.
-        let value = |u: [f64; MORTAR_COORDS]| phi(&seed(u)).re;
-        let g0 = grad(u0);
-        let h = 1e-6;
-        let (mut worst, mut largest) = (0.0f64, 0.0f64);
-        let (mut worst_g, mut largest_g) = (0.0f64, 0.0f64);
-        for k in 0..MORTAR_COORDS {
-            let (mut up, mut um) = (u0, u0);
-            up[k] += h;
-            um[k] -= h;
-            let fd = (grad(up) - grad(um)) / (2.0 * h);
-            for i in 0..MORTAR_COORDS {
-                worst = worst.max((fd[i] - hess[(i, k)]).abs());
-                largest = largest.max(hess[(i, k)].abs());
+        for smooth_master in [false, true] {
+            let topology = Topology { slave_neighbours: [true, true], master_neighbours: [true, true], smooth_master, ..Default::default() };
+            let phi = |u: &[Dual2SVec64<MORTAR_COORDS>; MORTAR_COORDS]| {
+                let r = mortar_segment(&x, u, &un, &topology).unwrap();
+                r.gap[0] * lam[0] + r.gap[1] * lam[1] + r.slip[0] * mu[0] + r.slip[1] * mu[1]
+            };
+            let seed = |u: [f64; MORTAR_COORDS]| std::array::from_fn(|i| Dual2SVec64::<MORTAR_COORDS>::from_re(u[i]).derivative(i));
+            let grad = |u: [f64; MORTAR_COORDS]| phi(&seed(u)).v1.unwrap_generic(nalgebra::U1, nalgebra::Const::<MORTAR_COORDS>);
+            let hess = phi(&seed(u0)).v2.unwrap_generic(nalgebra::Const::<MORTAR_COORDS>, nalgebra::Const::<MORTAR_COORDS>);
+            let value = |u: [f64; MORTAR_COORDS]| phi(&seed(u)).re;
+            let g0 = grad(u0);
+            let h = 1e-6;
+            let (mut worst, mut largest) = (0.0f64, 0.0f64);
+            let (mut worst_g, mut largest_g) = (0.0f64, 0.0f64);
+            for k in 0..MORTAR_COORDS {
+                let (mut up, mut um) = (u0, u0);
+                up[k] += h;
+                um[k] -= h;
+                let fd = (grad(up) - grad(um)) / (2.0 * h);
+                for i in 0..MORTAR_COORDS {
+                    worst = worst.max((fd[i] - hess[(i, k)]).abs());
+                    largest = largest.max(hess[(i, k)].abs());
+                }
+                let fdg = (value(up) - value(um)) / (2.0 * h);
+                worst_g = worst_g.max((fdg - g0[k]).abs());
+                largest_g = largest_g.max(g0[k].abs());
             }
-            let fdg = (value(up) - value(um)) / (2.0 * h);
-            worst_g = worst_g.max((fdg - g0[k]).abs());
-            largest_g = largest_g.max(g0[k].abs());
+            assert!(worst < 1e-6 * largest, "smooth {smooth_master}: Hessian error {worst:e} of {largest:e}");
+            assert!(worst_g < 1e-6 * largest_g, "smooth {smooth_master}: gradient error {worst_g:e} of {largest_g:e}");
+            // The master's neighbours only matter for the smoothed curve.
+            let moved = g0[2 * SLOT_C_PREV].abs() + g0[2 * SLOT_D_NEXT + 1].abs();
+            assert_eq!(moved > 0.0, smooth_master);
         }
-        assert!(worst < 1e-6 * largest, "Hessian error {worst:e} of {largest:e}");
-        assert!(worst_g < 1e-6 * largest_g, "gradient error {worst_g:e} of {largest_g:e}");
+    }
+
+    #[test]
+    fn hermite_master_follows_a_circular_arc_where_chords_sag() {
+        // Master nodes on a circle of radius 5 every 0.1 rad (the BUT die corner's element),
+        // the slave a chord of the same circle inside it, passing through two points of it at a
+        // third of the master elements: with chords the weighted gap mixes the chords' sag
+        // h²/8R = 6.2 µm; with the Hermite curve it is the slave's own sag only. The mean gap is
+        // compared with the closed form of a slave chord against the exact arc (within 1 % of the
+        // sag), and the chord master's error must be of the sag's size.
+        let r = 5.0;
+        let at = |th: f64| [r * th.cos(), r * th.sin()];
+        // Master walked clockwise (body inside the circle is on its right... the master body
+        // is outside: the slave body inside). Slave a -> b counter-clockwise, body inside (left).
+        let (ta, tb) = (0.033, 0.067);
+        let (a, b) = (at(ta), at(tb));
+        let (pa, pb) = (at(ta - 0.034), at(tb + 0.034));
+        // Master (outside body): walked clockwise, c at 0.1 rad, d at 0.
+        let (c, d, cp, dn) = (at(0.1), at(0.0), at(0.2), at(-0.1));
+        let x = [pa[0], pa[1], a[0], a[1], b[0], b[1], pb[0], pb[1], c[0], c[1], d[0], d[1], cp[0], cp[1], dn[0], dn[1]];
+        let zero = [0.0; MORTAR_COORDS];
+        let mean_gap = |smooth_master| {
+            let t = Topology { slave_neighbours: [true, true], master_neighbours: [true, true], smooth_master, ..Default::default() };
+            let m = mortar_segment::<f64>(&x, &zero, &zero, &t).unwrap();
+            (m.gap[0] + m.gap[1]) / (m.overlap[0] + m.overlap[1])
+        };
+        // The slave chord's own sag below the arc, averaged along it (parabola: 2/3 of the peak).
+        let half = 0.5 * (tb - ta);
+        let exact = 2.0 / 3.0 * r * (1.0 - half.cos());
+        let sag = r * (1.0 - 0.05f64.cos());
+        let (smooth, chord) = (mean_gap(true), mean_gap(false));
+        println!("mean gap: Hermite {smooth:.4e}, chords {chord:.4e}, slave chord against the arc {exact:.4e} mm (master sag {sag:.2e})");
+        assert!((smooth - exact).abs() < 1e-2 * sag, "Hermite: {smooth:e} vs {exact:e}");
+        assert!((chord - exact).abs() > 0.3 * sag, "chord: {chord:e} vs {exact:e}");
     }
 
     #[test]
@@ -272,6 +392,6 @@ mod tests {
         // Master walked the other way: its body is above, like the slave's.
         x.swap(8, 10);
         x.swap(9, 11);
-        assert!(mortar_segment::<f64>(&x, &[0.0; MORTAR_COORDS], &[0.0; MORTAR_COORDS], [true, true], [false, false]).is_none());
+        assert!(mortar_segment::<f64>(&x, &[0.0; MORTAR_COORDS], &[0.0; MORTAR_COORDS], &Topology { slave_neighbours: [true, true], ..Default::default() }).is_none());
     }
 }

@@ -20,7 +20,7 @@ use num_dual::{Dual2SVec64, DualSVec64};
 
 use super::contribution::ContactBuffer;
 use super::friction::FrictionError;
-use super::mortar::{mortar_segment, MortarIntegrals, MORTAR_COORDS, SLOT_A};
+use super::mortar::{mortar_segment, MortarIntegrals, Topology, MORTAR_COORDS, SLOT_A};
 use super::pair::{ContactPair, ContactPointState, ContactStatus, NodeKinematics};
 use super::surface::NodeRef;
 
@@ -91,10 +91,10 @@ fn outputs<T: Copy>(r: &MortarIntegrals<T>) -> [T; 4] {
 
 /// Gradients over all 12 coordinates (first-order duals: the forces on rigid-tool nodes too)
 /// and, with `hessian`, the Hessian of φ over the coordinates `free` (the others have no dofs).
-fn segment_derivatives<const N: usize>(free: [usize; N], x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], (nb, ends): ([bool; 2], [bool; 2]), weights: [f64; 4], hessian: bool) -> Option<SegmentDerivatives> {
+fn segment_derivatives<const N: usize>(free: [usize; N], x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], topology: &Topology, weights: [f64; 4], hessian: bool) -> Option<SegmentDerivatives> {
     let mut d = SegmentDerivatives { grad: [[0.0; MORTAR_COORDS]; 4], hessian: [[0.0; MORTAR_COORDS]; MORTAR_COORDS] };
     let ud: [DualSVec64<MORTAR_COORDS>; MORTAR_COORDS] = std::array::from_fn(|i| DualSVec64::from_re(u[i]).derivative(i));
-    let r = mortar_segment(x, &ud, un, nb, ends)?;
+    let r = mortar_segment(x, &ud, un, topology)?;
     for (q, v) in outputs(&r).iter().enumerate() {
         let g = v.eps.clone().unwrap_generic(Const::<MORTAR_COORDS>, U1);
         for i in 0..MORTAR_COORDS {
@@ -106,7 +106,7 @@ fn segment_derivatives<const N: usize>(free: [usize; N], x: &[f64; MORTAR_COORDS
             Some(k) => Dual2SVec64::from_re(u[i]).derivative(k),
             None => Dual2SVec64::from_re(u[i]),
         });
-        let r = mortar_segment(x, &ud, un, nb, ends)?;
+        let r = mortar_segment(x, &ud, un, topology)?;
         let mut phi = Dual2SVec64::<N>::from_re(0.0);
         for (q, v) in outputs(&r).iter().enumerate() {
             phi += *v * weights[q];
@@ -121,9 +121,16 @@ fn segment_derivatives<const N: usize>(free: [usize; N], x: &[f64; MORTAR_COORDS
     Some(d)
 }
 
+/// Coordinates with dofs: the slave's 4 nodes, the master segment's 2 nodes (and its 2
+/// neighbours when the master is smoothed).
 const SLAVE_FREE: [usize; 8] = [0, 1, 2, 3, 4, 5, 6, 7];
 const MASTER_FREE: [usize; 4] = [8, 9, 10, 11];
+const SMOOTH_MASTER_FREE: [usize; 8] = [8, 9, 10, 11, 12, 13, 14, 15];
 const ALL_FREE: [usize; 12] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11];
+const ALL_SMOOTH_FREE: [usize; 16] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15];
+
+/// Nodes of one mortar segment, in slot order.
+type SegmentNodes = [NodeRef; MORTAR_COORDS / 2];
 
 impl ContactPair {
     /// Slave indices [previous, a, b, next] of slave segment k (a missing neighbour repeats a / b).
@@ -133,13 +140,16 @@ impl ContactPair {
         ([p.unwrap_or(a), a, b, n.unwrap_or(b)], [p.is_some(), n.is_some()])
     }
 
-    /// The six nodes of mortar segment (k, m), and which slave neighbours exist and which master
-    /// ends are free chain ends.
-    fn segment_nodes(&self, k: usize, m: usize) -> ([NodeRef; 6], ([bool; 2], [bool; 2])) {
+    /// The nodes of mortar segment (k, m) (a missing neighbour repeats its segment's node) and
+    /// its topology.
+    fn segment_nodes(&self, k: usize, m: usize) -> (SegmentNodes, Topology) {
         let (s, nb) = self.segment_slaves(k);
         let [c, d] = self.master.segments[m];
-        let ends = [self.master.prev(m).is_none(), self.master.next(m).is_none()];
-        ([self.slaves[s[0]].node, self.slaves[s[1]].node, self.slaves[s[2]].node, self.slaves[s[3]].node, c, d], (nb, ends))
+        let (before, after) = (self.master.prev(m), self.master.next(m));
+        let topology = Topology { slave_neighbours: nb, free_ends: [before.is_none(), after.is_none()], master_neighbours: [before.is_some(), after.is_some()], smooth_master: self.params.master_smoothing };
+        let c_prev = before.map_or(c, |j| self.master.segments[j][0]);
+        let d_next = after.map_or(d, |j| self.master.segments[j][1]);
+        ([self.slaves[s[0]].node, self.slaves[s[1]].node, self.slaves[s[2]].node, self.slaves[s[3]].node, c, d, c_prev, d_next], topology)
     }
 
     pub(super) fn evaluate_mortar(&mut self, at: &impl Fn(NodeRef) -> NodeKinematics, with_tangent: bool, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
@@ -149,7 +159,7 @@ impl ContactPair {
         let n = self.slaves.len();
         let mut s = std::mem::take(&mut self.mortar);
         s.reset(n);
-        let gather = |nodes: &[NodeRef; 6]| {
+        let gather = |nodes: &SegmentNodes| {
             let (mut x, mut u, mut un) = ([0.0; MORTAR_COORDS], [0.0; MORTAR_COORDS], [0.0; MORTAR_COORDS]);
             for (k, node) in nodes.iter().enumerate() {
                 let (xr, ud, uc) = at(*node);
@@ -169,9 +179,9 @@ impl ContactPair {
             self.grid.candidates(&xa.inf(&xb), &xa.sup(&xb), &mut s.candidates);
             for ci in 0..s.candidates.len() {
                 let m = s.candidates[ci];
-                let (nodes, (nb, ends)) = self.segment_nodes(k, m);
+                let (nodes, topology) = self.segment_nodes(k, m);
                 let (x, u, un) = gather(&nodes);
-                let Some(r) = mortar_segment::<f64>(&x, &u, &un, nb, ends) else { continue };
+                let Some(r) = mortar_segment::<f64>(&x, &u, &un, &topology) else { continue };
                 let length = r.overlap[0] + r.overlap[1];
                 // Facing surface farther than the search radius: not this contact.
                 if length > 0.0 && ((r.gap[0] + r.gap[1]) / length).abs() > radius {
@@ -234,16 +244,19 @@ impl ContactPair {
             if !s.active[a] && !s.active[b] {
                 continue;
             }
-            let (nodes, nb) = self.segment_nodes(k, m);
+            let (nodes, topology) = self.segment_nodes(k, m);
             let (x, u, un) = gather(&nodes);
             let weights = [s.t_n[a], s.t_n[b], -s.t_t[a], -s.t_t[b]];
             let slave_free = nodes[..4].iter().any(|n| matches!(n, NodeRef::Mesh(_)));
             let master_free = nodes[4..].iter().any(|n| matches!(n, NodeRef::Mesh(_)));
-            let d = match (slave_free, master_free) {
-                (false, false) => continue,
-                (false, true) => segment_derivatives(MASTER_FREE, &x, &u, &un, nb, weights, with_tangent),
-                (true, false) => segment_derivatives(SLAVE_FREE, &x, &u, &un, nb, weights, with_tangent),
-                (true, true) => segment_derivatives(ALL_FREE, &x, &u, &un, nb, weights, with_tangent),
+            let t = &topology;
+            let d = match (slave_free, master_free, topology.smooth_master) {
+                (false, false, _) => continue,
+                (false, true, false) => segment_derivatives(MASTER_FREE, &x, &u, &un, t, weights, with_tangent),
+                (false, true, true) => segment_derivatives(SMOOTH_MASTER_FREE, &x, &u, &un, t, weights, with_tangent),
+                (true, false, _) => segment_derivatives(SLAVE_FREE, &x, &u, &un, t, weights, with_tangent),
+                (true, true, false) => segment_derivatives(ALL_FREE, &x, &u, &un, t, weights, with_tangent),
+                (true, true, true) => segment_derivatives(ALL_SMOOTH_FREE, &x, &u, &un, t, weights, with_tangent),
             };
             let Some(d) = d else { continue };
             let c = out.push(&nodes);
@@ -323,7 +336,7 @@ mod tests {
     /// segments (non-matching), both perturbed, with friction history (committed tractions
     /// `slip_history`·(i − 2), master moved by `master_moved` in −x since): the assembled contact
     /// forces' Jacobian against central differences.
-    fn assembled_jacobian_error(omega: f64, slip_history: f64, master_moved: f64) -> (f64, usize, usize) {
+    fn assembled_jacobian_error(omega: f64, slip_history: f64, master_moved: f64, master_smoothing: bool) -> (f64, usize, usize) {
         let ns = 5;
         let nm = 7;
         // Slave nodes 0..=ns along y ≈ 0 from x = 0 to 2.5 (body above), master nodes after them.
@@ -339,6 +352,7 @@ mod tests {
             friction: FrictionLaw { mu0: 0.2, alpha_coefficients: [-1e-2, 0.0, 0.0, 0.0, 0.0], omega, ..Default::default() },
             search_radius: 0.5,
             discretization: ContactDiscretization::Mortar,
+            master_smoothing,
             ..Default::default()
         };
         let pos = |n: NodeRef| match n {
@@ -406,9 +420,9 @@ mod tests {
         let (mut stick_seen, mut slip_seen) = (false, false);
         // The master moved 1e-7 mm since the committed state (trial tractions far inside the
         // cone: stick) or 0.02 mm (slip).
-        for (omega, history, moved) in [(0.0, 0.0, 1e-7), (1.0, 0.0, 1e-7), (0.0, 2.0, 0.02), (1.0, 2.0, 0.02)] {
-            let (err, active, slipping) = assembled_jacobian_error(omega, history, moved);
-            println!("ω = {omega}, history {history}: {active} active nodes, {slipping} slipping, relative tangent error {err:.2e}");
+        for (omega, history, moved, smooth) in [(0.0, 0.0, 1e-7, false), (1.0, 0.0, 1e-7, false), (0.0, 2.0, 0.02, false), (1.0, 2.0, 0.02, false), (1.0, 0.0, 1e-7, true), (1.0, 2.0, 0.02, true)] {
+            let (err, active, slipping) = assembled_jacobian_error(omega, history, moved, smooth);
+            println!("ω = {omega}, history {history}, smoothed master {smooth}: {active} active nodes, {slipping} slipping, relative tangent error {err:.2e}");
             stick_seen |= slipping < active;
             slip_seen |= slipping > 0;
             assert!(active >= 3, "ω = {omega}: only {active} active nodes");

@@ -58,11 +58,15 @@ pub struct ContactParameters {
     /// Slave nodes farther than this from every master segment are not tracked [mm].
     pub search_radius: f64,
     pub discretization: ContactDiscretization,
+    /// Mortar only: the master surface as C¹ Hermite curves through its nodes instead of chords
+    /// (for a faceted master wrapped on a curved slave).
+    #[serde(default)]
+    pub master_smoothing: bool,
 }
 
 impl Default for ContactParameters {
     fn default() -> Self {
-        ContactParameters { penalty_normal: 1e11, penalty_tangential: 1e11, friction: FrictionLaw::default(), wear_coefficient: 1.0, search_radius: 1.0, discretization: ContactDiscretization::NodeToSegment }
+        ContactParameters { penalty_normal: 1e11, penalty_tangential: 1e11, friction: FrictionLaw::default(), wear_coefficient: 1.0, search_radius: 1.0, discretization: ContactDiscretization::NodeToSegment, master_smoothing: false }
     }
 }
 

@@ -68,6 +68,9 @@ pub struct BendingUnderTensionConfig {
     pub material: J2Plasticity,
     pub formulation: Formulation,
     pub contact: ContactParameters,
+    /// Mortar contact: the sheet's die side as C¹ Hermite curves (the faceted strip wrapped on
+    /// the corner otherwise sags 6 µm between its nodes, 300 times the penalty penetration).
+    pub die_master_smoothing: bool,
     pub newton: NewtonSettings,
     /// Increments of phase 1 and phase 2 (the solver may cut back below them).
     pub load_steps: usize,
@@ -104,7 +107,9 @@ impl Default for BendingUnderTensionConfig {
                 wear_coefficient: 1.0,
                 search_radius: 0.5,
                 discretization: ContactDiscretization::NodeToSegment,
+                master_smoothing: false,
             },
+            die_master_smoothing: true,
             // Contact residuals stall near 1e-7 of the force scale (stick/slip and segment flips
             // of single nodes); 1e-6 of 1.2 kN is a force error of about 1 mN.
             // Steps are capped at 0.01 mm (1 % of the thickness): a linearization taken across
@@ -324,7 +329,8 @@ pub fn build(config: &BendingUnderTensionConfig) -> Result<BendingUnderTension, 
     let die_slaves = (0..n_die).map(|k| SlaveNode { node: NodeRef::Rigid { tool: die_tool, node: k }, area: die_tributary[k] }).collect();
     let master = |edges: &[[usize; 2]]| MasterSurface::new(edges.iter().map(|[a, b]| [NodeRef::Mesh(*a), NodeRef::Mesh(*b)]).collect());
     let die_edges: Vec<[NodeRef; 2]> = (1..n_die).map(|k| [NodeRef::Rigid { tool: die_tool, node: k - 1 }, NodeRef::Rigid { tool: die_tool, node: k }]).collect();
-    let die_pair = ContactPair::new("die_on_sheet", die_slaves, master(&bottom), c.contact.clone(), |n| model.node_position(n)).and_then(|p| p.with_slave_surface(&die_edges)).map_err(mesh_err)?;
+    let die_contact = ContactParameters { master_smoothing: c.die_master_smoothing, ..c.contact.clone() };
+    let die_pair = ContactPair::new("die_on_sheet", die_slaves, master(&bottom), die_contact, |n| model.node_position(n)).and_then(|p| p.with_slave_surface(&die_edges)).map_err(mesh_err)?;
     let die_pair = model.add_contact(die_pair)?;
 
     let mut bh_nodes: Vec<(usize, f64)> = bh_tributary;
