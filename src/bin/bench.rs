@@ -164,7 +164,8 @@ fn but_mesh(args: &[String]) {
             }
             Err(e) => println!("BUT {name}, refinement {f}: stopped at pull {:.3} mm: {e}", o.pull_displacement),
         }
-        println!("  F2 {f2:.2} N/mm; die wear: peak {peak:.4} at s = {at:.3} mm, total {:.4}, roughness on the flat {:.4}", profile.total(), profile.roughness(flat_start..f64::INFINITY));
+        let (wpeak, wat) = profile.windowed_peak(1.0);
+        println!("  F2 {f2:.2} N/mm; die wear: peak {peak:.4} at s = {at:.3} mm, largest 1 mm mean {wpeak:.4} at s = {wat:.3} mm, total {:.4}, roughness on the flat {:.4}", profile.total(), profile.roughness(flat_start..f64::INFINITY));
         profiles.push((*f, f2, profile));
     }
     for w in profiles.windows(2) {
@@ -194,6 +195,25 @@ fn but_mesh(args: &[String]) {
         let Ok(text) = std::fs::read_to_string(dir.join(format!("but_die_wear_{name}_r{f}.csv"))) else { continue };
         let pts = text.lines().skip(1).filter_map(|l| l.split_once(',')).filter_map(|(a, b)| Some((a.parse().ok()?, b.parse().ok()?))).collect();
         on_file.push((f, pts));
+    }
+    // The wear measures of every refinement on file, and their changes from one to the next.
+    let flat_start = std::f64::consts::FRAC_PI_2 * base.die_radius + base.blank_holder_gap;
+    let on_file_profiles: Vec<(usize, WearProfile)> = on_file.iter().map(|(f, pts)| (*f, WearProfile::new(pts.iter().map(|p| p.0).collect(), pts.iter().map(|p| p.1).collect()))).collect();
+    println!("die wear on file ({name}):  refinement | peak (s) | largest 1 mm mean (s) | arc total | plateau s 3-5.5 | total | roughness on the flat");
+    for (f, p) in &on_file_profiles {
+        let ((pk, at), (wp, wat)) = (p.peak(), p.windowed_peak(1.0));
+        println!("  {f} | {pk:.0} ({at:.2}) | {wp:.0} ({wat:.2}) | {:.0} | {:.0} | {:.0} | {:.4}", p.integral(0.0, std::f64::consts::FRAC_PI_2 * base.die_radius), p.integral(3.0, 5.5) / 2.5, p.total(), p.roughness(flat_start..f64::INFINITY));
+    }
+    for w in on_file_profiles.windows(2) {
+        let ((fa, a), (fb, b)) = (&w[0], &w[1]);
+        let change = |x: f64, y: f64| 100.0 * (y - x) / x;
+        println!(
+            "  {fa} -> {fb}: peak {:+.1} %, 1 mm mean peak {:+.1} %, total {:+.2} %, L1 {:.1} %",
+            change(a.peak().0, b.peak().0),
+            change(a.windowed_peak(1.0).0, b.windowed_peak(1.0).0),
+            change(a.total(), b.total()),
+            100.0 * a.l1_distance(b)
+        );
     }
     let labels: Vec<String> = on_file.iter().map(|(f, _)| format!("refinement {f}")).collect();
     for (suffix, window) in [("", f64::INFINITY), ("_corner", 15.0)] {

@@ -21,6 +21,23 @@ impl WearProfile {
         self.wear.iter().zip(&self.s).fold((0.0, f64::NAN), |(w, s), (wi, si)| if *wi > w { (*wi, *si) } else { (w, s) })
     }
 
+    /// ∫ wear ds over [a, b] (the piecewise-linear profile, exact).
+    pub fn integral(&self, a: f64, b: f64) -> f64 {
+        let mut pts = vec![a];
+        pts.extend(self.s.iter().copied().filter(|s| *s > a && *s < b));
+        pts.push(b);
+        pts.windows(2).map(|w| 0.5 * (self.at(w[0]) + self.at(w[1])) * (w[1] - w[0])).sum()
+    }
+
+    /// The largest mean wear over a window of `width` along the surface, and the window's
+    /// centre: what a stylus of that width would read, a measure of the peak that does not
+    /// hinge on one node. Windows are centred on the nodes and midway between them.
+    pub fn windowed_peak(&self, width: f64) -> (f64, f64) {
+        let (lo, hi) = (self.s[0] + 0.5 * width, self.s[self.s.len() - 1] - 0.5 * width);
+        let centres = self.s.iter().copied().chain(self.s.windows(2).map(|w| 0.5 * (w[0] + w[1]))).filter(|c| *c >= lo && *c <= hi);
+        centres.map(|c| (self.integral(c - 0.5 * width, c + 0.5 * width) / width, c)).fold((0.0, f64::NAN), |best, x| if x.0 > best.0 { x } else { best })
+    }
+
     /// ∫ wear ds (trapezoidal rule over the nodes).
     pub fn total(&self) -> f64 {
         self.s.windows(2).zip(self.wear.windows(2)).map(|(s, w)| 0.5 * (w[0] + w[1]) * (s[1] - s[0])).sum()
@@ -75,6 +92,10 @@ mod tests {
         let saw = WearProfile::new(s.clone(), (0..=8).map(|i| (i % 2) as f64).collect());
         let expected = 7.0 / saw.wear[1..8].iter().sum::<f64>();
         assert!((saw.roughness(0.0..2.0) - expected).abs() < 1e-15);
+        // A window of 0.5 around the apex of the tent: mean of 1 − |s − 1| over [0.75, 1.25].
+        let (peak, at) = tent.windowed_peak(0.5);
+        assert!((peak - 0.875).abs() < 1e-15 && at == 1.0, "{peak} at {at}");
+        assert!((tent.integral(0.1, 1.9) - (1.0 - 0.01)).abs() < 1e-14);
         // L1 distance of a profile from twice itself is 1.
         let twice = WearProfile::new(s, tent.wear.iter().map(|w| 2.0 * w).collect());
         assert!((tent.l1_distance(&twice) - 1.0).abs() < 1e-14);
