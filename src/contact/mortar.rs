@@ -154,18 +154,17 @@ pub fn mortar_segment<T: Real>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COOR
     if ns.0.re() * nm.0.re() + ns.1.re() * nm.1.re() >= 0.0 {
         return None;
     }
-    let na = if neighbours[0] {
-        let pp = p(SLOT_PREV);
-        average(outward((pa.0 - pp.0, pa.1 - pp.1)), ns)
-    } else {
-        ns
+    // Averaged nodal normal of the segment from `from` to `to` and this segment's normal `own`
+    // (that alone without a neighbour).
+    let nodal = |exists: bool, from: usize, to: usize, own: (T, T)| {
+        if !exists {
+            return own;
+        }
+        let (a, b) = (p(from), p(to));
+        average(outward((b.0 - a.0, b.1 - a.1)), own)
     };
-    let nb = if neighbours[1] {
-        let pn = p(SLOT_NEXT);
-        average(ns, outward((pn.0 - pb.0, pn.1 - pb.1)))
-    } else {
-        ns
-    };
+    let na = nodal(neighbours[0], SLOT_PREV, SLOT_A, ns);
+    let nb = nodal(neighbours[1], SLOT_B, SLOT_NEXT, ns);
     // A master node's projection must be computed the same way from both segments it ends
     // (bit for bit), so only free ends are moved.
     let end_c = if free_ends[0] { (pc.0 - tm.0 * END_EXTENSION, pc.1 - tm.1 * END_EXTENSION) } else { pc };
@@ -189,18 +188,8 @@ pub fn mortar_segment<T: Real>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COOR
     let lm = (tm.0 * tm.0 + tm.1 * tm.1).sqrt();
     let tangent_of = |n: (T, T)| (-n.1 * lm, n.0 * lm);
     let (tc, td) = if smooth_master {
-        let nc = if master_neighbours[0] {
-            let q = p(SLOT_C_PREV);
-            average(outward((pc.0 - q.0, pc.1 - q.1)), nm)
-        } else {
-            nm
-        };
-        let nd = if master_neighbours[1] {
-            let q = p(SLOT_D_NEXT);
-            average(nm, outward((q.0 - pd.0, q.1 - pd.1)))
-        } else {
-            nm
-        };
+        let nc = nodal(master_neighbours[0], SLOT_C_PREV, SLOT_C, nm);
+        let nd = nodal(master_neighbours[1], SLOT_D, SLOT_D_NEXT, nm);
         (tangent_of(nc), tangent_of(nd))
     } else {
         (tm, tm)
