@@ -21,7 +21,7 @@ pub enum ContactDiscretization {
     #[default]
     NodeToSegment,
     /// Weighted gaps and slips integrated over the slave surface against the projected master
-    /// (passes the contact patch test; wear converges with the mesh).
+    /// (passes the contact patch test on non-matching meshes).
     Mortar,
 }
 
@@ -147,8 +147,8 @@ pub struct ContactPair {
     pub master: MasterSurface,
     pub params: ContactParameters,
     /// Slave surface segments [a, b] as slave indices, the slave body on the left of a -> b
-    /// (needed by the mortar discretization).
-    pub slave_segments: Vec<[usize; 2]>,
+    /// (needed by the mortar discretization; set with `with_slave_surface`).
+    pub(super) slave_segments: Vec<[usize; 2]>,
     /// Per slave segment: the slave node before a and after b along the surface, if any.
     pub(super) slave_neighbours: Vec<[Option<usize>; 2]>,
     pub(super) committed: Vec<ContactPointState>,
