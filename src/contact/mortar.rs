@@ -27,6 +27,7 @@
 //! coordinates it gives the value, gradient and Hessian of the integrals, which make the exact
 //! tangent of the nodal penalty forces (see `pair`).
 
+use super::surface::FREE_END_EXTENSION;
 use super::Real;
 
 /// Coordinates of one mortar segment: slave nodes [previous, a, b, next], master nodes [c, d]
@@ -60,9 +61,6 @@ pub struct Topology {
 /// up to 5 (the gap is linear along a straight pair, the normal field adds a smooth rational
 /// factor).
 const GAUSS: [(f64, f64); 3] = [(0.112_701_665_379_258_3, 5.0 / 18.0), (0.5, 8.0 / 18.0), (0.887_298_334_620_741_7, 5.0 / 18.0)];
-
-/// Extension of a master segment past the free end of its chain, relative to its length.
-pub const END_EXTENSION: f64 = 1e-2;
 
 /// Integrals of one mortar segment for slave nodes [a, b].
 #[derive(Clone, Copy, Debug)]
@@ -134,7 +132,7 @@ fn project_on_slave<T: Real>(x: (T, T), pa: (T, T), t: (T, T), na: (T, T), nb: (
 /// neighbours, see `Topology`, are ignored). `None` when the segments do not face each other or
 /// do not overlap.
 ///
-/// At a free end the master is extended by `END_EXTENSION` of its length, as node to segment
+/// At a free end the master is extended by `FREE_END_EXTENSION` of its length, as node to segment
 /// does: a slave node that overhangs the end by round-off or Poisson expansion stays inside
 /// the overlap. A clip that moves within a slave segment would make the slip integral's
 /// derivative carry t_T·Δs of the whole increment through the moving bound.
@@ -167,8 +165,8 @@ pub fn mortar_segment<T: Real>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COOR
     let nb = nodal(neighbours[1], SLOT_B, SLOT_NEXT, ns);
     // A master node's projection must be computed the same way from both segments it ends
     // (bit for bit), so only free ends are moved.
-    let end_c = if free_ends[0] { (pc.0 - tm.0 * END_EXTENSION, pc.1 - tm.1 * END_EXTENSION) } else { pc };
-    let end_d = if free_ends[1] { (pd.0 + tm.0 * END_EXTENSION, pd.1 + tm.1 * END_EXTENSION) } else { pd };
+    let end_c = if free_ends[0] { (pc.0 - tm.0 * FREE_END_EXTENSION, pc.1 - tm.1 * FREE_END_EXTENSION) } else { pc };
+    let end_d = if free_ends[1] { (pd.0 + tm.0 * FREE_END_EXTENSION, pd.1 + tm.1 * FREE_END_EXTENSION) } else { pd };
     let xi_c = project_on_slave(end_c, pa, ts, na, nb)?;
     let xi_d = project_on_slave(end_d, pa, ts, na, nb)?;
     let c_first = xi_c.re() <= xi_d.re();

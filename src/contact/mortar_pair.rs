@@ -56,7 +56,10 @@ pub struct MortarScratch {
     dt_t: Vec<[f64; 2]>,
     grad_gap: Vec<Gradient>,
     grad_slip: Vec<Gradient>,
+    /// One active node's coupled nodes and its gradients over them (dense).
     nodes: Vec<NodeRef>,
+    dense_gap: Vec<f64>,
+    dense_slip: Vec<f64>,
 }
 
 impl MortarScratch {
@@ -299,17 +302,17 @@ impl ContactPair {
                 }
                 let area = self.slaves[j].area;
                 let dim = 2 * s.nodes.len();
-                let dense = |g: &Gradient, nodes: &[NodeRef]| {
-                    let mut v = vec![0.0; 2 * nodes.len()];
+                // The two gradients over the node list, in the reused dense buffers.
+                for (dense, g) in [(&mut s.dense_gap, &s.grad_gap[j]), (&mut s.dense_slip, &s.grad_slip[j])] {
+                    dense.clear();
+                    dense.resize(dim, 0.0);
                     for (node, w) in g {
-                        let k = nodes.iter().position(|x| x == node).expect("listed");
-                        v[2 * k] += w[0];
-                        v[2 * k + 1] += w[1];
+                        let k = s.nodes.iter().position(|x| x == node).expect("listed");
+                        dense[2 * k] += w[0];
+                        dense[2 * k + 1] += w[1];
                     }
-                    v
-                };
-                let gg = dense(&s.grad_gap[j], &s.nodes);
-                let gs = dense(&s.grad_slip[j], &s.nodes);
+                }
+                let (gg, gs) = (&s.dense_gap, &s.dense_slip);
                 let [d_trial, d_n] = s.dt_t[j];
                 let c = out.push(&s.nodes);
                 for r in 0..dim {

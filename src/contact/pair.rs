@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use super::contribution::ContactBuffer;
 use super::friction::{FrictionError, FrictionLaw};
 use super::node_to_segment::{nts_element, nts_element_with_tangent, NtsParameters, NtsState, SlipOrigin, NTS_COORDS};
-use super::surface::{Closest, MasterSurface, NodeRef, SegmentGrid};
+use super::surface::{Closest, MasterSurface, NodeRef, SegmentGrid, FREE_END_EXTENSION};
 
 /// How the contact constraint is discretized.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -212,8 +212,7 @@ impl ContactPair {
     fn closest(&self, xs: &Vector2<f64>) -> Option<Closest> {
         // Within 1 % of the end segment's length a node still touches its extension, so that
         // an edge node that slides exactly to the end of a surface does not flip open/closed.
-        const END_TOLERANCE: f64 = 1e-2;
-        let beyond_end = |c: &Closest| (c.xi < -END_TOLERANCE && self.master.prev(c.segment).is_none()) || (c.xi > 1.0 + END_TOLERANCE && self.master.next(c.segment).is_none());
+        let beyond_end = |c: &Closest| (c.xi < -FREE_END_EXTENSION && self.master.prev(c.segment).is_none()) || (c.xi > 1.0 + FREE_END_EXTENSION && self.master.next(c.segment).is_none());
         self.grid.closest(xs, &self.ends, self.params.search_radius).filter(|c| !beyond_end(c))
     }
 

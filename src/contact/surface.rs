@@ -4,6 +4,11 @@
 
 use nalgebra::Vector2;
 
+/// How far, relative to its length, a master chain's end segment is taken to continue past a
+/// free end: a slave node that slides exactly to the end of a surface, or overhangs it by
+/// round-off or Poisson expansion, does not flip between open and closed.
+pub const FREE_END_EXTENSION: f64 = 1e-2;
+
 /// A node taking part in contact: a mesh node (with dofs) or a node of rigid tool `tool`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum NodeRef {

@@ -66,12 +66,15 @@ struct Html {
 }
 
 impl Html {
-    fn start(&mut self, tag: &str, attrs: &[(&str, &str)]) -> Result<()> {
+    fn tag<'a>(tag: &'a str, attrs: &[(&str, &str)]) -> BytesStart<'a> {
         let mut el = BytesStart::new(tag);
         for a in attrs {
             el.push_attribute(*a);
         }
-        self.w.write_event(Event::Start(el))?;
+        el
+    }
+    fn start(&mut self, tag: &str, attrs: &[(&str, &str)]) -> Result<()> {
+        self.w.write_event(Event::Start(Self::tag(tag, attrs)))?;
         Ok(())
     }
     fn end(&mut self, tag: &str) -> Result<()> {
@@ -79,11 +82,7 @@ impl Html {
         Ok(())
     }
     fn empty(&mut self, tag: &str, attrs: &[(&str, &str)]) -> Result<()> {
-        let mut el = BytesStart::new(tag);
-        for a in attrs {
-            el.push_attribute(*a);
-        }
-        self.w.write_event(Event::Empty(el))?;
+        self.w.write_event(Event::Empty(Self::tag(tag, attrs)))?;
         Ok(())
     }
     fn text(&mut self, text: &str) -> Result<()> {

@@ -38,9 +38,9 @@ impl WearProfile {
         centres.map(|c| (self.integral(c - 0.5 * width, c + 0.5 * width) / width, c)).fold((0.0, f64::NAN), |best, x| if x.0 > best.0 { x } else { best })
     }
 
-    /// ∫ wear ds (trapezoidal rule over the nodes).
+    /// ∫ wear ds over the whole profile.
     pub fn total(&self) -> f64 {
-        self.s.windows(2).zip(self.wear.windows(2)).map(|(s, w)| 0.5 * (w[0] + w[1]) * (s[1] - s[0])).sum()
+        self.integral(self.s[0], self.s[self.s.len() - 1])
     }
 
     /// Linear interpolation at `s` (clamped at the ends).
