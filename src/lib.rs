@@ -8,4 +8,5 @@ pub mod model;
 pub mod output;
 pub mod scenarios;
 pub mod contact;
+pub mod dual;
 pub mod cosim;

@@ -292,4 +292,42 @@ fn main() {
     if all || which.iter().any(|w| w == "fmu") {
         fmu();
     }
+    if all || which.iter().any(|w| w == "mortar-kernel") {
+        mortar_kernel();
+    }
+}
+
+/// Cost of one mortar segment's kinematics: plain values, first derivatives over its 16
+/// coordinates, and second derivatives over 8 (rigid slave, smoothed master: the BUT die) or 16.
+fn mortar_kernel() {
+    use wearsim::dual::{Dual, Dual2, Scalar};
+    use wearsim::contact::mortar::{mortar_segment, Topology, MORTAR_COORDS};
+    // A rigid slave segment (0.5 mm) above a smoothed master segment (0.45 mm), both with neighbours.
+    let x: [f64; MORTAR_COORDS] = [-0.5, 0.0, 0.0, 0.0, 0.5, 0.0, 1.0, 0.01, 0.6, -1e-4, 0.15, -1e-4, 1.05, -2e-4, -0.3, 0.0];
+    let u = [0.0; MORTAR_COORDS];
+    let un = [0.0; MORTAR_COORDS];
+    let topology = Topology { slave_neighbours: [true, true], free_ends: [false, false], master_neighbours: [true, true], smooth_master: true };
+    let reps = 20_000;
+    let time = |label: &str, f: &mut dyn FnMut() -> f64| {
+        let t0 = Instant::now();
+        let mut sum = 0.0;
+        for _ in 0..reps {
+            sum += f();
+        }
+        println!("  {label:34} {:8.2} us  (checksum {sum:.6e})", t0.elapsed().as_secs_f64() * 1e6 / reps as f64);
+    };
+    println!("mortar segment kinematics (3 Gauss points, Hermite master):");
+    time("f64", &mut || mortar_segment::<f64>(&x, &u, &un, &topology).map_or(0.0, |r| r.gap[0]));
+    time("first order, 16 coordinates", &mut || {
+        let ud: [Dual<MORTAR_COORDS>; MORTAR_COORDS] = std::array::from_fn(|i| Dual::variable(u[i], i));
+        mortar_segment(&x, &ud, &un, &topology).map_or(0.0, |r| r.gap[0].re)
+    });
+    time("second order, 8 coordinates", &mut || {
+        let ud: [Dual2<8>; MORTAR_COORDS] = std::array::from_fn(|i| if i >= 8 { Dual2::variable(u[i], i - 8) } else { Scalar::from(u[i]) });
+        mortar_segment(&x, &ud, &un, &topology).map_or(0.0, |r| r.gap[0].re)
+    });
+    time("second order, 16 coordinates", &mut || {
+        let ud: [Dual2<16>; MORTAR_COORDS] = std::array::from_fn(|i| Dual2::variable(u[i], i));
+        mortar_segment(&x, &ud, &un, &topology).map_or(0.0, |r| r.gap[0].re)
+    });
 }

@@ -23,12 +23,13 @@
 //! R = 5 mm, against a penalty penetration of 0.02 µm at 20 MPa). Displacements along the
 //! master stay linear in η (those of the finite elements).
 //!
-//! The function is written once for any `Real`: with second-order dual numbers over the free
+//! The function is written once for any `Scalar`: with second-order dual numbers over the free
 //! coordinates it gives the value, gradient and Hessian of the integrals, which make the exact
-//! tangent of the nodal penalty forces (see `pair`).
+//! tangent of the nodal penalty forces (see `mortar_pair`). The projections are solved by
+//! Newton on plain values; only the last two steps run in `T`.
 
 use super::surface::FREE_END_EXTENSION;
-use super::Real;
+use crate::dual::Scalar;
 
 /// Coordinates of one mortar segment: slave nodes [previous, a, b, next], master nodes [c, d]
 /// and the master's neighbours [before c, after d] (x and y of each).
@@ -75,23 +76,27 @@ pub struct MortarIntegrals<T> {
     pub tangent: [[f64; 2]; 2],
 }
 
-fn cross<T: Real>(a: (T, T), b: (T, T)) -> T {
+#[inline(always)]
+fn cross<T: Scalar>(a: (T, T), b: (T, T)) -> T {
     a.0 * b.1 - a.1 * b.0
 }
 
 /// Unit outward normal (t_y, −t_x)/|t| of a segment with its body on the left.
-fn outward<T: Real>(t: (T, T)) -> (T, T) {
+#[inline(always)]
+fn outward<T: Scalar>(t: (T, T)) -> (T, T) {
     let l = (t.0 * t.0 + t.1 * t.1).sqrt();
     (t.1 / l, -t.0 / l)
 }
 
-fn average<T: Real>(a: (T, T), b: (T, T)) -> (T, T) {
+#[inline(always)]
+fn average<T: Scalar>(a: (T, T), b: (T, T)) -> (T, T) {
     let (x, y) = (a.0 + b.0, a.1 + b.1);
     let l = (x * x + y * y).sqrt();
     (x / l, y / l)
 }
 
-fn pick<T: Real>(take_first: bool, a: T, b: T) -> T {
+#[inline(always)]
+fn pick<T: Scalar>(take_first: bool, a: T, b: T) -> T {
     if take_first {
         a
     } else {
@@ -99,19 +104,28 @@ fn pick<T: Real>(take_first: bool, a: T, b: T) -> T {
     }
 }
 
-/// ξ where the ray of the slave normal field through x_s(ξ) passes through `x`:
-/// f(ξ) = (x − x_a − ξ·t) × (n_a + ξ·(n_b − n_a)) = 0, a quadratic. Newton on the real parts,
-/// then two steps in `T`: each Newton step doubles the order of exact derivatives, so two give
-/// exact first and second derivatives of the root.
-fn project_on_slave<T: Real>(x: (T, T), pa: (T, T), t: (T, T), na: (T, T), nb: (T, T)) -> Option<T> {
+/// Real parts of a point.
+#[inline(always)]
+fn re<T: Scalar>(p: (T, T)) -> (f64, f64) {
+    (p.0.re(), p.1.re())
+}
+
+/// f(ξ) = (x − x_a − ξ·t) × (n_a + ξ·(n_b − n_a)) and its first and second derivatives in ξ:
+/// zero where the ray of the slave normal field through x_s(ξ) passes through x.
+#[inline(always)]
+fn slave_ray<T: Scalar>(xi: T, x: (T, T), pa: (T, T), t: (T, T), na: (T, T), nb: (T, T)) -> (T, T, T) {
     let m = (nb.0 - na.0, nb.1 - na.1);
-    let f = |xi: T| cross((x.0 - pa.0 - t.0 * xi, x.1 - pa.1 - t.1 * xi), (na.0 + m.0 * xi, na.1 + m.1 * xi));
-    let df = |xi: T| cross((-t.0, -t.1), (na.0 + m.0 * xi, na.1 + m.1 * xi)) + cross((x.0 - pa.0 - t.0 * xi, x.1 - pa.1 - t.1 * xi), m);
-    let l2 = t.0.re() * t.0.re() + t.1.re() * t.1.re();
-    let mut xi = ((x.0.re() - pa.0.re()) * t.0.re() + (x.1.re() - pa.1.re()) * t.1.re()) / l2;
+    let d = (x.0 - pa.0 - t.0 * xi, x.1 - pa.1 - t.1 * xi);
+    let n = (na.0 + m.0 * xi, na.1 + m.1 * xi);
+    (cross(d, n), cross((-t.0, -t.1), n) + cross(d, m), cross((-t.0, -t.1), m) * 2.0)
+}
+
+/// Newton on plain values from `start` for a root of `f` (residual, derivative).
+fn newton(start: f64, f: impl Fn(f64) -> (f64, f64)) -> Option<f64> {
+    let mut xi = start;
     for _ in 0..30 {
-        let x = T::from(xi);
-        let step = f(x).re() / df(x).re();
+        let (v, d) = f(xi);
+        let step = v / d;
         xi -= step;
         if !xi.is_finite() {
             return None;
@@ -120,11 +134,83 @@ fn project_on_slave<T: Real>(x: (T, T), pa: (T, T), t: (T, T), na: (T, T), nb: (
             break;
         }
     }
-    let mut r = T::from(xi);
-    for _ in 0..2 {
-        r -= f(r) / df(r);
+    Some(xi)
+}
+
+/// The root r(p) of F(r, p) = 0 with its first and second derivatives, from the plain root r*
+/// and F, F_r (carrying their derivatives in p, taken at the constant r*) and F_rr there:
+/// with δ = −F/F_r, r = r* + δ − F_rr/(2·F_r)·δ² is exact to second order (implicit function
+/// theorem: δ holds −F_p/F_r and all of r_pp but the F_rr term, which δ² supplies). Costs a
+/// division and a square instead of two Newton steps through the whole residual.
+#[inline(always)]
+fn implicit_root<T: Scalar>(root: f64, f: T, df: T, d2f: f64) -> T {
+    let delta = -(f / df);
+    delta - delta * delta * (d2f / (2.0 * df.re())) + root
+}
+
+/// ξ where the ray of the slave normal field through x_s(ξ) passes through `x` (a quadratic).
+fn project_on_slave<T: Scalar>(x: (T, T), pa: (T, T), t: (T, T), na: (T, T), nb: (T, T)) -> Option<T> {
+    let (xr, par, tr, nar, nbr) = (re(x), re(pa), re(t), re(na), re(nb));
+    let start = ((xr.0 - par.0) * tr.0 + (xr.1 - par.1) * tr.1) / (tr.0 * tr.0 + tr.1 * tr.1);
+    let root = newton(start, |xi| {
+        let (f, df, _) = slave_ray(xi, xr, par, tr, nar, nbr);
+        (f, df)
+    })?;
+    let (f, df, d2f) = slave_ray(T::from(root), x, pa, t, na, nb);
+    Some(implicit_root(root, f, df, d2f.re()))
+}
+
+/// The master segment: the chord from c by tm, or the cubic Hermite curve through c and d with
+/// end tangents tc, td (each scaled by the chord length).
+#[derive(Clone, Copy)]
+struct MasterCurve<T> {
+    pc: (T, T),
+    pd: (T, T),
+    tm: (T, T),
+    tc: (T, T),
+    td: (T, T),
+    smooth: bool,
+}
+
+impl<T: Scalar> MasterCurve<T> {
+    #[inline(always)]
+    fn re(&self) -> MasterCurve<f64> {
+        MasterCurve { pc: re(self.pc), pd: re(self.pd), tm: re(self.tm), tc: re(self.tc), td: re(self.td), smooth: self.smooth }
     }
-    r.re().is_finite().then_some(r)
+
+    /// The cubic's x_m, dx_m/dη and d²x_m/dη² at a plain η (Hermite basis and its derivatives).
+    #[inline(always)]
+    fn hermite(&self, eta: f64) -> [(T, T); 3] {
+        let MasterCurve { pc, pd, tc, td, .. } = *self;
+        let (e2, e3) = (eta * eta, eta * eta * eta);
+        let basis = [
+            [2.0 * e3 - 3.0 * e2 + 1.0, e3 - 2.0 * e2 + eta, 3.0 * e2 - 2.0 * e3, e3 - e2],
+            [6.0 * e2 - 6.0 * eta, 3.0 * e2 - 4.0 * eta + 1.0, 6.0 * eta - 6.0 * e2, 3.0 * e2 - 2.0 * eta],
+            [12.0 * eta - 6.0, 6.0 * eta - 4.0, 6.0 - 12.0 * eta, 6.0 * eta - 2.0],
+        ];
+        basis.map(|[h00, h10, h01, h11]| (pc.0 * h00 + tc.0 * h10 + pd.0 * h01 + td.0 * h11, pc.1 * h00 + tc.1 * h10 + pd.1 * h01 + td.1 * h11))
+    }
+
+    /// η where the ray x_s + λ·ν meets the master, and x_m(η): exact for the chord; for the
+    /// cubic, Newton on plain values from the chord's η, then the derivatives of the root
+    /// (`implicit_root`) and x_m(η* + δ) = x_m + x_m'·δ + x_m''·δ²/2, exact to second order.
+    #[inline(always)]
+    fn meet(&self, xs: (T, T), nu: (T, T)) -> Option<(T, (T, T))> {
+        let chord = cross((xs.0 - self.pc.0, xs.1 - self.pc.1), nu) / cross(self.tm, nu);
+        if !self.smooth {
+            return Some((chord, (self.pc.0 + self.tm.0 * chord, self.pc.1 + self.tm.1 * chord)));
+        }
+        let (plain, xsr, nur) = (self.re(), re(xs), re(nu));
+        let root = newton(chord.re(), |e| {
+            let [x, dx, _] = plain.hermite(e);
+            (cross((x.0 - xsr.0, x.1 - xsr.1), nur), cross(dx, nur))
+        })?;
+        let [x, dx, ddx] = self.hermite(root);
+        let eta = implicit_root(root, cross((x.0 - xs.0, x.1 - xs.1), nu), cross(dx, nu), cross(ddx, nu).re());
+        let delta = eta - root;
+        let half_sq = delta * delta * 0.5;
+        Some((eta, (x.0 + dx.0 * delta + ddx.0 * half_sq, x.1 + dx.1 * delta + ddx.1 * half_sq)))
+    }
 }
 
 /// The mortar segment of slave a -> b and master c -> d for reference coordinates `x_ref`,
@@ -139,7 +225,7 @@ fn project_on_slave<T: Real>(x: (T, T), pa: (T, T), t: (T, T), na: (T, T), nb: (
 ///
 /// Positions are formed relative to node a's reference position, (X_i − X_a) + u_i, so that the
 /// gaps carry the round-off of the local distances rather than of absolute coordinates.
-pub fn mortar_segment<T: Real>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COORDS], u_n: &[f64; MORTAR_COORDS], topology: &Topology) -> Option<MortarIntegrals<T>> {
+pub fn mortar_segment<T: Scalar>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COORDS], u_n: &[f64; MORTAR_COORDS], topology: &Topology) -> Option<MortarIntegrals<T>> {
     let Topology { slave_neighbours: neighbours, free_ends, master_neighbours, smooth_master } = *topology;
     let p = |i: usize| (u[2 * i] + (x_ref[2 * i] - x_ref[2 * SLOT_A]), u[2 * i + 1] + (x_ref[2 * i + 1] - x_ref[2 * SLOT_A + 1]));
     let du = |i: usize| (u[2 * i] - u_n[2 * i], u[2 * i + 1] - u_n[2 * i + 1]);
@@ -192,22 +278,11 @@ pub fn mortar_segment<T: Real>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COOR
     } else {
         (tm, tm)
     };
-    let curve = |eta: T| {
-        if !smooth_master {
-            return ((pc.0 + tm.0 * eta, pc.1 + tm.1 * eta), tm);
-        }
-        let (e2, e3) = (eta * eta, eta * eta * eta);
-        let (h00, h10, h01, h11) = (e3 * 2.0 - e2 * 3.0 + 1.0, e3 - e2 * 2.0 + eta, e2 * 3.0 - e3 * 2.0, e3 - e2);
-        let (d00, d10, d01, d11) = (e2 * 6.0 - eta * 6.0, e2 * 3.0 - eta * 4.0 + 1.0, eta * 6.0 - e2 * 6.0, e2 * 3.0 - eta * 2.0);
-        let x = (pc.0 * h00 + tc.0 * h10 + pd.0 * h01 + td.0 * h11, pc.1 * h00 + tc.1 * h10 + pd.1 * h01 + td.1 * h11);
-        let dx = (pc.0 * d00 + tc.0 * d10 + pd.0 * d01 + td.0 * d11, pc.1 * d00 + tc.1 * d10 + pd.1 * d01 + td.1 * d11);
-        (x, dx)
-    };
+    let curve = MasterCurve { pc, pd, tm, tc, td, smooth: smooth_master };
     let tau = [(-na.1, na.0), (-nb.1, nb.0)];
     let zero = T::from(0.0);
     let mut out = MortarIntegrals { gap: [zero; 2], slip: [zero; 2], overlap: [0.0; 2], tangent: [[-na.1.re(), na.0.re()], [-nb.1.re(), nb.0.re()]] };
     let (dua, dub, duc, dud) = (du(SLOT_A), du(SLOT_B), du(SLOT_C), du(SLOT_D));
-    let denom_m = |nu: (T, T)| cross(tm, nu);
     for (zeta, w) in GAUSS {
         let xi = lo + (hi - lo) * zeta;
         let wk = (hi - lo) * ls * w;
@@ -215,34 +290,7 @@ pub fn mortar_segment<T: Real>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COOR
         let nt = (na.0 + (nb.0 - na.0) * xi, na.1 + (nb.1 - na.1) * xi);
         let nl = (nt.0 * nt.0 + nt.1 * nt.1).sqrt();
         let nu = (nt.0 / nl, nt.1 / nl);
-        // Where the ray meets the master: exact for the chord; Newton from the chord's value on
-        // the real parts, then two steps in `T` (exact first and second derivatives), for the
-        // cubic.
-        let mut eta = cross((xs.0 - pc.0, xs.1 - pc.1), nu) / denom_m(nu);
-        if smooth_master {
-            let f = |e: T| {
-                let (x, dx) = curve(e);
-                (cross((x.0 - xs.0, x.1 - xs.1), nu), cross(dx, nu))
-            };
-            let mut e = eta.re();
-            for _ in 0..30 {
-                let (v, d) = f(T::from(e));
-                let step = v.re() / d.re();
-                e -= step;
-                if !e.is_finite() {
-                    return None;
-                }
-                if step.abs() <= 1e-15 * (1.0 + e.abs()) {
-                    break;
-                }
-            }
-            eta = T::from(e);
-            for _ in 0..2 {
-                let (v, d) = f(eta);
-                eta -= v / d;
-            }
-        }
-        let (xm, _) = curve(eta);
+        let (eta, xm) = curve.meet(xs, nu)?;
         let g = (xm.0 - xs.0) * nu.0 + (xm.1 - xs.1) * nu.1;
         let one = T::from(1.0);
         let dus = (dua.0 * (one - xi) + dub.0 * xi, dua.1 * (one - xi) + dub.1 * xi);
@@ -262,7 +310,7 @@ pub fn mortar_segment<T: Real>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COOR
 #[cfg(test)]
 mod tests {
     use super::*;
-    use num_dual::Dual2SVec64;
+    use crate::dual::Dual2;
 
     /// Slave a -> b on y = 0 from x = 0 to x = 1 (body above, on the left), neighbours continuing
     /// the line; master c -> d a distance `gap` below, walked in −x (body below).
@@ -306,13 +354,13 @@ mod tests {
         let (lam, mu) = ([3.0, -2.0], [0.7, 1.3]);
         for smooth_master in [false, true] {
             let topology = Topology { slave_neighbours: [true, true], master_neighbours: [true, true], smooth_master, ..Default::default() };
-            let phi = |u: &[Dual2SVec64<MORTAR_COORDS>; MORTAR_COORDS]| {
+            let phi = |u: &[Dual2<MORTAR_COORDS>; MORTAR_COORDS]| {
                 let r = mortar_segment(&x, u, &un, &topology).unwrap();
                 r.gap[0] * lam[0] + r.gap[1] * lam[1] + r.slip[0] * mu[0] + r.slip[1] * mu[1]
             };
-            let seed = |u: [f64; MORTAR_COORDS]| std::array::from_fn(|i| Dual2SVec64::<MORTAR_COORDS>::from_re(u[i]).derivative(i));
-            let grad = |u: [f64; MORTAR_COORDS]| phi(&seed(u)).v1.unwrap_generic(nalgebra::U1, nalgebra::Const::<MORTAR_COORDS>);
-            let hess = phi(&seed(u0)).v2.unwrap_generic(nalgebra::Const::<MORTAR_COORDS>, nalgebra::Const::<MORTAR_COORDS>);
+            let seed = |u: [f64; MORTAR_COORDS]| std::array::from_fn(|i| Dual2::<MORTAR_COORDS>::variable(u[i], i));
+            let grad = |u: [f64; MORTAR_COORDS]| phi(&seed(u)).grad;
+            let hess = phi(&seed(u0));
             let value = |u: [f64; MORTAR_COORDS]| phi(&seed(u)).re;
             let g0 = grad(u0);
             let h = 1e-6;
@@ -322,10 +370,11 @@ mod tests {
                 let (mut up, mut um) = (u0, u0);
                 up[k] += h;
                 um[k] -= h;
-                let fd = (grad(up) - grad(um)) / (2.0 * h);
+                let (gp, gm) = (grad(up), grad(um));
                 for i in 0..MORTAR_COORDS {
-                    worst = worst.max((fd[i] - hess[(i, k)]).abs());
-                    largest = largest.max(hess[(i, k)].abs());
+                    let fd = (gp[i] - gm[i]) / (2.0 * h);
+                    worst = worst.max((fd - hess.hessian(i, k)).abs());
+                    largest = largest.max(hess.hessian(i, k).abs());
                 }
                 let fdg = (value(up) - value(um)) / (2.0 * h);
                 worst_g = worst_g.max((fdg - g0[k]).abs());

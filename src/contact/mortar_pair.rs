@@ -16,7 +16,9 @@
 //! test), because every slave node weighs the gap over its whole support.
 
 use nalgebra::{Const, U1};
-use num_dual::{Dual2SVec64, DualSVec64};
+use num_dual::DualSVec64;
+
+use crate::dual::{Dual, Dual2};
 
 use super::contribution::ContactBuffer;
 use super::friction::FrictionError;
@@ -96,28 +98,24 @@ fn outputs<T: Copy>(r: &MortarIntegrals<T>) -> [T; 4] {
 /// and, with `hessian`, the Hessian of φ over the coordinates `free` (the others have no dofs).
 fn segment_derivatives<const N: usize>(free: [usize; N], x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], topology: &Topology, weights: [f64; 4], hessian: bool) -> Option<SegmentDerivatives> {
     let mut d = SegmentDerivatives { grad: [[0.0; MORTAR_COORDS]; 4], hessian: [[0.0; MORTAR_COORDS]; MORTAR_COORDS] };
-    let ud: [DualSVec64<MORTAR_COORDS>; MORTAR_COORDS] = std::array::from_fn(|i| DualSVec64::from_re(u[i]).derivative(i));
+    let ud: [Dual<MORTAR_COORDS>; MORTAR_COORDS] = std::array::from_fn(|i| Dual::variable(u[i], i));
     let r = mortar_segment(x, &ud, un, topology)?;
     for (q, v) in outputs(&r).iter().enumerate() {
-        let g = v.eps.clone().unwrap_generic(Const::<MORTAR_COORDS>, U1);
-        for i in 0..MORTAR_COORDS {
-            d.grad[q][i] = g[i];
-        }
+        d.grad[q] = v.eps;
     }
     if hessian {
-        let ud: [Dual2SVec64<N>; MORTAR_COORDS] = std::array::from_fn(|i| match free.iter().position(|f| *f == i) {
-            Some(k) => Dual2SVec64::from_re(u[i]).derivative(k),
-            None => Dual2SVec64::from_re(u[i]),
+        let ud: [Dual2<N>; MORTAR_COORDS] = std::array::from_fn(|i| match free.iter().position(|f| *f == i) {
+            Some(k) => Dual2::variable(u[i], k),
+            None => <Dual2<N> as crate::dual::Scalar>::from(u[i]),
         });
         let r = mortar_segment(x, &ud, un, topology)?;
-        let mut phi = Dual2SVec64::<N>::from_re(0.0);
+        let mut phi = <Dual2<N> as crate::dual::Scalar>::from(0.0);
         for (q, v) in outputs(&r).iter().enumerate() {
             phi += *v * weights[q];
         }
-        let h = phi.v2.unwrap_generic(Const::<N>, Const::<N>);
         for (k, fk) in free.iter().enumerate() {
             for (l, fl) in free.iter().enumerate() {
-                d.hessian[*fk][*fl] = h[(k, l)];
+                d.hessian[*fk][*fl] = phi.hessian(k, l);
             }
         }
     }
