@@ -118,7 +118,17 @@ fn but_mesh(args: &[String]) {
     let mut discretization = ContactDiscretization::Mortar;
     let mut factors = vec![1usize, 2, 4];
     let mut chords = false;
+    let mut penalty: Option<f64> = None;
+    let mut layers: Option<usize> = None;
     for a in args {
+        if let Some(v) = a.strip_prefix("penalty=") {
+            penalty = Some(v.parse().expect("penalty=<N/mm³>"));
+            continue;
+        }
+        if let Some(v) = a.strip_prefix("layers=") {
+            layers = Some(v.parse().expect("layers=<sheet element layers at refinement 1>"));
+            continue;
+        }
         match a.as_str() {
             "nts" => discretization = ContactDiscretization::NodeToSegment,
             "mortar" => discretization = ContactDiscretization::Mortar,
@@ -135,6 +145,23 @@ fn but_mesh(args: &[String]) {
     let mut base = BendingUnderTensionConfig::default();
     base.contact.discretization = discretization;
     base.die_master_smoothing = !chords;
+    // Another normal penalty, the tangential one in the default ratio; its own files.
+    let name = match penalty {
+        Some(p) => {
+            base.contact.penalty_tangential *= p / base.contact.penalty_normal;
+            base.contact.penalty_normal = p;
+            format!("{name}_penalty{p:e}")
+        }
+        None => name.to_string(),
+    };
+    // Another number of element layers through the sheet (refinements multiply it); its own files.
+    let name = match layers {
+        Some(n) => {
+            base.sheet_layers = n;
+            format!("{name}_layers{n}")
+        }
+        None => name,
+    };
     let mut profiles: Vec<(usize, f64, WearProfile)> = Vec::new();
     for f in &factors {
         let config = BendingUnderTensionScenario::refine(&base, *f);
@@ -199,10 +226,17 @@ fn but_mesh(args: &[String]) {
     // The wear measures of every refinement on file, and their changes from one to the next.
     let flat_start = std::f64::consts::FRAC_PI_2 * base.die_radius + base.blank_holder_gap;
     let on_file_profiles: Vec<(usize, WearProfile)> = on_file.iter().map(|(f, pts)| (*f, WearProfile::new(pts.iter().map(|p| p.0).collect(), pts.iter().map(|p| p.1).collect()))).collect();
-    println!("die wear on file ({name}):  refinement | peak (s) | largest 1 mm mean (s) | arc total | plateau s 3-5.5 | total | roughness on the flat");
+    // Under the blank holder without its two ends (2.5 mm: the sheet's thickness and one coarse
+    // element), where the wear peaks at the holder's edge and at the strip's end are physics
+    // that refinement resolves, not the mesh's sawtooth.
+    let interior = flat_start + 2.5..flat_start + base.blank_holder_length - 2.5;
+    let arc = std::f64::consts::FRAC_PI_2 * base.die_radius;
+    println!("die wear on file ({name}):  refinement | peak (s) | largest 1 mm mean (s) | arc total | plateau s 3-5.5 | total | roughness on the flat | under the blank holder, ends off | stations s 1-7.5 below a third of the plateau");
     for (f, p) in &on_file_profiles {
         let ((pk, at), (wp, wat)) = (p.peak(), p.windowed_peak(1.0));
-        println!("  {f} | {pk:.0} ({at:.2}) | {wp:.0} ({wat:.2}) | {:.0} | {:.0} | {:.0} | {:.4}", p.integral(0.0, std::f64::consts::FRAC_PI_2 * base.die_radius), p.integral(3.0, 5.5) / 2.5, p.total(), p.roughness(flat_start..f64::INFINITY));
+        let plateau = p.integral(3.0, 5.5) / 2.5;
+        let low: Vec<String> = p.s.iter().zip(&p.wear).filter(|(s, w)| (1.0..=7.5).contains(*s) && **w < plateau / 3.0).map(|(s, _)| format!("{s:.2}")).collect();
+        println!("  {f} | {pk:.0} ({at:.2}) | {wp:.0} ({wat:.2}) | {:.0} | {plateau:.0} | {:.0} | {:.4} | {:.4} | [{}]", p.integral(0.0, arc), p.total(), p.roughness(flat_start..f64::INFINITY), p.roughness(interior.clone()), low.join(", "));
     }
     for w in on_file_profiles.windows(2) {
         let ((fa, a), (fb, b)) = (&w[0], &w[1]);
