@@ -216,6 +216,46 @@ impl ContactPair {
         self.grid.closest(xs, &self.ends, self.params.search_radius).filter(|c| !beyond_end(c))
     }
 
+    /// Master node sets that this pair can couple wherever the contact lies, when the slave is
+    /// rigid (a tool): every run of W consecutive master segments. A contribution couples the
+    /// master segments that one slave node faces and their neighbours, so as the sheet slides its
+    /// couplings stay inside such runs; reserving them up front spares the sparsity pattern a
+    /// symbolic re-analysis each time the contact reaches a new segment. W is 3 for node to
+    /// segment (a segment and its neighbours, for the averaged normals); for mortar it is the
+    /// segments a slave node's support overlaps at the median lengths, plus the two neighbours.
+    /// Couplings outside (a much longer slave support somewhere) are still added as they appear.
+    /// Empty for a deformable slave: its couplings to the master move with the sliding.
+    pub fn coupling_windows(&self) -> Vec<Vec<NodeRef>> {
+        if self.slaves.iter().any(|s| matches!(s.node, NodeRef::Mesh(_))) || self.master.segments.is_empty() {
+            return Vec::new();
+        }
+        let median = |mut v: Vec<f64>| {
+            v.sort_by(f64::total_cmp);
+            v[v.len() / 2]
+        };
+        let segments = match self.params.discretization {
+            ContactDiscretization::NodeToSegment => 3,
+            ContactDiscretization::Mortar => {
+                let support = median(self.slaves.iter().map(|s| 2.0 * s.area).collect());
+                let master = median(self.committed_lengths.clone());
+                (support / master).ceil().min(16.0) as usize + 3
+            }
+        };
+        (0..self.master.segments.len())
+            .map(|first| {
+                let mut nodes = self.master.segments[first].to_vec();
+                let mut m = first;
+                for _ in 1..segments {
+                    let Some(next) = self.master.next(m) else { break };
+                    nodes.push(self.master.segments[next][1]);
+                    m = next;
+                }
+                nodes.retain(|n| matches!(n, NodeRef::Mesh(_)));
+                nodes
+            })
+            .collect()
+    }
+
     pub fn states(&self) -> &[ContactPointState] {
         &self.committed
     }
@@ -392,5 +432,62 @@ mod tests {
         assert_eq!(contributions(&mut p, Vector2::new(1.005, -1e-6)), 1);
         assert_eq!(contributions(&mut p, Vector2::new(1.1, -1e-6)), 0);
         assert_eq!(contributions(&mut p, Vector2::new(-0.1, -1e-6)), 0);
+    }
+}
+
+#[cfg(test)]
+mod coupling_window_tests {
+    use super::*;
+    use crate::contact::ContactBuffer;
+
+    /// A rigid tool of `ns` segments (slave, spacing 0.5, body above) slid in +x over a mesh strip
+    /// of `nm` segments (master, spacing `h`, body below), pressed 1e-4 into it: at every slide
+    /// position every contribution's mesh nodes lie in one of `coupling_windows`, so the
+    /// reserved pattern covers all the couplings the sliding makes (contract).
+    fn windows_cover_every_contribution(discretization: ContactDiscretization, master_smoothing: bool, h: f64) {
+        let (ns, nm) = (6, (8.0 / h) as usize);
+        let tool: Vec<Vector2<f64>> = (0..=ns).map(|i| Vector2::new(0.5 * i as f64, 0.0)).collect();
+        // Master walked in −x so that its body (below) is on the left.
+        let strip: Vec<Vector2<f64>> = (0..=nm).map(|i| Vector2::new(6.0 - h * i as f64, 1e-4)).collect();
+        let slaves = (0..=ns).map(|i| SlaveNode { node: NodeRef::Rigid { tool: 0, node: i }, area: if i == 0 || i == ns { 0.25 } else { 0.5 } }).collect();
+        let master = MasterSurface::new((0..nm).map(|i| [NodeRef::Mesh(i), NodeRef::Mesh(i + 1)]).collect());
+        let params = ContactParameters { search_radius: 0.5, discretization, master_smoothing, ..Default::default() };
+        let pos = |n: NodeRef| match n {
+            NodeRef::Rigid { node, .. } => tool[node],
+            NodeRef::Mesh(i) => strip[i],
+        };
+        let edges: Vec<[NodeRef; 2]> = (0..ns).map(|i| [NodeRef::Rigid { tool: 0, node: i }, NodeRef::Rigid { tool: 0, node: i + 1 }]).collect();
+        let mut pair = ContactPair::new("tool", slaves, master, params, pos).unwrap().with_slave_surface(&edges).unwrap();
+        let windows = pair.coupling_windows();
+        assert_eq!(windows.len(), nm);
+        let mut checked = 0;
+        for step in 0..40 {
+            let slide = Vector2::new(0.037 * step as f64, 0.0);
+            let at = |n: NodeRef| match n {
+                NodeRef::Rigid { node, .. } => (tool[node], slide, slide),
+                NodeRef::Mesh(i) => (strip[i], Vector2::zeros(), Vector2::zeros()),
+            };
+            let mut out = ContactBuffer::default();
+            pair.evaluate(at, true, &mut out).unwrap();
+            for c in out.iter() {
+                let mesh: Vec<NodeRef> = c.nodes.iter().copied().filter(|n| matches!(n, NodeRef::Mesh(_))).collect();
+                assert!(windows.iter().any(|w| mesh.iter().all(|n| w.contains(n))), "{discretization:?}, slide {}: {mesh:?} in no window", slide.x);
+                checked += 1;
+            }
+        }
+        assert!(checked > 40, "only {checked} contributions");
+    }
+
+    #[test]
+    fn reserved_couplings_cover_a_rigid_tool_sliding_node_to_segment() {
+        windows_cover_every_contribution(ContactDiscretization::NodeToSegment, false, 0.3);
+    }
+
+    #[test]
+    fn reserved_couplings_cover_a_rigid_tool_sliding_mortar() {
+        // Master finer (0.3) and coarser (0.9) than the tool's 0.5, chords and Hermite.
+        for (smooth, h) in [(false, 0.3), (true, 0.3), (true, 0.9)] {
+            windows_cover_every_contribution(ContactDiscretization::Mortar, smooth, h);
+        }
     }
 }

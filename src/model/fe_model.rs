@@ -214,6 +214,23 @@ impl Model {
         if !pair.slaves.iter().all(|s| valid(&s.node)) || !pair.master.nodes().all(|n| valid(&n)) {
             return Err(ProblemError::Other(format!("contact pair '{}' refers to unknown nodes", pair.name)));
         }
+        // The couplings a rigid tool's contact can reach go in as static blocks, ahead of the
+        // ones added as contact appears (see `ContactPair::coupling_windows`).
+        let windows = pair.coupling_windows();
+        if !windows.is_empty() {
+            let at = self.blocks.len() - self.committed.coupling_blocks.len();
+            let reserved: Vec<Block> = windows
+                .iter()
+                .map(|nodes| {
+                    let cols: Vec<usize> = nodes.iter().flat_map(|n| if let NodeRef::Mesh(i) = n { vec![2 * i, 2 * i + 1] } else { vec![] }).collect();
+                    Block { rows: cols.iter().map(|d| self.dofs.row(*d)).collect(), cols }
+                })
+                .collect();
+            self.blocks.splice(at..at, reserved);
+            self.pattern = SparsityPattern::from_blocks(self.dofs.n_dofs(), &self.blocks);
+            self.tangent_values.resize(self.pattern.nnz(), 0.0);
+            self.pattern_version += 1;
+        }
         self.committed.contact.push((pair.states().to_vec(), pair.committed_lengths().to_vec()));
         self.contacts.push(pair);
         Ok(self.contacts.len() - 1)
