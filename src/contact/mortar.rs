@@ -157,7 +157,7 @@ fn project_on_slave<T: Scalar>(x: (T, T), pa: (T, T), t: (T, T), na: (T, T), nb:
         (f, df)
     })?;
     let (f, df, d2f) = slave_ray(T::from(root), x, pa, t, na, nb);
-    Some(implicit_root(root, f, df, d2f.re()))
+    Some(implicit_root(root, f, df, d2f.re())).filter(|r| r.re().is_finite())
 }
 
 /// The master segment: the chord from c by tm, or the cubic Hermite curve through c and d with
@@ -197,6 +197,9 @@ impl<T: Scalar> MasterCurve<T> {
     #[inline(always)]
     fn meet(&self, xs: (T, T), nu: (T, T)) -> Option<(T, (T, T))> {
         let chord = cross((xs.0 - self.pc.0, xs.1 - self.pc.1), nu) / cross(self.tm, nu);
+        if !chord.re().is_finite() {
+            return None;
+        }
         if !self.smooth {
             return Some((chord, (self.pc.0 + self.tm.0 * chord, self.pc.1 + self.tm.1 * chord)));
         }
@@ -207,6 +210,9 @@ impl<T: Scalar> MasterCurve<T> {
         })?;
         let [x, dx, ddx] = self.hermite(root);
         let eta = implicit_root(root, cross((x.0 - xs.0, x.1 - xs.1), nu), cross(dx, nu), cross(ddx, nu).re());
+        if !eta.re().is_finite() {
+            return None;
+        }
         let delta = eta - root;
         let half_sq = delta * delta * 0.5;
         Some((eta, (x.0 + dx.0 * delta + ddx.0 * half_sq, x.1 + dx.1 * delta + ddx.1 * half_sq)))
