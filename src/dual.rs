@@ -173,18 +173,6 @@ impl<const N: usize> Div for Dual<N> {
         Self { re: q, eps: std::array::from_fn(|i| (self.eps[i] - q * b.eps[i]) * inv) }
     }
 }
-impl<const N: usize> AddAssign for Dual<N> {
-    #[inline(always)]
-    fn add_assign(&mut self, b: Self) {
-        *self = *self + b;
-    }
-}
-impl<const N: usize> SubAssign for Dual<N> {
-    #[inline(always)]
-    fn sub_assign(&mut self, b: Self) {
-        *self = *self - b;
-    }
-}
 impl<const N: usize> Mul<f64> for Dual<N> {
     type Output = Self;
     #[inline(always)]
@@ -227,18 +215,6 @@ impl<const N: usize> Sub for Dual2<N> {
     #[inline(always)]
     fn sub(self, b: Self) -> Self {
         self.add_scaled(&b, -1.0)
-    }
-}
-impl<const N: usize> AddAssign for Dual2<N> {
-    #[inline(always)]
-    fn add_assign(&mut self, b: Self) {
-        *self = self.add_scaled(&b, 1.0);
-    }
-}
-impl<const N: usize> SubAssign for Dual2<N> {
-    #[inline(always)]
-    fn sub_assign(&mut self, b: Self) {
-        *self = self.add_scaled(&b, -1.0);
     }
 }
 #[allow(clippy::suspicious_arithmetic_impl)] // the product and quotient rules
@@ -301,9 +277,21 @@ impl<const N: usize> Mul<f64> for Dual2<N> {
     }
 }
 
-/// Operations with plain numbers, the same for both types.
+/// Compound assignment and operations with plain numbers, the same for both types.
 macro_rules! scalar_ops {
     ($t:ident) => {
+        impl<const N: usize> AddAssign for $t<N> {
+            #[inline(always)]
+            fn add_assign(&mut self, b: Self) {
+                *self = *self + b;
+            }
+        }
+        impl<const N: usize> SubAssign for $t<N> {
+            #[inline(always)]
+            fn sub_assign(&mut self, b: Self) {
+                *self = *self - b;
+            }
+        }
         impl<const N: usize> Neg for $t<N> {
             type Output = Self;
             #[inline(always)]
