@@ -26,7 +26,8 @@
 //! The function is written once for any `Scalar`: with second-order dual numbers over the free
 //! coordinates it gives the value, gradient and Hessian of the integrals, which make the exact
 //! tangent of the nodal penalty forces (see `mortar_pair`). The projections are solved by
-//! Newton on plain values; only the last two steps run in `T`.
+//! Newton on plain values; their derivatives in `T` then follow from the implicit function
+//! theorem (`implicit_root`).
 
 use super::surface::FREE_END_EXTENSION;
 use crate::dual::Scalar;
@@ -209,7 +210,8 @@ impl<T: Scalar> MasterCurve<T> {
             (cross((x.0 - xsr.0, x.1 - xsr.1), nur), cross(dx, nur))
         })?;
         let [x, dx, ddx] = self.hermite(root);
-        let eta = implicit_root(root, cross((x.0 - xs.0, x.1 - xs.1), nu), cross(dx, nu), cross(ddx, nu).re());
+        let d2f = cross(plain.hermite(root)[2], nur);
+        let eta = implicit_root(root, cross((x.0 - xs.0, x.1 - xs.1), nu), cross(dx, nu), d2f);
         if !eta.re().is_finite() {
             return None;
         }

@@ -9,7 +9,7 @@
 //! (the normal part is the gradient of Σ_j eps_N·<−g̃_j>²/(2·A_j)), and their tangent
 //!   K = Σ_j [∇g̃_j ⊗ ∇t_N,j − ∇s̃_j ⊗ ∇t_T,j] + ∇²(Σ_j t_N,j·g̃_j − t_T,j·s̃_j)|_{t frozen}.
 //! The second term is the Hessian of one scalar per mortar segment: dual numbers of second order
-//! over the segment's free coordinates (4 for a rigid slave, 8 for a rigid master, else 12) give
+//! over the segment's free coordinates (4 for a rigid slave, 8 for a rigid master or a smoothed one, up to 16) give
 //! it exactly; the first term is a rank-two update per slave node.
 //!
 //! A uniform contact pressure passes between non-matching meshes exactly (the contact patch
@@ -84,7 +84,7 @@ impl MortarScratch {
 }
 
 /// Value gradients of [g̃_a, g̃_b, s̃_a, s̃_b] and the Hessian of φ = Σ λ_j·g̃_j + μ_j·s̃_j of one
-/// mortar segment, in its 12 coordinates.
+/// mortar segment, in its 16 coordinates.
 struct SegmentDerivatives {
     grad: [[f64; MORTAR_COORDS]; 4],
     hessian: [[f64; MORTAR_COORDS]; MORTAR_COORDS],
@@ -94,7 +94,7 @@ fn outputs<T: Copy>(r: &MortarIntegrals<T>) -> [T; 4] {
     [r.gap[0], r.gap[1], r.slip[0], r.slip[1]]
 }
 
-/// Gradients over all 12 coordinates (first-order duals: the forces on rigid-tool nodes too)
+/// Gradients over all 16 coordinates (first-order duals: the forces on rigid-tool nodes too)
 /// and, with `hessian`, the Hessian of φ over the coordinates `free` (the others have no dofs).
 fn segment_derivatives<const N: usize>(free: [usize; N], x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], topology: &Topology, weights: [f64; 4], hessian: bool) -> Option<SegmentDerivatives> {
     let mut d = SegmentDerivatives { grad: [[0.0; MORTAR_COORDS]; 4], hessian: [[0.0; MORTAR_COORDS]; MORTAR_COORDS] };
