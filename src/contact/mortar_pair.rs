@@ -9,8 +9,8 @@
 //! (the normal part is the gradient of Σ_j eps_N·<−g̃_j>²/(2·A_j)), and their tangent
 //!   K = Σ_j [∇g̃_j ⊗ ∇t_N,j − ∇s̃_j ⊗ ∇t_T,j] + ∇²(Σ_j t_N,j·g̃_j − t_T,j·s̃_j)|_{t frozen}.
 //! The second term is the Hessian of one scalar per mortar segment: dual numbers of second order
-//! over the segment's free coordinates (4 for a rigid slave, 8 for a rigid master or a smoothed one, up to 16) give
-//! it exactly; the first term is a rank-two update per slave node.
+//! over the segment's free coordinates (4 for a rigid slave, 8 for a rigid master or a smoothed
+//! one, up to 16) give it exactly; the first term is a rank-two update per slave node.
 //!
 //! A uniform contact pressure passes between non-matching meshes exactly (the contact patch
 //! test), because every slave node weighs the gap over its whole support.
