@@ -354,14 +354,15 @@ fn mortar_kernel() {
     time("f64", &mut || mortar_segment::<f64>(&x, &u, &un, &topology).map_or(0.0, |r| r.gap[0]));
     time("first order, 16 coordinates", &mut || {
         let ud: [Dual<MORTAR_COORDS>; MORTAR_COORDS] = std::array::from_fn(|i| Dual::variable(u[i], i));
-        mortar_segment(&x, &ud, &un, &topology).map_or(0.0, |r| r.gap[0].re)
+        mortar_segment(&x, &ud, &un, &topology).map_or(0.0, |r| r.gap[0].eps.iter().sum())
     });
+    // The checksums read the derivatives, so that none of their arithmetic can be left out.
     time("second order, 8 coordinates", &mut || {
         let ud: [Dual2<8>; MORTAR_COORDS] = std::array::from_fn(|i| if i >= 8 { Dual2::variable(u[i], i - 8) } else { Scalar::from(u[i]) });
-        mortar_segment(&x, &ud, &un, &topology).map_or(0.0, |r| r.gap[0].re)
+        mortar_segment(&x, &ud, &un, &topology).map_or(0.0, |r| (0..8).map(|i| r.gap[0].grad[i] + (0..8).map(|j| r.gap[0].hessian(i, j)).sum::<f64>()).sum())
     });
     time("second order, 16 coordinates", &mut || {
         let ud: [Dual2<16>; MORTAR_COORDS] = std::array::from_fn(|i| Dual2::variable(u[i], i));
-        mortar_segment(&x, &ud, &un, &topology).map_or(0.0, |r| r.gap[0].re)
+        mortar_segment(&x, &ud, &un, &topology).map_or(0.0, |r| (0..16).map(|i| r.gap[0].grad[i] + (0..16).map(|j| r.gap[0].hessian(i, j)).sum::<f64>()).sum())
     });
 }
