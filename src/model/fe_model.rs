@@ -222,18 +222,24 @@ impl Model {
             let reserved: Vec<Block> = windows
                 .iter()
                 .map(|nodes| {
-                    let cols: Vec<usize> = nodes.iter().flat_map(|n| if let NodeRef::Mesh(i) = n { vec![2 * i, 2 * i + 1] } else { vec![] }).collect();
+                    let cols: Vec<usize> = nodes.iter().filter_map(|n| if let NodeRef::Mesh(i) = n { Some(*i) } else { None }).flat_map(|i| [2 * i, 2 * i + 1]).collect();
                     Block { rows: cols.iter().map(|d| self.dofs.row(*d)).collect(), cols }
                 })
                 .collect();
             self.blocks.splice(at..at, reserved);
-            self.pattern = SparsityPattern::from_blocks(self.dofs.n_dofs(), &self.blocks);
-            self.tangent_values.resize(self.pattern.nnz(), 0.0);
-            self.pattern_version += 1;
+            self.rebuild_pattern();
         }
         self.committed.contact.push((pair.states().to_vec(), pair.committed_lengths().to_vec()));
         self.contacts.push(pair);
         Ok(self.contacts.len() - 1)
+    }
+
+    /// The pattern of the current blocks, with its value storage; a new version for the solver's
+    /// symbolic factorization.
+    fn rebuild_pattern(&mut self) {
+        self.pattern = SparsityPattern::from_blocks(self.dofs.n_dofs(), &self.blocks);
+        self.tangent_values.resize(self.pattern.nnz(), 0.0);
+        self.pattern_version += 1;
     }
 
     pub fn contacts(&self) -> &[ContactPair] {
@@ -283,9 +289,7 @@ impl Model {
                 let rows = cols.iter().map(|d| self.dofs.row(*d)).collect();
                 self.blocks.push(crate::fe::assembly::Block { rows, cols: cols.clone() });
             }
-            self.pattern = SparsityPattern::from_blocks(n_dofs, &self.blocks);
-            self.tangent_values.resize(self.pattern.nnz(), 0.0);
-            self.pattern_version += 1;
+            self.rebuild_pattern();
         }
         self.committed = state;
         Ok(())
@@ -494,9 +498,7 @@ impl Model {
             }
         }
         if grow {
-            self.pattern = SparsityPattern::from_blocks(self.dofs.n_dofs(), &self.blocks);
-            self.tangent_values.resize(self.pattern.nnz(), 0.0);
-            self.pattern_version += 1;
+            self.rebuild_pattern();
         }
         self.contact_buffer = buffer;
         Ok(noise_sq.sqrt())
