@@ -94,3 +94,53 @@ fn contact_discretization_parameter_selects_mortar_and_refuses_other_codes() {
     let k = vr(&fresh, "contact_discretization");
     assert!(fresh.set(k, 2.0).is_err() && fresh.set(k, 0.5).is_err());
 }
+
+/// Runs the first steps of `loaded_with` (blank holder force `bhf`, then the pull) until one
+/// fails; returns the failing step's message, after checking that it left the state unchanged.
+fn first_failure(params: &[(&str, f64)], bhf: f64) -> String {
+    let mut fmu = BendingUnderTensionFmu::new(&resource()).unwrap();
+    for (name, v) in params {
+        fmu.set(vr(&fmu, name), *v).unwrap();
+    }
+    let (u, f) = (vr(&fmu, "tool_displacement"), vr(&fmu, "blank_holder_force"));
+    fmu.initialize(0.0).unwrap();
+    for k in 1..=7 {
+        fmu.set(f, bhf * (k as f64 / 2.0).min(1.0)).unwrap();
+        fmu.set(u, 1e-4 * (k as f64 - 2.0).max(0.0)).unwrap();
+        let before = fmu.serialize();
+        let t = fmu.time();
+        if let Err(e) = fmu.do_step(t, 0.01) {
+            assert!(fmu.serialize() == before, "the failed step changed the state");
+            return e;
+        }
+    }
+    panic!("every step converged");
+}
+
+/// Whether `e` is the step's iteration budget running out: 16 x 25 iterations for a step of one
+/// increment, checked after each attempt, so at most one attempt (25 iterations) beyond it.
+fn gave_up_on_the_budget(e: &str) -> bool {
+    let spent = e.split("after ").nth(1).and_then(|r| r.split(' ').next()).and_then(|n| n.parse::<usize>().ok());
+    e.contains("Newton iterations, failed attempts included") && spent.is_some_and(|n| (400..=425).contains(&n))
+}
+
+#[test]
+fn the_reports_penalty_1e21_is_discarded_after_bounded_work() {
+    // The report's 1e21 Pa/m (1e12 N/mm³): the blank holder force still converges, the pull does
+    // not. Without the bounds the step went on for 10,000 increments (730 s); now the pull's
+    // first step stops on its iteration budget (16 x 25), after increments that converged ever
+    // smaller (1.6 s here), or on 16 failed attempts in a row, whichever comes first.
+    let e = first_failure(&[("penalty_normal", 1e21)], 1507.7);
+    println!("{e}");
+    let cutbacks = format!("failed {} times in a row", wearsim::cosim::scenario_fmu::MAX_CUTBACKS_IN_ROW);
+    assert!(e.contains(&cutbacks) || gave_up_on_the_budget(&e), "{e}");
+}
+
+#[test]
+fn a_blank_holder_force_of_1e7_n_is_discarded_after_bounded_work() {
+    // 1e7 N on the 1 mm wide strip crushes it: increments converge, ever smaller, until the
+    // step's iteration budget (16 x 25 iterations per increment it spans) is spent.
+    let e = first_failure(&[], 1e7);
+    println!("{e}");
+    assert!(gave_up_on_the_budget(&e), "{e}");
+}

@@ -285,7 +285,7 @@ pub fn fmu_reference_html<B: Clone>(info: &ReferenceInfo<'_>, vars: &VariableTab
     }
 
     h.el("h2", &[("id", "stepping")], "What a step does")?;
-    h.paragraphs(COMMON)?;
+    h.paragraphs(&common())?;
 
     h.el("h2", &[("id", "variables")], "Variables")?;
     h.el("p", &[], "Every variable of modelDescription.xml, in its order (value reference = row). Values are SI; start is the text modelDescription.xml gives (outputs that are calculated have none).")?;
@@ -324,7 +324,11 @@ pub fn fmu_reference_html<B: Clone>(info: &ReferenceInfo<'_>, vars: &VariableTab
 }
 
 /// What every wearsim FMU does in a step (the scenario FMU layer, `scenario_fmu`).
-const COMMON: &str = "
+fn common() -> String {
+    use super::scenario_fmu::{MAX_CUTBACKS_IN_ROW, WORK_PER_INCREMENT};
+    let newton_limit = crate::solver::NewtonSettings::default().max_iterations;
+    let smallest = 1u64 << MAX_CUTBACKS_IN_ROW;
+    format!("
 Units at the FMU boundary are SI (m, N, Pa, J, s); lengths display in mm. Inside, the solver works in mm, N and MPa per unit
 out-of-plane thickness, and the parameter width (default 1 mm) turns those forces into newtons, so with the default the forces
 equal the report's N/mm.
@@ -332,10 +336,13 @@ equal the report's N/mm.
 Each fmi2DoStep interpolates both inputs linearly across the step, from the values applied at the end of the previous step to the
 values set before this call (a master such as fmpy sets inputs at the start of a step, so the response lags the input table by one
 communication step). The step is solved by Newton's method over adaptive internal increments (at most max_increment of time each,
-halved on failure). A step that cannot be completed, or that would need more than max_increments_per_step increments, returns
-fmi2Discard and leaves the instance exactly as before the step, so the master may retry with a smaller step. newton_iterations,
-increments and converged report on the last step.
+halved on failure). A step that cannot be completed returns fmi2Discard, logs why, and leaves the instance exactly as before the
+step, so the master may retry with a smaller step. It gives up after a bounded amount of work: when one increment fails {MAX_CUTBACKS_IN_ROW} times
+in a row (down to 1/{smallest} of its size), when it has spent {WORK_PER_INCREMENT} times the Newton iteration limit ({newton_limit}) per max_increment it spans,
+failed attempts included, or when it would need more than max_increments_per_step increments. newton_iterations, increments and
+converged report on the last step.
 
 Parameters are fixed: set them before fmi2ExitInitializationMode. The model is built from resources/ and the parameters at
 initialization. FMU states can be got, set and serialized; restoring one continues bit for bit.
-";
+")
+}

@@ -16,6 +16,15 @@ use crate::material::{Hardening, J2Plasticity};
 use crate::model::{Model, ModelState};
 use crate::solver::{NewtonSettings, NewtonSolver, StepControl, Stepper};
 
+/// Failed attempts in a row (the increment halved each time, down to 1/65536) before a step gives
+/// up. The sliding block's first increment of sliding needs 11 (measured: 10 fails that run).
+pub const MAX_CUTBACKS_IN_ROW: usize = 16;
+/// Newton iterations a step may spend per increment of max_increment it spans, in units of the
+/// Newton iteration limit, failed attempts included: a normal increment takes 5 to 15 (BUT), so
+/// a step gives up after about 16 attempts' worth instead of running on (a 1e21 Pa/m penalty
+/// converged in ever smaller increments for 730 s before this bound).
+pub const WORK_PER_INCREMENT: usize = 16;
+
 /// A scenario packaged as an FMU.
 pub trait FmuScenario: 'static {
     type Config: Clone + Send;
@@ -385,7 +394,19 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
         let max_increments = self.p.params.max_increments_per_step as usize;
         // Contact increments take up to about 10 iterations: grow the increment back after
         // those too, not only after the default 4.
-        let control = StepControl { initial_increment: last.min(max), max_increment: max, min_increment: h * 1e-7, max_increments, easy_iterations: 10, ..Default::default() };
+        // A step that cannot succeed gives up after a bounded multiple of a normal step's work.
+        let nominal = (h / max).ceil().min(1e9) as usize;
+        let max_iterations = nominal.max(1).saturating_mul(WORK_PER_INCREMENT * self.solver.settings.max_iterations);
+        let control = StepControl {
+            initial_increment: last.min(max),
+            max_increment: max,
+            min_increment: h * 1e-7,
+            max_increments,
+            max_iterations,
+            max_cutbacks_in_row: MAX_CUTBACKS_IN_ROW,
+            easy_iterations: 10,
+            ..Default::default()
+        };
         let mut stepper = Stepper::new(control);
         let mut iterations = 0;
         let result = stepper.advance(S::model_mut(sim), &mut self.solver, t + h, |_, rec| iterations += rec.newton.iterations);

@@ -18,11 +18,16 @@ pub struct StepControl {
     pub cutback: f64,
     /// Bound on the committed increments of one `advance` call (work per call is bounded).
     pub max_increments: usize,
+    /// Bound on the Newton iterations of one `advance` call, failed attempts included: what
+    /// makes a call that cannot succeed give up after a bounded amount of work.
+    pub max_iterations: usize,
+    /// Failed attempts in a row (each halving the increment) before the increment is given up.
+    pub max_cutbacks_in_row: usize,
 }
 
 impl Default for StepControl {
     fn default() -> Self {
-        StepControl { initial_increment: 0.1, min_increment: 1e-6, max_increment: 0.1, growth: 1.5, easy_iterations: 4, cutback: 0.5, max_increments: usize::MAX }
+        StepControl { initial_increment: 0.1, min_increment: 1e-6, max_increment: 0.1, growth: 1.5, easy_iterations: 4, cutback: 0.5, max_increments: usize::MAX, max_iterations: usize::MAX, max_cutbacks_in_row: usize::MAX }
     }
 }
 
@@ -34,7 +39,10 @@ impl StepControl {
             && self.max_increment.is_finite()
             && self.growth >= 1.0
             && self.cutback > 0.0
-            && self.cutback < 1.0;
+            && self.cutback < 1.0
+            && self.max_increments >= 1
+            && self.max_iterations >= 1
+            && self.max_cutbacks_in_row >= 1;
         if ok {
             Ok(())
         } else {
@@ -78,6 +86,7 @@ impl Stepper {
         let mut records = Vec::new();
         let mut x = Vec::new();
         let mut cutbacks = 0;
+        let iterations_before = newton.timings.iterations;
         // Relative slack so that round-off does not leave a sliver increment at the end.
         let eps = 1e-12 * t_end.abs().max(1.0);
         while problem.time() < t_end - eps {
@@ -91,6 +100,7 @@ impl Stepper {
             match attempt {
                 Ok(report) => {
                     problem.commit(&x);
+                    let spent = newton.timings.iterations - iterations_before;
                     let rec = IncrementRecord { time: t1, increment: t1 - t0, newton: report, cutbacks };
                     on_increment(problem, &rec);
                     if rec.newton.iterations <= self.control.easy_iterations && cutbacks == 0 {
@@ -98,11 +108,21 @@ impl Stepper {
                     }
                     cutbacks = 0;
                     records.push(rec);
+                    if spent >= self.control.max_iterations && problem.time() < t_end - eps {
+                        return Err(SolverError::WorkLimit { time: problem.time(), target: t_end, iterations: spent, last: None });
+                    }
                 }
                 Err(e) => {
                     let next = dt * self.control.cutback;
                     if next < self.control.min_increment {
                         return Err(SolverError::StepTooSmall { time: t0, dt: next, last: Box::new(e) });
+                    }
+                    if cutbacks + 1 >= self.control.max_cutbacks_in_row {
+                        return Err(SolverError::TooManyCutbacks { time: t0, cutbacks: cutbacks + 1, dt, last: Box::new(e) });
+                    }
+                    let spent = newton.timings.iterations - iterations_before;
+                    if spent >= self.control.max_iterations {
+                        return Err(SolverError::WorkLimit { time: t0, target: t_end, iterations: spent, last: Some(Box::new(e)) });
                     }
                     self.increment = next;
                     cutbacks += 1;
@@ -110,5 +130,91 @@ impl Stepper {
             }
         }
         Ok(records)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solver::{Evaluation, NewtonSettings, NonlinearProblem, ProblemError, TangentRef};
+    use faer::sparse::SymbolicSparseColMat;
+
+    /// One unknown whose residual r = x − target·t² is met exactly by Newton, unless `stuck`:
+    /// then r = 1 whatever x (Newton's step never helps), so every attempt fails.
+    struct Scalar {
+        stuck: bool,
+        time: f64,
+        trial_time: f64,
+        x: f64,
+        pattern: SymbolicSparseColMat<usize>,
+        values: [f64; 1],
+    }
+
+    impl Scalar {
+        fn new(stuck: bool) -> Self {
+            let pattern = SymbolicSparseColMat::new_checked(1, 1, vec![0, 1], None, vec![0]);
+            Scalar { stuck, time: 0.0, trial_time: 0.0, x: 0.0, pattern, values: [1.0] }
+        }
+    }
+
+    impl NonlinearProblem for Scalar {
+        fn size(&self) -> usize {
+            1
+        }
+        fn evaluate(&mut self, x: &[f64], r: &mut [f64], _: bool) -> Result<Evaluation, ProblemError> {
+            r[0] = if self.stuck { 1.0 } else { x[0] - self.trial_time.powi(2) };
+            Ok(Evaluation { force_scale: 1.0, noise: 0.0 })
+        }
+        fn tangent(&self) -> TangentRef<'_> {
+            TangentRef { version: 0, symbolic: self.pattern.as_ref(), values: &self.values }
+        }
+    }
+
+    impl IncrementalProblem for Scalar {
+        fn time(&self) -> f64 {
+            self.time
+        }
+        fn begin_increment(&mut self, time: f64, x: &mut Vec<f64>) -> Result<(), ProblemError> {
+            self.trial_time = time;
+            *x = vec![self.x];
+            Ok(())
+        }
+        fn commit(&mut self, x: &[f64]) {
+            (self.time, self.x) = (self.trial_time, x[0]);
+        }
+    }
+
+    fn newton() -> NewtonSolver {
+        NewtonSolver::new(NewtonSettings { max_iterations: 5, line_search: false, ..Default::default() })
+    }
+
+    #[test]
+    fn a_hopeless_increment_gives_up_after_the_cutbacks_in_a_row() {
+        let (mut p, mut n) = (Scalar::new(true), newton());
+        let control = StepControl { max_cutbacks_in_row: 4, ..Default::default() };
+        let e = Stepper::new(control).advance(&mut p, &mut n, 1.0, |_, _| {}).unwrap_err();
+        assert!(matches!(e, SolverError::TooManyCutbacks { cutbacks: 4, .. }), "{e}");
+        // Four attempts of five iterations each, and the problem is left where it was.
+        assert_eq!(n.timings.iterations, 20);
+        assert_eq!((p.time, p.x), (0.0, 0.0));
+    }
+
+    #[test]
+    fn the_iteration_budget_bounds_a_call_that_cannot_succeed() {
+        let (mut p, mut n) = (Scalar::new(true), newton());
+        let control = StepControl { max_iterations: 12, ..Default::default() };
+        let e = Stepper::new(control).advance(&mut p, &mut n, 1.0, |_, _| {}).unwrap_err();
+        assert!(matches!(e, SolverError::WorkLimit { last: Some(_), .. }), "{e}");
+        // The budget is checked after each attempt: at most one attempt beyond it.
+        assert_eq!(n.timings.iterations, 15);
+    }
+
+    #[test]
+    fn the_budget_leaves_a_call_within_it_alone() {
+        let (mut p, mut n) = (Scalar::new(false), newton());
+        let control = StepControl { initial_increment: 0.25, max_increment: 0.25, max_iterations: 8, max_cutbacks_in_row: 1, ..Default::default() };
+        let records = Stepper::new(control).advance(&mut p, &mut n, 1.0, |_, _| {}).unwrap();
+        assert_eq!(records.len(), 4);
+        assert!((p.x - 1.0).abs() < 1e-12);
     }
 }

@@ -133,3 +133,45 @@ def test_tool_life_sweep_on_a_local_cluster_matches_the_cases_run_one_by_one():
         for k in tls.COLUMNS:
             assert a[k] == b[k], (k, a, b)
     assert all(r["max_die_wear_per_stroke_m"] > 0 and math.isfinite(r["strokes_to_wear_limit"]) for r in serial)
+
+
+def test_bending_under_tension_hopeless_step_returns_discard_and_keeps_the_state():
+    # The report's penalty, 1e21 Pa/m: the blank holder force converges, the first step of pull
+    # cannot (its increments converge ever smaller until the step's iteration budget is spent).
+    # fmi2DoStep must return fmi2Discard with a logged reason and leave the instance as it was,
+    # so that a master can restore, change the step and go on.
+    from ctypes import byref
+    from fmpy import extract, read_model_description
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+    from fmpy.fmi2 import defaultCallbacks
+    from fmpy.logging import addLoggerProxy
+
+    md = read_model_description(BUT)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    messages = []
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(lambda env, name, status, category, message: messages.append((status, message.decode())))
+    callbacks.allocateMemory = defaultCallbacks.allocateMemory
+    callbacks.freeMemory = defaultCallbacks.freeMemory
+    addLoggerProxy(byref(callbacks))
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(BUT), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="but")
+    fmu.instantiate(callbacks=callbacks, loggingOn=True)
+    fmu.setReal([vr["penalty_normal"]], [1e21])
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    t, h = 0.0, 0.01
+    for bhf in (753.85, 1507.7):
+        fmu.setReal([vr["blank_holder_force"]], [bhf])
+        fmu.doStep(t, h)
+        t += h
+    fmu.setReal([vr["tool_displacement"]], [1e-4])
+    before = fmu.serializeFMUstate(fmu.getFMUstate())
+    with pytest.raises(FMICallException) as failure:
+        fmu.doStep(t, h)
+    assert failure.value.status == 2  # fmi2Discard
+    assert any(status == 2 and ("times in a row" in m or "Newton iterations, failed attempts included" in m) for status, m in messages), messages[-3:]
+    assert fmu.serializeFMUstate(fmu.getFMUstate()) == before
+    fmu.terminate()
+    fmu.freeInstance()
