@@ -51,12 +51,19 @@ fn sliding() {
     println!("  wall time                 {:8.3} s", wall.as_secs_f64());
 }
 
-/// Bending under tension (report 3.2), default mesh and penalties: the straight pull (F3) and
-/// the pull over the corner (F2), 30 mm in the report's 300 steps; then F2 after 5 mm on the
-/// default mesh and with every element size halved. `but-quick` runs only the corner.
+/// Bending under tension (report 3.2), default penalties and contact: the straight pull (F3) and
+/// the pull over the corner (F2), 30 mm in the report's 300 steps, at mesh_refinement 1, 2 and 4
+/// with a table of the cost per Newton iteration against dofs; then F2 after 5 mm on the default
+/// mesh and with every element size halved. `but-quick` runs only the corner at refinement 1.
 fn bending_under_tension(quick: bool) {
+    use wearsim::cosim::bending_under_tension_fmu::BendingUnderTensionScenario;
+    use wearsim::cosim::scenario_fmu::FmuScenario;
     use wearsim::scenarios::bending_under_tension::{build, BendingUnderTensionConfig, ButGeometry};
-    let report = |label: &str, config: &BendingUnderTensionConfig| -> Option<f64> {
+    // (label, dofs, wall s, increments, iterations in converged increments, all iterations,
+    // assembly s, linear s, symbolic analyses)
+    type Cost = (String, usize, f64, usize, usize, usize, f64, f64, usize);
+    let mut costs: Vec<Cost> = Vec::new();
+    let report = |label: &str, config: &BendingUnderTensionConfig| -> (Option<f64>, Cost) {
         let mut but = build(config).expect("model");
         let n_dofs = but.model.dofs().n_dofs();
         let mut solver = NewtonSolver::new(config.newton.clone());
@@ -66,11 +73,13 @@ fn bending_under_tension(quick: bool) {
         let wall = t0.elapsed();
         let (d, f, t) = last.unwrap_or_default();
         let timings = solver.timings;
+        let (mut increments, mut converged_iterations) = (0, 0);
         match &result {
             Ok(records) => {
-                let iterations: usize = records.iter().map(|r| r.newton.iterations).sum();
+                converged_iterations = records.iter().map(|r| r.newton.iterations).sum();
+                increments = records.len();
                 let cutbacks: usize = records.iter().map(|r| r.cutbacks).sum();
-                println!("bending under tension, {label} ({n_dofs} dofs): {} increments, {iterations} Newton iterations in converged increments ({:.2} per increment), {cutbacks} cutbacks", records.len(), iterations as f64 / records.len() as f64);
+                println!("bending under tension, {label} ({n_dofs} dofs): {increments} increments, {converged_iterations} Newton iterations in converged increments ({:.2} per increment), {cutbacks} cutbacks", converged_iterations as f64 / increments as f64);
             }
             Err(e) => println!("bending under tension, {label} ({n_dofs} dofs): stopped: {e}"),
         }
@@ -79,13 +88,24 @@ fn bending_under_tension(quick: bool) {
         println!("  wall time                 {:8.3} s  ({} iterations in all, failed attempts included)", wall.as_secs_f64(), timings.iterations);
         println!("  assembly                  {:8.3} s  ({:.2} ms per iteration; contact alone {:.3} s)", timings.assembly.as_secs_f64(), timings.assembly.as_secs_f64() * 1e3 / all, but.model.contact_time.as_secs_f64());
         println!("  factorize + solve         {:8.3} s  ({:.2} ms per iteration; symbolic analyses {})", timings.linear.as_secs_f64(), timings.linear.as_secs_f64() * 1e3 / all, solver.lu.symbolic_count);
-        result.ok().map(|_| f)
+        let cost = (label.to_string(), n_dofs, wall.as_secs_f64(), increments, converged_iterations, timings.iterations, timings.assembly.as_secs_f64(), timings.linear.as_secs_f64(), solver.lu.symbolic_count);
+        (result.ok().map(|_| f), cost)
     };
-    let corner = BendingUnderTensionConfig::default();
     if !quick {
-        report("straight (F3)", &BendingUnderTensionConfig { geometry: ButGeometry::Straight, ..Default::default() });
+        costs.push(report("straight (F3)", &BendingUnderTensionConfig { geometry: ButGeometry::Straight, ..Default::default() }).1);
     }
-    report("corner (F2)", &corner);
+    // The report's run (30 mm in 300 steps) at mesh_refinement 1, 2, 4, the default contact.
+    let corner = BendingUnderTensionConfig::default();
+    for f in if quick { vec![1] } else { vec![1, 2, 4] } {
+        costs.push(report(&format!("corner (F2), mesh_refinement {f}"), &BendingUnderTensionScenario::refine(&corner, f)).1);
+    }
+    println!("cost per run (assembly and solve per Newton iteration, failed attempts included):");
+    println!("  {:<40} {:>6} {:>9} {:>6} {:>7} {:>9} {:>9} {:>8} {:>8} {:>11}", "run", "dofs", "wall [s]", "incs", "its/inc", "asm [ms]", "solve [ms]", "symbolic", "it [ms]", "it/dof [us]");
+    for (label, dofs, wall, incs, its, all, asm, lin, sym) in &costs {
+        let all = (*all).max(1) as f64;
+        let per_it = (asm + lin) / all;
+        println!("  {:<40} {:>6} {:>9.2} {:>6} {:>7.2} {:>9.3} {:>9.3} {:>8} {:>8.3} {:>11.3}", label, dofs, wall, incs, *its as f64 / (*incs).max(1) as f64, asm * 1e3 / all, lin * 1e3 / all, sym, per_it * 1e3, per_it * 1e6 / *dofs as f64);
+    }
     if quick {
         return;
     }
@@ -98,8 +118,8 @@ fn bending_under_tension(quick: bool) {
         blank_holder_elements_y: 2 * short.blank_holder_elements_y,
         ..short.clone()
     };
-    let f1 = report("corner, 5 mm, default mesh", &short);
-    let f2 = report("corner, 5 mm, every element size halved", &halved);
+    let f1 = report("corner, 5 mm, default mesh", &short).0;
+    let f2 = report("corner, 5 mm, every element size halved", &halved).0;
     if let (Some(a), Some(b)) = (f1, f2) {
         println!("  F2 change on halving the element sizes: {:+.2} %", 100.0 * (b - a) / a);
     }

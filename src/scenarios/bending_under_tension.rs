@@ -114,7 +114,13 @@ impl Default for BendingUnderTensionConfig {
             // of single nodes); 1e-6 of 1.2 kN is a force error of about 1 mN.
             // Steps are capped at 0.01 mm (1 % of the thickness): a linearization taken across
             // stick/slip and open/closed changes of the blank holder otherwise throws it and
-            // crushes sheet elements (3 mm of pull: 2.2 s instead of 16 s, measured).
+            // crushes sheet elements (3 mm of pull: 2.2 s instead of 16 s, measured). The cap
+            // costs about 10 iterations per 0.1 mm increment, but an uncapped first step slides
+            // the strip along the die's tangents and lifts it off the corner by δ²/2R ≈ 1 µm,
+            // 20 times the penetration: the whole arc opens and the next step is millimetres
+            // (measured with mortar). Capping only where the contact status changed, a held
+            // active set and a quadratic predictor were tried: 88, 36 and 32 increments for 3 mm
+            // instead of 30, or 13 % fewer iterations at best.
             newton: NewtonSettings { residual_tolerance: 1e-6, max_step: Some(0.01), ..Default::default() },
             load_steps: 5,
             pull_steps: 300,
