@@ -327,7 +327,7 @@ pub fn fmu_reference_html<B: Clone>(info: &ReferenceInfo<'_>, vars: &VariableTab
 fn common() -> String {
     use super::scenario_fmu::{MAX_CUTBACKS_IN_ROW, WORK_PER_INCREMENT};
     let newton_limit = crate::solver::NewtonSettings::default().max_iterations;
-    let smallest = 1u64 << MAX_CUTBACKS_IN_ROW;
+    let smallest = 1u64 << (MAX_CUTBACKS_IN_ROW - 1);
     format!("
 Units at the FMU boundary are SI (m, N, Pa, J, s); lengths display in mm. Inside, the solver works in mm, N and MPa per unit
 out-of-plane thickness, and the parameter width (default 1 mm) turns those forces into newtons, so with the default the forces
@@ -338,7 +338,7 @@ values set before this call (a master such as fmpy sets inputs at the start of a
 communication step). The step is solved by Newton's method over adaptive internal increments (at most max_increment of time each,
 halved on failure). A step that cannot be completed returns fmi2Discard, logs why, and leaves the instance exactly as before the
 step, so the master may retry with a smaller step. It gives up after a bounded amount of work: when one increment fails {MAX_CUTBACKS_IN_ROW} times
-in a row (down to 1/{smallest} of its size), when it has spent {WORK_PER_INCREMENT} times the Newton iteration limit ({newton_limit}) per max_increment it spans,
+in a row (the last attempt at 1/{smallest} of its size), when it has spent {WORK_PER_INCREMENT} times the Newton iteration limit ({newton_limit}) per max_increment it spans,
 failed attempts included, or when it would need more than max_increments_per_step increments. newton_iterations, increments and
 converged report on the last step.
 

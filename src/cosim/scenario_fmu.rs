@@ -16,8 +16,9 @@ use crate::material::{Hardening, J2Plasticity};
 use crate::model::{Model, ModelState};
 use crate::solver::{NewtonSettings, NewtonSolver, StepControl, Stepper};
 
-/// Failed attempts in a row (the increment halved each time, down to 1/65536) before a step gives
-/// up. The sliding block's first increment of sliding needs 11 (measured: 10 fails that run).
+/// Failed attempts in a row (the increment halved after each, the last at 1/32768 of the first)
+/// before a step gives up. The sliding block's first increment of sliding needs more than 10
+/// (measured: with 10 that run fails, with 12 it passes).
 pub const MAX_CUTBACKS_IN_ROW: usize = 16;
 /// Newton iterations a step may spend per increment of max_increment it spans, in units of the
 /// Newton iteration limit, failed attempts included: a normal increment takes 5 to 15 (BUT), so

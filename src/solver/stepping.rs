@@ -139,7 +139,7 @@ mod tests {
     use crate::solver::{Evaluation, NewtonSettings, NonlinearProblem, ProblemError, TangentRef};
     use faer::sparse::SymbolicSparseColMat;
 
-    /// One unknown whose residual r = x − target·t² is met exactly by Newton, unless `stuck`:
+    /// One unknown whose residual r = x − t² Newton meets in one iteration, unless `stuck`:
     /// then r = 1 whatever x (Newton's step never helps), so every attempt fails.
     struct Scalar {
         stuck: bool,
