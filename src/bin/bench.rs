@@ -59,9 +59,19 @@ fn bending_under_tension(quick: bool) {
     use wearsim::cosim::bending_under_tension_fmu::BendingUnderTensionScenario;
     use wearsim::cosim::scenario_fmu::FmuScenario;
     use wearsim::scenarios::bending_under_tension::{build, BendingUnderTensionConfig, ButGeometry};
-    // (label, dofs, wall s, increments, iterations in converged increments, all iterations,
-    // assembly s, linear s, symbolic analyses)
-    type Cost = (String, usize, f64, usize, usize, usize, f64, f64, usize);
+    /// One run's cost; `iterations` counts converged increments only, `all_iterations` failed
+    /// attempts too (what assembly and solve times are divided by).
+    struct Cost {
+        label: String,
+        dofs: usize,
+        wall: f64,
+        increments: usize,
+        iterations: usize,
+        all_iterations: usize,
+        assembly: f64,
+        linear: f64,
+        symbolic: usize,
+    }
     let mut costs: Vec<Cost> = Vec::new();
     let report = |label: &str, config: &BendingUnderTensionConfig| -> (Option<f64>, Cost) {
         let mut but = build(config).expect("model");
@@ -88,7 +98,17 @@ fn bending_under_tension(quick: bool) {
         println!("  wall time                 {:8.3} s  ({} iterations in all, failed attempts included)", wall.as_secs_f64(), timings.iterations);
         println!("  assembly                  {:8.3} s  ({:.2} ms per iteration; contact alone {:.3} s)", timings.assembly.as_secs_f64(), timings.assembly.as_secs_f64() * 1e3 / all, but.model.contact_time.as_secs_f64());
         println!("  factorize + solve         {:8.3} s  ({:.2} ms per iteration; symbolic analyses {})", timings.linear.as_secs_f64(), timings.linear.as_secs_f64() * 1e3 / all, solver.lu.symbolic_count);
-        let cost = (label.to_string(), n_dofs, wall.as_secs_f64(), increments, converged_iterations, timings.iterations, timings.assembly.as_secs_f64(), timings.linear.as_secs_f64(), solver.lu.symbolic_count);
+        let cost = Cost {
+            label: label.to_string(),
+            dofs: n_dofs,
+            wall: wall.as_secs_f64(),
+            increments,
+            iterations: converged_iterations,
+            all_iterations: timings.iterations,
+            assembly: timings.assembly.as_secs_f64(),
+            linear: timings.linear.as_secs_f64(),
+            symbolic: solver.lu.symbolic_count,
+        };
         (result.ok().map(|_| f), cost)
     };
     if !quick {
@@ -101,10 +121,11 @@ fn bending_under_tension(quick: bool) {
     }
     println!("cost per run (assembly and solve per Newton iteration, failed attempts included):");
     println!("  {:<40} {:>6} {:>9} {:>6} {:>7} {:>9} {:>9} {:>8} {:>8} {:>11}", "run", "dofs", "wall [s]", "incs", "its/inc", "asm [ms]", "solve [ms]", "symbolic", "it [ms]", "it/dof [us]");
-    for (label, dofs, wall, incs, its, all, asm, lin, sym) in &costs {
-        let all = (*all).max(1) as f64;
-        let per_it = (asm + lin) / all;
-        println!("  {:<40} {:>6} {:>9.2} {:>6} {:>7.2} {:>9.3} {:>9.3} {:>8} {:>8.3} {:>11.3}", label, dofs, wall, incs, *its as f64 / (*incs).max(1) as f64, asm * 1e3 / all, lin * 1e3 / all, sym, per_it * 1e3, per_it * 1e6 / *dofs as f64);
+    for c in &costs {
+        let all = c.all_iterations.max(1) as f64;
+        let per_it = (c.assembly + c.linear) / all;
+        let per_increment = c.iterations as f64 / c.increments.max(1) as f64;
+        println!("  {:<40} {:>6} {:>9.2} {:>6} {:>7.2} {:>9.3} {:>9.3} {:>8} {:>8.3} {:>11.3}", c.label, c.dofs, c.wall, c.increments, per_increment, c.assembly * 1e3 / all, c.linear * 1e3 / all, c.symbolic, per_it * 1e3, per_it * 1e6 / c.dofs as f64);
     }
     if quick {
         return;
