@@ -1,8 +1,9 @@
 //! Forward-mode dual numbers of fixed width for the hot contact kernels: `Dual<N>` carries a
-//! gradient over N seeds, `Dual2<N>` a gradient and a Hessian. Plain arrays on the stack, no
-//! `Option` and no heap, so that a kernel of a few hundred operations costs a few times its
-//! `f64` evaluation per derivative (num-dual's general types were 50x for the gradient and
-//! 300x for an 8-variable Hessian on the mortar segment, measured with `bench mortar-kernel`).
+//! gradient over N seeds, `Dual2<N, M>` a gradient and a Hessian (its upper triangle, M =
+//! N(N+1)/2 entries). Plain arrays on the stack, no `Option` and no heap, so that a kernel of a
+//! few hundred operations costs a few times its `f64` evaluation per derivative (num-dual's
+//! general types were 50x for the gradient and 300x for an 8-variable Hessian on the mortar
+//! segment, measured with `bench mortar-kernel`).
 //!
 //! Only what the kernels need: the four operations (with `f64` on either side), `sqrt`, and the
 //! real part. The `Scalar` trait lets one kernel be written once for `f64` and for these.
@@ -82,19 +83,23 @@ impl<const N: usize> Scalar for Dual<N> {
 }
 
 /// Value, gradient and Hessian over N seeds (symmetric: only its upper triangle i <= j is
-/// computed, which halves the work; read it with `hessian`). Values known to be
+/// computed and stored, packed in M = N(N+1)/2 entries, which halves the work and the bytes
+/// each operation moves; read it with `hessian`). Values known to be
 /// constant skip the derivative arithmetic: in a contact kernel with a rigid slave most of the
 /// slave's geometry is constant, and an operation with a constant costs a scaling at most.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Dual2<const N: usize> {
+pub struct Dual2<const N: usize, const M: usize> {
     pub re: f64,
     pub grad: [f64; N],
-    hess: [[f64; N]; N],
+    /// The upper triangle row by row.
+    hess: [f64; M],
     /// The derivatives are zero (not merely were found zero: set by construction only).
     constant: bool,
 }
 
-impl<const N: usize> Dual2<N> {
+impl<const N: usize, const M: usize> Dual2<N, M> {
+    const PACKED: () = assert!(M == N * (N + 1) / 2, "Dual2<N, M> needs M = N(N+1)/2");
+
     /// The seed variable k with value v.
     pub fn variable(v: f64, k: usize) -> Self {
         let mut d = <Self as Scalar>::from(v);
@@ -105,7 +110,9 @@ impl<const N: usize> Dual2<N> {
 
     /// ∂²/∂x_i∂x_j.
     pub fn hessian(&self, i: usize, j: usize) -> f64 {
-        self.hess[i.min(j)][i.max(j)]
+        let (i, j) = (i.min(j), i.max(j));
+        // Row i starts after the rows r < i of N − r entries each.
+        self.hess[i * N - i * i.saturating_sub(1) / 2 + j - i]
     }
 
     /// f(self) from f, f', f'': ∇f = f'·∇x, ∇²f = f'·∇²x + f''·∇x ∇xᵀ.
@@ -115,19 +122,22 @@ impl<const N: usize> Dual2<N> {
             return Scalar::from(f);
         }
         let mut r = Self { re: f, grad: self.grad.map(|g| df * g), hess: self.hess, constant: false };
+        let mut k = 0;
         for i in 0..N {
             for j in i..N {
-                r.hess[i][j] = df * self.hess[i][j] + d2f * self.grad[i] * self.grad[j];
+                r.hess[k] = df * self.hess[k] + d2f * self.grad[i] * self.grad[j];
+                k += 1;
             }
         }
         r
     }
 }
 
-impl<const N: usize> Scalar for Dual2<N> {
+impl<const N: usize, const M: usize> Scalar for Dual2<N, M> {
     #[inline(always)]
     fn from(v: f64) -> Self {
-        Self { re: v, grad: [0.0; N], hess: [[0.0; N]; N], constant: true }
+        let () = Self::PACKED;
+        Self { re: v, grad: [0.0; N], hess: [0.0; M], constant: true }
     }
     #[inline(always)]
     fn re(&self) -> f64 {
@@ -181,7 +191,7 @@ impl<const N: usize> Mul<f64> for Dual<N> {
     }
 }
 
-impl<const N: usize> Dual2<N> {
+impl<const N: usize, const M: usize> Dual2<N, M> {
     /// self ± b with derivatives.
     #[inline(always)]
     fn add_scaled(mut self, b: &Self, sign: f64) -> Self {
@@ -194,23 +204,23 @@ impl<const N: usize> Dual2<N> {
             r.re = self.re;
             return r;
         }
-        for i in 0..N {
-            self.grad[i] += sign * b.grad[i];
-            for j in i..N {
-                self.hess[i][j] += sign * b.hess[i][j];
-            }
+        for (g, bg) in self.grad.iter_mut().zip(&b.grad) {
+            *g += sign * bg;
+        }
+        for (h, bh) in self.hess.iter_mut().zip(&b.hess) {
+            *h += sign * bh;
         }
         self
     }
 }
-impl<const N: usize> Add for Dual2<N> {
+impl<const N: usize, const M: usize> Add for Dual2<N, M> {
     type Output = Self;
     #[inline(always)]
     fn add(self, b: Self) -> Self {
         self.add_scaled(&b, 1.0)
     }
 }
-impl<const N: usize> Sub for Dual2<N> {
+impl<const N: usize, const M: usize> Sub for Dual2<N, M> {
     type Output = Self;
     #[inline(always)]
     fn sub(self, b: Self) -> Self {
@@ -218,7 +228,7 @@ impl<const N: usize> Sub for Dual2<N> {
     }
 }
 #[allow(clippy::suspicious_arithmetic_impl)] // the product and quotient rules
-impl<const N: usize> Mul for Dual2<N> {
+impl<const N: usize, const M: usize> Mul for Dual2<N, M> {
     type Output = Self;
     #[inline(always)]
     fn mul(self, b: Self) -> Self {
@@ -229,16 +239,18 @@ impl<const N: usize> Mul for Dual2<N> {
             (false, false) => {}
         }
         let mut r = Self { re: self.re * b.re, grad: std::array::from_fn(|i| self.re * b.grad[i] + b.re * self.grad[i]), hess: self.hess, constant: false };
+        let mut k = 0;
         for i in 0..N {
             for j in i..N {
-                r.hess[i][j] = self.re * b.hess[i][j] + b.re * self.hess[i][j] + self.grad[i] * b.grad[j] + b.grad[i] * self.grad[j];
+                r.hess[k] = self.re * b.hess[k] + b.re * self.hess[k] + self.grad[i] * b.grad[j] + b.grad[i] * self.grad[j];
+                k += 1;
             }
         }
         r
     }
 }
 #[allow(clippy::suspicious_arithmetic_impl)] // the product and quotient rules
-impl<const N: usize> Div for Dual2<N> {
+impl<const N: usize, const M: usize> Div for Dual2<N, M> {
     type Output = Self;
     #[inline(always)]
     fn div(self, b: Self) -> Self {
@@ -252,26 +264,23 @@ impl<const N: usize> Div for Dual2<N> {
         let q = self.re / b.re;
         let grad = std::array::from_fn(|i| (self.grad[i] - q * b.grad[i]) * inv);
         let mut r = Self { re: q, grad, hess: self.hess, constant: false };
+        let mut k = 0;
         for i in 0..N {
             for j in i..N {
-                r.hess[i][j] = (self.hess[i][j] - q * b.hess[i][j] - grad[i] * b.grad[j] - b.grad[i] * grad[j]) * inv;
+                r.hess[k] = (self.hess[k] - q * b.hess[k] - grad[i] * b.grad[j] - b.grad[i] * grad[j]) * inv;
+                k += 1;
             }
         }
         r
     }
 }
-impl<const N: usize> Mul<f64> for Dual2<N> {
+impl<const N: usize, const M: usize> Mul<f64> for Dual2<N, M> {
     type Output = Self;
     #[inline(always)]
     fn mul(mut self, b: f64) -> Self {
         self.re *= b;
         if !self.constant {
-            for i in 0..N {
-                self.grad[i] *= b;
-                for j in i..N {
-                    self.hess[i][j] *= b;
-                }
-            }
+            self.grad.iter_mut().chain(self.hess.iter_mut()).for_each(|v| *v *= b);
         }
         self
     }
@@ -279,27 +288,27 @@ impl<const N: usize> Mul<f64> for Dual2<N> {
 
 /// Compound assignment and operations with plain numbers, the same for both types.
 macro_rules! scalar_ops {
-    ($t:ident) => {
-        impl<const N: usize> AddAssign for $t<N> {
+    ($t:ident $(, $m:ident)?) => {
+        impl<const N: usize $(, const $m: usize)?> AddAssign for $t<N $(, $m)?> {
             #[inline(always)]
             fn add_assign(&mut self, b: Self) {
                 *self = *self + b;
             }
         }
-        impl<const N: usize> SubAssign for $t<N> {
+        impl<const N: usize $(, const $m: usize)?> SubAssign for $t<N $(, $m)?> {
             #[inline(always)]
             fn sub_assign(&mut self, b: Self) {
                 *self = *self - b;
             }
         }
-        impl<const N: usize> Neg for $t<N> {
+        impl<const N: usize $(, const $m: usize)?> Neg for $t<N $(, $m)?> {
             type Output = Self;
             #[inline(always)]
             fn neg(self) -> Self {
                 self * -1.0
             }
         }
-        impl<const N: usize> Add<f64> for $t<N> {
+        impl<const N: usize $(, const $m: usize)?> Add<f64> for $t<N $(, $m)?> {
             type Output = Self;
             #[inline(always)]
             fn add(mut self, b: f64) -> Self {
@@ -307,7 +316,7 @@ macro_rules! scalar_ops {
                 self
             }
         }
-        impl<const N: usize> Sub<f64> for $t<N> {
+        impl<const N: usize $(, const $m: usize)?> Sub<f64> for $t<N $(, $m)?> {
             type Output = Self;
             #[inline(always)]
             fn sub(mut self, b: f64) -> Self {
@@ -315,7 +324,7 @@ macro_rules! scalar_ops {
                 self
             }
         }
-        impl<const N: usize> Div<f64> for $t<N> {
+        impl<const N: usize $(, const $m: usize)?> Div<f64> for $t<N $(, $m)?> {
             type Output = Self;
             #[inline(always)]
             fn div(self, b: f64) -> Self {
@@ -327,7 +336,7 @@ macro_rules! scalar_ops {
     };
 }
 scalar_ops!(Dual);
-scalar_ops!(Dual2);
+scalar_ops!(Dual2, M);
 
 #[cfg(test)]
 mod tests {
@@ -352,7 +361,7 @@ mod tests {
     fn derivatives_agree_with_num_dual_to_round_off() {
         let x = [0.7, -0.3, 1.9];
         let d1 = f([0, 1, 2].map(|k| Dual::<3>::variable(x[k], k)));
-        let d2 = f([0, 1, 2].map(|k| Dual2::<3>::variable(x[k], k)));
+        let d2 = f([0, 1, 2].map(|k| Dual2::<3, 6>::variable(x[k], k)));
         let r = f_num_dual([0, 1, 2].map(|k| Dual2SVec64::<3>::from_re(x[k]).derivative(k)));
         let g = r.v1.unwrap_generic(nalgebra::U1, nalgebra::Const::<3>);
         let h = r.v2.unwrap_generic(nalgebra::Const::<3>, nalgebra::Const::<3>);

@@ -399,11 +399,11 @@ fn mortar_kernel() {
     });
     // The checksums read the derivatives, so that none of their arithmetic can be left out.
     time("second order, 8 coordinates", &mut || {
-        let ud: [Dual2<8>; MORTAR_COORDS] = std::array::from_fn(|i| if i >= 8 { Dual2::variable(u[i], i - 8) } else { Scalar::from(u[i]) });
+        let ud: [Dual2<8, 36>; MORTAR_COORDS] = std::array::from_fn(|i| if i >= 8 { Dual2::variable(u[i], i - 8) } else { Scalar::from(u[i]) });
         mortar_segment(&x, &ud, &un, &topology).map_or(0.0, |r| (0..8).map(|i| r.gap[0].grad[i] + (0..8).map(|j| r.gap[0].hessian(i, j)).sum::<f64>()).sum())
     });
     time("second order, 16 coordinates", &mut || {
-        let ud: [Dual2<16>; MORTAR_COORDS] = std::array::from_fn(|i| Dual2::variable(u[i], i));
+        let ud: [Dual2<16, 136>; MORTAR_COORDS] = std::array::from_fn(|i| Dual2::variable(u[i], i));
         mortar_segment(&x, &ud, &un, &topology).map_or(0.0, |r| (0..16).map(|i| r.gap[0].grad[i] + (0..16).map(|j| r.gap[0].hessian(i, j)).sum::<f64>()).sum())
     });
 }

@@ -362,11 +362,11 @@ mod tests {
         let (lam, mu) = ([3.0, -2.0], [0.7, 1.3]);
         for smooth_master in [false, true] {
             let topology = Topology { slave_neighbours: [true, true], master_neighbours: [true, true], smooth_master, ..Default::default() };
-            let phi = |u: &[Dual2<MORTAR_COORDS>; MORTAR_COORDS]| {
+            let phi = |u: &[Dual2<MORTAR_COORDS, { MORTAR_COORDS * (MORTAR_COORDS + 1) / 2 }>; MORTAR_COORDS]| {
                 let r = mortar_segment(&x, u, &un, &topology).unwrap();
                 r.gap[0] * lam[0] + r.gap[1] * lam[1] + r.slip[0] * mu[0] + r.slip[1] * mu[1]
             };
-            let seed = |u: [f64; MORTAR_COORDS]| std::array::from_fn(|i| Dual2::<MORTAR_COORDS>::variable(u[i], i));
+            let seed = |u: [f64; MORTAR_COORDS]| std::array::from_fn(|i| Dual2::<MORTAR_COORDS, { MORTAR_COORDS * (MORTAR_COORDS + 1) / 2 }>::variable(u[i], i));
             let grad = |u: [f64; MORTAR_COORDS]| phi(&seed(u)).grad;
             let hess = phi(&seed(u0));
             let value = |u: [f64; MORTAR_COORDS]| phi(&seed(u)).re;

@@ -94,28 +94,48 @@ fn outputs<T: Copy>(r: &MortarIntegrals<T>) -> [T; 4] {
     [r.gap[0], r.gap[1], r.slip[0], r.slip[1]]
 }
 
-/// Gradients over all 16 coordinates (first-order duals: the forces on rigid-tool nodes too)
-/// and, with `hessian`, the Hessian of φ over the coordinates `free` (the others have no dofs).
-fn segment_derivatives<const N: usize>(free: [usize; N], x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], topology: &Topology, weights: [f64; 4], hessian: bool) -> Option<SegmentDerivatives> {
+/// Gradients over the coordinates `free` (the others are a rigid tool's, without dofs) and, with
+/// `hessian`, the Hessian of φ over them: one pass of second-order duals, or of first-order
+/// ones without the Hessian. The other coordinates' gradients are not computed: the integrals
+/// are invariant under a translation of all 16 coordinates, so theirs sum, per direction, to
+/// minus the free ones'; that sum is put on `rigid_slot`, which is all a tool's resultant needs.
+fn segment_derivatives<const N: usize, const M: usize>(free: [usize; N], rigid_slot: Option<usize>, x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], topology: &Topology, weights: [f64; 4], hessian: bool) -> Option<SegmentDerivatives> {
     let mut d = SegmentDerivatives { grad: [[0.0; MORTAR_COORDS]; 4], hessian: [[0.0; MORTAR_COORDS]; MORTAR_COORDS] };
-    let ud: [Dual<MORTAR_COORDS>; MORTAR_COORDS] = std::array::from_fn(|i| Dual::variable(u[i], i));
-    let r = mortar_segment(x, &ud, un, topology)?;
-    for (q, v) in outputs(&r).iter().enumerate() {
-        d.grad[q] = v.eps;
-    }
+    let seeded = |i: usize| free.iter().position(|f| *f == i);
     if hessian {
-        let ud: [Dual2<N>; MORTAR_COORDS] = std::array::from_fn(|i| match free.iter().position(|f| *f == i) {
+        let ud: [Dual2<N, M>; MORTAR_COORDS] = std::array::from_fn(|i| match seeded(i) {
             Some(k) => Dual2::variable(u[i], k),
-            None => <Dual2<N> as crate::dual::Scalar>::from(u[i]),
+            None => <Dual2<N, M> as crate::dual::Scalar>::from(u[i]),
         });
         let r = mortar_segment(x, &ud, un, topology)?;
-        let mut phi = <Dual2<N> as crate::dual::Scalar>::from(0.0);
+        let mut phi = <Dual2<N, M> as crate::dual::Scalar>::from(0.0);
         for (q, v) in outputs(&r).iter().enumerate() {
             phi += *v * weights[q];
+            for (k, fk) in free.iter().enumerate() {
+                d.grad[q][*fk] = v.grad[k];
+            }
         }
         for (k, fk) in free.iter().enumerate() {
             for (l, fl) in free.iter().enumerate() {
                 d.hessian[*fk][*fl] = phi.hessian(k, l);
+            }
+        }
+    } else {
+        let ud: [Dual<N>; MORTAR_COORDS] = std::array::from_fn(|i| match seeded(i) {
+            Some(k) => Dual::variable(u[i], k),
+            None => <Dual<N> as crate::dual::Scalar>::from(u[i]),
+        });
+        let r = mortar_segment(x, &ud, un, topology)?;
+        for (q, v) in outputs(&r).iter().enumerate() {
+            for (k, fk) in free.iter().enumerate() {
+                d.grad[q][*fk] = v.eps[k];
+            }
+        }
+    }
+    if let Some(slot) = rigid_slot {
+        for g in d.grad.iter_mut() {
+            for c in 0..2 {
+                g[2 * slot + c] = -free.iter().filter(|f| *f % 2 == c).map(|f| g[*f]).sum::<f64>();
             }
         }
     }
@@ -251,13 +271,16 @@ impl ContactPair {
             let slave_free = nodes[..4].iter().any(|n| matches!(n, NodeRef::Mesh(_)));
             let master_free = nodes[4..].iter().any(|n| matches!(n, NodeRef::Mesh(_)));
             let t = &topology;
+            // A side without dofs is one rigid tool (slave or master surface): its resultant
+            // goes on its first slot.
+            let (slave_rigid, master_rigid) = (Some(SLOT_A), Some(4));
             let d = match (slave_free, master_free, topology.smooth_master) {
                 (false, false, _) => continue,
-                (false, true, false) => segment_derivatives(MASTER_FREE, &x, &u, &un, t, weights, with_tangent),
-                (false, true, true) => segment_derivatives(SMOOTH_MASTER_FREE, &x, &u, &un, t, weights, with_tangent),
-                (true, false, _) => segment_derivatives(SLAVE_FREE, &x, &u, &un, t, weights, with_tangent),
-                (true, true, false) => segment_derivatives(ALL_FREE, &x, &u, &un, t, weights, with_tangent),
-                (true, true, true) => segment_derivatives(ALL_SMOOTH_FREE, &x, &u, &un, t, weights, with_tangent),
+                (false, true, false) => segment_derivatives::<4, 10>(MASTER_FREE, slave_rigid, &x, &u, &un, t, weights, with_tangent),
+                (false, true, true) => segment_derivatives::<8, 36>(SMOOTH_MASTER_FREE, slave_rigid, &x, &u, &un, t, weights, with_tangent),
+                (true, false, _) => segment_derivatives::<8, 36>(SLAVE_FREE, master_rigid, &x, &u, &un, t, weights, with_tangent),
+                (true, true, false) => segment_derivatives::<12, 78>(ALL_FREE, None, &x, &u, &un, t, weights, with_tangent),
+                (true, true, true) => segment_derivatives::<16, 136>(ALL_SMOOTH_FREE, None, &x, &u, &un, t, weights, with_tangent),
             };
             let Some(d) = d else { continue };
             let c = out.push(&nodes);
@@ -430,6 +453,67 @@ mod tests {
             assert!(err < 1e-6, "ω = {omega}, history {history}: relative tangent error {err:e}");
         }
         assert!(stick_seen && slip_seen, "both sticking and slipping nodes must be checked");
+    }
+
+    /// The force on a rigid slave tool (the BUT die), which the kernel does not differentiate
+    /// for but takes from the translation invariance of the integrals, against the forces that
+    /// dual numbers give the same slave when its nodes are mesh nodes; chord and Hermite
+    /// master, sticking and slipping.
+    #[test]
+    fn rigid_slave_resultant_equals_the_differentiated_slave_forces() {
+        let (ns, nm) = (5, 7);
+        let slave_x: Vec<Vector2<f64>> = (0..=ns).map(|i| Vector2::new(0.5 * i as f64, 0.01 * (i as f64 * 1.3).sin())).collect();
+        let master_x: Vec<Vector2<f64>> = (0..=nm).map(|i| Vector2::new(2.9 - 0.47 * i as f64, 0.004 - 0.003 * (i as f64 * 0.7).cos())).collect();
+        // Mesh nodes: the master's, then (second variant) the slave's.
+        let xs: Vec<Vector2<f64>> = master_x.iter().chain(&slave_x).copied().collect();
+        let slave_node = |rigid: bool, i: usize| if rigid { NodeRef::Rigid { tool: 0, node: i } } else { NodeRef::Mesh(nm + 1 + i) };
+        for (smooth, moved) in [(false, 1e-7), (false, 0.02), (true, 1e-7), (true, 0.02)] {
+            let mut resultants = Vec::new();
+            for rigid in [true, false] {
+                let slaves = (0..=ns).map(|i| SlaveNode { node: slave_node(rigid, i), area: if i == 0 || i == ns { 0.25 } else { 0.5 } }).collect();
+                let master = MasterSurface::new((0..nm).map(|i| [NodeRef::Mesh(i), NodeRef::Mesh(i + 1)]).collect());
+                let params = ContactParameters {
+                    penalty_normal: 1e4,
+                    penalty_tangential: 3e3,
+                    friction: FrictionLaw { mu0: 0.2, ..Default::default() },
+                    search_radius: 0.5,
+                    discretization: ContactDiscretization::Mortar,
+                    master_smoothing: smooth,
+                    ..Default::default()
+                };
+                let position = |n: NodeRef| match n {
+                    NodeRef::Mesh(i) => xs[i],
+                    NodeRef::Rigid { node, .. } => slave_x[node],
+                };
+                let edges: Vec<[NodeRef; 2]> = (0..ns).map(|i| [slave_node(rigid, i), slave_node(rigid, i + 1)]).collect();
+                let mut pair = ContactPair::new("die", slaves, master, params, position).unwrap().with_slave_surface(&edges).unwrap();
+                // The slave pressed 2e-3 mm down, the master slid by `moved` in −x since the committed state.
+                let at = |n: NodeRef| match n {
+                    NodeRef::Mesh(i) if i <= nm => (xs[i], Vector2::new(1e-3 * (i as f64 * 0.77).sin(), 0.0), Vector2::new(moved, 0.0)),
+                    n => (position(n), Vector2::new(0.0, -2e-3), Vector2::new(0.0, -2e-3)),
+                };
+                for tangent in [true, false] {
+                    let mut out = ContactBuffer::default();
+                    pair.evaluate(at, tangent, &mut out).unwrap();
+                    let mut f = Vector2::zeros();
+                    for c in out.iter() {
+                        for (k, n) in c.nodes.iter().enumerate() {
+                            if matches!(n, NodeRef::Rigid { .. }) || matches!(n, NodeRef::Mesh(i) if *i > nm) {
+                                f += Vector2::new(c.forces[2 * k], c.forces[2 * k + 1]);
+                            }
+                        }
+                    }
+                    resultants.push(f);
+                }
+                assert!(pair.trial_states().iter().filter(|s| s.status != ContactStatus::Open).count() >= 3);
+            }
+            // [rigid with tangent, rigid without, mesh with, mesh without]: equal to round-off.
+            let reference = resultants[2];
+            assert!(reference.norm() > 1.0, "{reference}");
+            for r in &resultants {
+                assert!((r - reference).norm() <= 1e-12 * reference.norm(), "smooth {smooth}, moved {moved}: {r} against {reference}");
+            }
+        }
     }
 
     #[test]
