@@ -120,8 +120,13 @@ impl SparsityPattern {
     }
 
     pub fn contains(&self, row: usize, col: usize) -> bool {
+        self.position(row, col).is_some()
+    }
+
+    /// Index of entry (row, col) in the value array, if it is in the pattern.
+    pub fn position(&self, row: usize, col: usize) -> Option<usize> {
         let (cp, ri) = (self.symbolic.col_ptr(), self.symbolic.row_idx());
-        ri[cp[col]..cp[col + 1]].binary_search(&row).is_ok()
+        ri[cp[col]..cp[col + 1]].binary_search(&row).ok().map(|k| cp[col] + k)
     }
 
     /// Adds `v` at (row, col), which must be in the pattern (blocks whose entries change every

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::loads::{edge_pressure_forces, Dirichlet, EdgePressure, NodalLoad};
 use crate::fe::assembly::Block;
 use crate::fe::{solid_q4, DofMap, Formulation, Mesh, Q4Geometry, SparsityPattern};
-use crate::contact::{ContactBuffer, ContactPair, ContactPointState, NodeKinematics, NodeRef, RigidTool};
+use crate::contact::{ContactBuffer, ContactContribution, ContactPair, ContactPointState, NodeKinematics, NodeRef, RigidTool};
 use crate::fe::solid::Vector8;
 use crate::material::{J2Plasticity, PlasticState};
 use crate::solver::{Evaluation, IncrementalProblem, NonlinearProblem, ProblemError, TangentRef};
@@ -65,6 +65,11 @@ pub struct Model {
     pattern: SparsityPattern,
     pattern_version: u64,
     contact_buffer: ContactBuffer,
+    /// Where each Jacobian entry of each contact contribution goes in `tangent_values`
+    /// (`usize::MAX`: a constrained row or a rigid-tool coordinate), found once per evaluation
+    /// by the same search that tells whether the pattern must grow.
+    contact_positions: Vec<usize>,
+    contact_position_offsets: Vec<usize>,
     /// Element blocks first, then one block per pressure edge, then one per constrained dof.
     pressure_block_start: usize,
     constraint_block_start: usize,
@@ -173,6 +178,8 @@ impl Model {
             rigid_tools: Vec::new(),
             contacts: Vec::new(),
             contact_buffer: ContactBuffer::default(),
+            contact_positions: Vec::new(),
+            contact_position_offsets: Vec::new(),
             trial_tool_forces: Vec::new(),
             trial_max_penetration: 0.0,
             contact_time: std::time::Duration::ZERO,
@@ -232,6 +239,31 @@ impl Model {
         self.committed.contact.push((pair.states().to_vec(), pair.committed_lengths().to_vec()));
         self.contacts.push(pair);
         Ok(self.contacts.len() - 1)
+    }
+
+    /// Appends the value positions of contribution `c`'s Jacobian entries to
+    /// `contact_positions`; false if one of them is not in the pattern yet.
+    fn find_contact_positions(&mut self, c: &ContactContribution) -> bool {
+        if self.contact_position_offsets.is_empty() {
+            self.contact_position_offsets.push(0);
+        }
+        let n = c.coordinates();
+        let mut complete = true;
+        for i in 0..n {
+            let row = c.dof(i).and_then(|d| self.dofs.row(d));
+            for j in 0..n {
+                let p = match (row, c.dof(j)) {
+                    (Some(r), Some(col)) => self.pattern.position(r, col).unwrap_or_else(|| {
+                        complete = false;
+                        usize::MAX
+                    }),
+                    _ => usize::MAX,
+                };
+                self.contact_positions.push(p);
+            }
+        }
+        self.contact_position_offsets.push(self.contact_positions.len());
+        complete
     }
 
     /// The pattern of the current blocks, with its value storage; a new version for the solver's
@@ -395,7 +427,7 @@ impl NonlinearProblem for Model {
             }
         }
 
-        for c in self.contact_buffer.iter() {
+        for (ci, c) in self.contact_buffer.iter().enumerate() {
             let n = c.coordinates();
             for i in 0..n {
                 if let Some(d) = c.dof(i) {
@@ -404,13 +436,10 @@ impl NonlinearProblem for Model {
                 external_sq += c.forces[i] * c.forces[i];
             }
             if with_tangent {
-                for i in 0..n {
-                    let Some(r) = c.dof(i).filter(|r| !self.dofs.is_constrained(*r)) else { continue };
-                    for j in 0..n {
-                        let v = c.jacobian[i * n + j];
-                        if let (Some(col), true) = (c.dof(j), v != 0.0) {
-                            self.pattern.add_entry(r, col, -v, &mut self.tangent_values);
-                        }
+                let positions = &self.contact_positions[self.contact_position_offsets[ci]..self.contact_position_offsets[ci + 1]];
+                for (p, v) in positions.iter().zip(&c.jacobian) {
+                    if *p != usize::MAX {
+                        self.tangent_values[*p] -= v;
                     }
                 }
             }
@@ -474,31 +503,36 @@ impl Model {
             *f = Vector2::zeros();
         }
         let mut grow = false;
+        self.contact_positions.clear();
+        self.contact_position_offsets.clear();
         for c in buffer.iter() {
             for (k, n) in c.nodes.iter().enumerate() {
                 if let NodeRef::Rigid { tool, .. } = n {
                     self.trial_tool_forces[*tool] += Vector2::new(c.forces[2 * k], c.forces[2 * k + 1]);
                 }
             }
-            if with_tangent {
-                let cols = (0..c.coordinates()).filter_map(|k| c.dof(k));
-                let missing = cols.clone().filter_map(|d| self.dofs.row(d)).any(|r| cols.clone().any(|col| !self.pattern.contains(r, col)));
-                if missing {
-                    // Only the element's own couplings: blocks widened to the master nodes a few
-                    // segments either way re-analyse the pattern less often but fill the LU more
-                    // (BUT, 30 mm: 19.0 s as is; 2 segments 20.0 s, 4 23.4 s, 8 31.8 s, measured).
-                    let mut cols: Vec<usize> = cols.collect();
-                    cols.sort_unstable();
-                    cols.dedup();
-                    let rows = cols.iter().map(|d| self.dofs.row(*d)).collect();
-                    self.committed.coupling_blocks.push(cols.clone());
-                    self.blocks.push(crate::fe::assembly::Block { rows, cols });
-                    grow = true;
-                }
+            if with_tangent && !self.find_contact_positions(c) {
+                // Only the element's own couplings: blocks widened to the master nodes a few
+                // segments either way re-analyse the pattern less often but fill the LU more
+                // (BUT, 30 mm: 19.0 s as is; 2 segments 20.0 s, 4 23.4 s, 8 31.8 s, measured).
+                let mut cols: Vec<usize> = (0..c.coordinates()).filter_map(|k| c.dof(k)).collect();
+                cols.sort_unstable();
+                cols.dedup();
+                let rows = cols.iter().map(|d| self.dofs.row(*d)).collect();
+                self.committed.coupling_blocks.push(cols.clone());
+                self.blocks.push(crate::fe::assembly::Block { rows, cols });
+                grow = true;
             }
         }
         if grow {
             self.rebuild_pattern();
+            // Every position moved: find them again in the new pattern (all there now).
+            self.contact_positions.clear();
+            self.contact_position_offsets.clear();
+            for c in buffer.iter() {
+                let complete = self.find_contact_positions(c);
+                debug_assert!(complete);
+            }
         }
         self.contact_buffer = buffer;
         Ok(noise_sq.sqrt())
