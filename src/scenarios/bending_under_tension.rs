@@ -120,7 +120,12 @@ impl Default for BendingUnderTensionConfig {
             // 20 times the penetration: the whole arc opens and the next step is millimetres
             // (measured with mortar). Capping only where the contact status changed, a held
             // active set and a quadratic predictor were tried: 88, 36 and 32 increments for 3 mm
-            // instead of 30, or 13 % fewer iterations at best.
+            // instead of 30, or 13 % fewer iterations at best. Reusing the LU while the cap
+            // binds (a chord method) walks to the old linearization's point, off the arc: 6 mm
+            // took 4327 iterations instead of 882. Caps of 0.015, 0.02, 0.03 mm: 926, 1391,
+            // 5758. A lower penalty lets a larger cap through (1e5 N/mm³ and 0.04 mm: 531; 1e3
+            // and 0.3 mm: 520), but about 8 iterations per increment remain from stick/slip and
+            // plastic flips, and the answers would then need an augmented Lagrangian.
             newton: NewtonSettings { residual_tolerance: 1e-6, max_step: Some(0.01), ..Default::default() },
             load_steps: 5,
             pull_steps: 300,
