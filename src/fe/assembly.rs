@@ -129,6 +129,19 @@ impl SparsityPattern {
         ri[cp[col]..cp[col + 1]].binary_search(&row).ok().map(|k| cp[col] + k)
     }
 
+    /// Positions of (rows[0], col) and (rows[1], col) for rows[1] = rows[0] + 1 (a node's two
+    /// rows, either of them possibly absent): the second is looked for right after the first
+    /// before it is searched for.
+    pub fn positions_of_rows(&self, rows: [Option<usize>; 2], col: usize) -> [Option<usize>; 2] {
+        let ri = self.symbolic.row_idx();
+        let first = rows[0].and_then(|r| self.position(r, col));
+        let second = rows[1].and_then(|r| match first {
+            Some(p) if ri.get(p + 1) == Some(&r) && p + 1 < self.symbolic.col_ptr()[col + 1] => Some(p + 1),
+            _ => self.position(r, col),
+        });
+        [first, second]
+    }
+
     /// Adds `v` at (row, col), which must be in the pattern (blocks whose entries change every
     /// evaluation, such as contact, are added this way).
     pub fn add_entry(&self, row: usize, col: usize, v: f64, values: &mut [f64]) {

@@ -248,18 +248,25 @@ impl Model {
             self.contact_position_offsets.push(0);
         }
         let n = c.coordinates();
+        let start = self.contact_positions.len();
+        self.contact_positions.resize(start + n * n, usize::MAX);
         let mut complete = true;
-        for i in 0..n {
-            let row = c.dof(i).and_then(|d| self.dofs.row(d));
+        // A node's two rows, one column: a block adds both rows of a node, so the second row
+        // sits right after the first in the column and one search finds both.
+        for node in 0..n / 2 {
+            let rows = [2 * node, 2 * node + 1].map(|i| c.dof(i).and_then(|d| self.dofs.row(d)));
+            if rows == [None, None] {
+                continue;
+            }
             for j in 0..n {
-                let p = match (row, c.dof(j)) {
-                    (Some(r), Some(col)) => self.pattern.position(r, col).unwrap_or_else(|| {
-                        complete = false;
-                        usize::MAX
-                    }),
-                    _ => usize::MAX,
-                };
-                self.contact_positions.push(p);
+                let Some(col) = c.dof(j) else { continue };
+                let [p0, p1] = self.pattern.positions_of_rows(rows, col);
+                for (i, (row, p)) in rows.iter().zip([p0, p1]).enumerate() {
+                    if row.is_some() {
+                        complete &= p.is_some();
+                        self.contact_positions[start + (2 * node + i) * n + j] = p.unwrap_or(usize::MAX);
+                    }
+                }
             }
         }
         self.contact_position_offsets.push(self.contact_positions.len());
