@@ -183,4 +183,28 @@ mod tests {
         assert_eq!(pat.get(&vals, 2, 1), -1.0);
         assert_eq!(pat.nnz(), 6);
     }
+
+    #[test]
+    fn a_nodes_two_rows_are_found_with_one_search_as_with_two() {
+        // Nodes of dofs 0-1, 2-3 (dof 2 constrained: no row), 4-5 and 6-7; in columns 6 and 7
+        // row 0 is followed by row 3, not by row 1. Every row pair against every column, entries
+        // present and absent, equals two separate searches.
+        let blocks = vec![
+            Block { rows: vec![Some(0), Some(1), None, Some(3)], cols: vec![0, 1, 2, 3] },
+            Block { rows: vec![Some(0), Some(1), Some(4), Some(5)], cols: vec![0, 1, 4, 5] },
+            Block { rows: vec![Some(0), Some(3)], cols: vec![6, 7] },
+        ];
+        let pat = SparsityPattern::from_blocks(8, &blocks);
+        let mut seen = 0;
+        for rows in [[Some(0), Some(1)], [None, Some(3)], [Some(2), Some(3)], [Some(4), Some(5)], [Some(4), None]] {
+            for col in 0..8 {
+                let expected = rows.map(|r| r.and_then(|r| pat.position(r, col)));
+                assert_eq!(pat.positions_of_rows(rows, col), expected, "rows {rows:?}, column {col}");
+                seen += expected.iter().flatten().count();
+            }
+        }
+        // Present entries met: row 0 in 8 columns, row 1 in 6, row 3 in 6 (twice), rows 4 and 5
+        // in 4 (row 4 twice), row 2 in none.
+        assert_eq!(seen, 8 + 6 + 2 * 6 + 4 + 2 * 4);
+    }
 }
