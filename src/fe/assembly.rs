@@ -119,10 +119,6 @@ impl SparsityPattern {
         }
     }
 
-    pub fn contains(&self, row: usize, col: usize) -> bool {
-        self.position(row, col).is_some()
-    }
-
     /// Index of entry (row, col) in the value array, if it is in the pattern.
     pub fn position(&self, row: usize, col: usize) -> Option<usize> {
         let (cp, ri) = (self.symbolic.col_ptr(), self.symbolic.row_idx());
@@ -140,14 +136,6 @@ impl SparsityPattern {
             _ => self.position(r, col),
         });
         [first, second]
-    }
-
-    /// Adds `v` at (row, col), which must be in the pattern (blocks whose entries change every
-    /// evaluation, such as contact, are added this way).
-    pub fn add_entry(&self, row: usize, col: usize, v: f64, values: &mut [f64]) {
-        let (cp, ri) = (self.symbolic.col_ptr(), self.symbolic.row_idx());
-        let k = ri[cp[col]..cp[col + 1]].binary_search(&row).expect("entry in pattern");
-        values[cp[col] + k] += v;
     }
 
     /// Entry (row, col) of the assembled matrix, 0 outside the pattern (for tests and output).
