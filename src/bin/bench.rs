@@ -146,7 +146,7 @@ fn bending_under_tension(quick: bool) {
     }
 }
 
-/// `but-mesh [nts|mortar] [chords] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
+/// `but-mesh [nts|mortar] [chords] [penalty=X] [layers=N] [cap=MM] [pull=MM] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
 /// refinement; F2, the die wear profile's peak, place, total and roughness, the L1 distance
 /// between refinements, the cost. Writes docs/figures/but_die_wear_<contact>_r<refinement>.csv
 /// and the plots of every refinement on file, but_die_wear_<contact>{,_corner}.png.
@@ -161,7 +161,17 @@ fn but_mesh(args: &[String]) {
     let mut chords = false;
     let mut penalty: Option<f64> = None;
     let mut layers: Option<usize> = None;
+    let mut pull: Option<f64> = None;
+    let mut cap: Option<f64> = None;
     for a in args {
+        if let Some(v) = a.strip_prefix("cap=") {
+            cap = Some(v.parse().expect("cap=<largest Newton step, mm>"));
+            continue;
+        }
+        if let Some(v) = a.strip_prefix("pull=") {
+            pull = Some(v.parse().expect("pull=<mm>"));
+            continue;
+        }
         if let Some(v) = a.strip_prefix("penalty=") {
             penalty = Some(v.parse().expect("penalty=<N/mm³>"));
             continue;
@@ -200,6 +210,23 @@ fn but_mesh(args: &[String]) {
         Some(n) => {
             base.sheet_layers = n;
             format!("{name}_layers{n}")
+        }
+        None => name,
+    };
+    // Another cap on Newton's steps; its own files.
+    let name = match cap {
+        Some(c) => {
+            base.newton.max_step = Some(c);
+            format!("{name}_cap{c}")
+        }
+        None => name,
+    };
+    // A shorter pull in the report's 0.1 mm steps (for profiles); its own files.
+    let name = match pull {
+        Some(d) => {
+            base.pull_steps = (d / base.pull_distance * base.pull_steps as f64).round().max(1.0) as usize;
+            base.pull_distance = d;
+            format!("{name}_pull{d}")
         }
         None => name,
     };

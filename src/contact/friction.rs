@@ -119,7 +119,10 @@ impl FrictionLaw {
             if !gamma.is_finite() {
                 break;
             }
-            if dgamma.abs() <= self.tolerance * gmax {
+            // The appendix's test, or Φ at the round-off of its terms: when Φ_trial is tiny against
+            // |T| (γ ≪ |T|/eps_T), the relative test on γ can ask for more digits than Φ has
+            // (measured: 50 iterations with Φ_trial = 3e-4 of |T| ≈ 1 MPa, eps_T = 1e3).
+            if dgamma.abs() <= self.tolerance * gmax || fi.abs() <= 4.0 * f64::EPSILON * (t_abs + self.mu(alpha) * t_n) {
                 return Ok((gamma, iter));
             }
         }
@@ -200,6 +203,26 @@ mod tests {
         let up = law.update(t_trial, t_n, alpha_n, eps_t, false, 0.0).unwrap();
         assert!(up.slip && (up.traction - law.mu(up.alpha) * t_n).abs() < 1e-12);
         assert!((up.alpha - (alpha_n + exact * (t_trial - eps_t * exact))).abs() < 1e-9);
+    }
+
+    #[test]
+    fn return_mapping_converges_when_phi_trial_is_near_the_round_off_of_the_traction() {
+        // The blank holder node that stopped a BUT run (eps_T = 1e3, the report's law): Φ_trial
+        // = 3.2e-4 MPa against |T| ≈ 0.98 MPa, so γ ≈ 3.2e-7 mm and the appendix's test
+        // |Δγ| <= 1e-13·γ asks for 3e-20 mm, below the round-off of Φ/eps_T (~2e-19): it ran
+        // 50 iterations and failed. The root is the closed form of ω = 1 with linear mu (the
+        // quadratic of `return_mapping_omega1_matches_root_of_quadratic`), 1e-9 relative (the
+        // quadratic's own cancellation, b² ≫ 4ac).
+        let law = FrictionLaw { mu0: 0.078, alpha_coefficients: [-6.66e-7, 0.0, 0.0, 0.0, 0.0], omega: 1.0, tolerance: 1e-13, max_iterations: 50 };
+        let (eps_t, t_n, alpha_n) = (1e3, 12.55006370037614, 3.493749186255305);
+        let t_trial = law.mu(alpha_n) * t_n + 3.1862249030745193e-4;
+        let (gamma, _) = law.gamma_form(t_trial, t_n, alpha_n, eps_t).unwrap();
+        let c = 6.66e-7;
+        let phi = t_trial - law.mu(alpha_n) * t_n;
+        let (a, b) = (-c * t_n * eps_t, c * t_n * t_trial - eps_t);
+        // Root of a·γ² + b·γ + Φ = 0 near Φ/eps_T, in the form without cancellation.
+        let exact = -2.0 * phi / (b - (b * b - 4.0 * a * phi).sqrt());
+        assert!((gamma - exact).abs() <= 1e-9 * exact, "{gamma:e} vs {exact:e}");
     }
 
     #[test]
