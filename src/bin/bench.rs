@@ -374,6 +374,69 @@ fn fmu() {
     println!("  state serialization       {:8.3} ms, {} bytes  (checksum {sum:.3})", ser * 1e3, bytes.len());
 }
 
+/// `dbs [mortar] [refinement=N]`: the report's draw bead run (6.35 mm of bead in 20 steps, 20 mm
+/// of draw in 200) with the default rollers; drawing and clamping force, force balance, cost.
+fn draw_bead(args: &[String]) {
+    use wearsim::contact::ContactDiscretization;
+    use wearsim::scenarios::draw_bead::{build, DrawBeadConfig};
+    let mut config = DrawBeadConfig::default();
+    for a in args {
+        if a == "mortar" {
+            config.contact.discretization = ContactDiscretization::Mortar;
+        }
+        if let Some(v) = a.strip_prefix("cap=") {
+            config.newton.max_step = v.parse().ok();
+        }
+        if let Some(v) = a.strip_prefix("mu0=") {
+            config.contact.friction.mu0 = v.parse().expect("mu0=<friction coefficient>");
+        }
+        if let Some(v) = a.strip_prefix("layers=") {
+            config.sheet_layers = v.parse().expect("layers=<n>");
+        }
+        if let Some(v) = a.strip_prefix("h=") {
+            config.element_length = v.parse().expect("h=<element length, mm>");
+        }
+        if let Some(v) = a.strip_prefix("its=") {
+            config.newton.max_iterations = v.parse().expect("its=<Newton iterations>");
+        }
+        if let Some(v) = a.strip_prefix("draw=") {
+            config.draw_distance = v.parse().expect("draw=<mm>");
+            config.draw_steps = (config.draw_distance / 0.1).round().max(1.0) as usize;
+        }
+    }
+    let mut dbs = build(&config).expect("model");
+    let n_dofs = dbs.model.dofs().n_dofs();
+    let mut solver = NewtonSolver::new(config.newton.clone());
+    let t0 = Instant::now();
+    let mut worst_balance = 0.0f64;
+    let mut count = 0;
+    let result = dbs.run_with(&mut solver, |_, o, rec| {
+        let sum: nalgebra::Vector2<f64> = o.roller_forces.iter().sum();
+        // The strip's free body: the grip's reaction (x) against the rollers' forces on it.
+        let scale = o.pulling_reaction.abs().max(o.clamping_force().abs());
+        let imbalance = ((sum.x - o.pulling_reaction).abs()).max(sum.y.abs()) / scale.max(1e-12);
+        worst_balance = worst_balance.max(imbalance);
+        count += 1;
+        if std::env::var_os("DBS_TRACE").is_some() {
+            eprintln!("  inc {count}: t {:.5} dt {:.2e} its {} cutbacks {} F_D {:.3} F_C {:.3} {}", o.time, rec.increment, rec.newton.iterations, rec.cutbacks, o.pulling_reaction, o.clamping_force(), rec.newton.relative_residuals.iter().map(|r| format!("{r:.0e}")).collect::<Vec<_>>().join(" "));
+        }
+        if count % 20 == 0 {
+            eprintln!("  t {:.3}: bead {:.2} mm, draw {:.2} mm, F_D {:.2} N/mm, F_C {:.2} N/mm, imbalance {imbalance:.1e}, {:.0} s", o.time, o.bead_displacement, o.draw_displacement, o.pulling_reaction, o.clamping_force(), t0.elapsed().as_secs_f64());
+        }
+    });
+    let wall = t0.elapsed().as_secs_f64();
+    let o = dbs.outputs();
+    let timings = solver.timings;
+    match &result {
+        Ok(records) => {
+            let iterations: usize = records.iter().map(|r| r.newton.iterations).sum();
+            println!("DBS {:?} ({n_dofs} dofs): {} increments, {:.2} Newton iterations per increment, wall {wall:.2} s (assembly {:.2} s, contact {:.2} s, linear {:.2} s, {} symbolic analyses)", config.contact.discretization, records.len(), iterations as f64 / records.len() as f64, timings.assembly.as_secs_f64(), dbs.model.contact_time.as_secs_f64(), timings.linear.as_secs_f64(), solver.lu.symbolic_count);
+        }
+        Err(e) => println!("DBS: stopped at t = {:.4}: {e}", o.time),
+    }
+    println!("  F_D {:.2} N/mm, F_C {:.2} N/mm, lower rollers {:?}, mu_avg {:.4}, largest force imbalance {worst_balance:.2e}", o.pulling_reaction, o.clamping_force(), [o.roller_forces[0], o.roller_forces[2]].map(|f| [f.x, f.y]), o.mu_avg);
+}
+
 fn main() {
     let which: Vec<String> = std::env::args().skip(1).collect();
     let all = which.is_empty();
@@ -390,6 +453,9 @@ fn main() {
     }
     if let Some(k) = which.iter().position(|w| w == "but-mesh") {
         but_mesh(&which[k + 1..]);
+    }
+    if let Some(k) = which.iter().position(|w| w == "dbs") {
+        draw_bead(&which[k + 1..]);
     }
     if all || which.iter().any(|w| w == "fmu") {
         fmu();

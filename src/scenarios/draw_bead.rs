@@ -1,0 +1,314 @@
+//! Report §3.3, the draw bead simulator (DBS): a strip drawn through three rollers of radius
+//! 5 mm that bend it up and down, as a draw bead does in a blank holder.
+//!
+//! Geometry (x to the right, y up, mm): the strip, thickness t, lies flat on y = 0…t from
+//! x = −L/2 to +L/2, stress free. The two lower rollers (the die) are centred at (∓11.5, −5), so
+//! their tops touch the strip's bottom; the upper roller (the blank holder) at (0, t + R) touches
+//! its top. Time is the load parameter: on [0, 1] the upper roller goes down by `bead_depth`
+//! (phase 1), on [1, 2] the strip's right end is drawn by `draw_distance` in +x (phase 2), the
+//! roller held. The right end is held in x throughout (the grip); the left end is free. The
+//! report's two small guide rollers only steer the strip and are left out: with the left end
+//! free, the tail left of the bead follows the strip without load.
+//!
+//! The rollers are rigid slave surfaces (their wear is a slave-node history), half circles facing
+//! the strip; the strip's surfaces are the masters. Their segments have about the strip's
+//! element length, so that the two sides of each contact are alike.
+
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+use crate::contact::{ContactDiscretization, ContactPair, ContactParameters, ContactPointState, ContactStatus, FrictionLaw, MasterSurface, NodeRef, ProfilePiece, RigidMotion, RigidTool, SlaveNode};
+use crate::fe::{Formulation, Mesh, Spacing};
+use crate::material::J2Plasticity;
+use crate::model::{Amplitude, Dirichlet, Model};
+use crate::solver::{IncrementRecord, NewtonSettings, NewtonSolver, ProblemError, SolverError, StepControl, Stepper};
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DrawBeadConfig {
+    pub sheet_thickness: f64,
+    /// The strip spans x from −sheet_length/2 to +sheet_length/2 at the start [mm].
+    pub sheet_length: f64,
+    pub sheet_layers: usize,
+    /// Element length along the strip (uniform: all of the strip that ends up drawn passes the
+    /// rollers) [mm].
+    pub element_length: f64,
+    pub roller_radius: f64,
+    /// Lower rollers' centres at (∓lower_roller_spacing/2, −roller_radius) [mm].
+    pub lower_roller_spacing: f64,
+    /// Travel of the upper roller in phase 1 (downward) [mm] (the report: 6.35).
+    pub bead_depth: f64,
+    /// Draw of the strip's right end in phase 2 [mm] (the report: 20).
+    pub draw_distance: f64,
+    pub material: J2Plasticity,
+    pub formulation: Formulation,
+    pub contact: ContactParameters,
+    /// Mortar contact: the strip's surfaces as C¹ Hermite curves where they wrap the rollers.
+    pub roller_master_smoothing: bool,
+    pub newton: NewtonSettings,
+    /// Increments of phase 1 and phase 2 (the solver may cut back below them).
+    pub bead_steps: usize,
+    pub draw_steps: usize,
+}
+
+impl Default for DrawBeadConfig {
+    fn default() -> Self {
+        DrawBeadConfig {
+            sheet_thickness: 1.0,
+            sheet_length: 80.0,
+            sheet_layers: 4,
+            element_length: 0.5,
+            roller_radius: 5.0,
+            lower_roller_spacing: 23.0,
+            bead_depth: 6.35,
+            draw_distance: 20.0,
+            material: J2Plasticity::default(),
+            formulation: Formulation::MixedQ1P0,
+            // The report's 5e11 / 1e10 N/mm³ scaled as in the BUT (see there): 1e6 N/mm³ normal,
+            // the report's ratio of 50 for the tangential penalty. mu = 0.144 − 0.666e-3·alpha
+            // with alpha in kN/mm, i.e. a1 = −6.66e-7 mm/N.
+            contact: ContactParameters {
+                penalty_normal: 1e6,
+                penalty_tangential: 2e4,
+                friction: FrictionLaw { mu0: 0.144, ..Default::default() },
+                wear_coefficient: 1.0,
+                search_radius: 0.5,
+                discretization: ContactDiscretization::NodeToSegment,
+                master_smoothing: false,
+            },
+            roller_master_smoothing: true,
+            // As the BUT: steps capped at 0.01 mm (a strip sliding over a curved tool lifts off
+            // it by δ²/2R in a linearized step, far more than the penalty penetration).
+            newton: NewtonSettings { residual_tolerance: 1e-6, max_step: Some(0.01), ..Default::default() },
+            bead_steps: 20,
+            draw_steps: 200,
+        }
+    }
+}
+
+impl DrawBeadConfig {
+    pub fn from_json(text: &str) -> Result<Self, serde_json::Error> {
+        serde_json::from_str(text)
+    }
+
+    pub fn step_control(&self, steps: usize) -> StepControl {
+        let dt = 1.0 / steps.max(1) as f64;
+        StepControl { initial_increment: dt, max_increment: dt, min_increment: 1e-7, easy_iterations: 10, ..Default::default() }
+    }
+
+    /// Segments of a roller's half circle: about the strip's element length at its surface.
+    pub fn roller_segments(&self) -> usize {
+        (std::f64::consts::PI * self.roller_radius / self.element_length).ceil() as usize
+    }
+
+    pub fn validate(&self) -> Result<(), ProblemError> {
+        let bad = |m: &str| Err(ProblemError::Other(format!("draw bead: {m}")));
+        let positive = [self.sheet_thickness, self.sheet_length, self.element_length, self.roller_radius, self.lower_roller_spacing];
+        if !positive.iter().all(|v| v.is_finite() && *v > 0.0) {
+            return bad("sizes must be finite and > 0");
+        }
+        if self.sheet_layers == 0 || self.sheet_layers > 20 {
+            return bad("sheet_layers must lie in 1..=20");
+        }
+        if self.sheet_length / self.element_length > 1e4 {
+            return bad("more than 10000 elements along the strip");
+        }
+        if self.lower_roller_spacing <= 2.0 * self.roller_radius + self.sheet_thickness {
+            return bad("the lower rollers must leave room for the strip and the upper roller between them");
+        }
+        if self.sheet_length < self.lower_roller_spacing + 2.0 * self.roller_radius + 2.0 * self.draw_distance {
+            return bad("the strip must reach past both lower rollers by more than the draw distance");
+        }
+        if !(self.bead_depth.is_finite() && self.bead_depth >= 0.0 && self.bead_depth < 2.0 * self.roller_radius) {
+            return bad("bead_depth must lie in [0, 2 R)");
+        }
+        if !(self.draw_distance.is_finite() && self.draw_distance >= 0.0) {
+            return bad("draw_distance must be finite and >= 0");
+        }
+        self.contact.validate().map_err(|e| ProblemError::Other(e.to_string()))?;
+        self.material.validate()?;
+        Ok(())
+    }
+}
+
+/// The three rollers, in the order of the outputs.
+pub const ROLLERS: [&str; 3] = ["left_lower", "upper", "right_lower"];
+
+/// Where the outputs are read in the model.
+pub struct DrawBeadLayout {
+    pub config: DrawBeadConfig,
+    /// Strip nodes of the right end (the grip).
+    pub grip: Vec<usize>,
+    /// Rigid tool and contact pair of each roller (order of `ROLLERS`).
+    pub tools: [usize; 3],
+    pub pairs: [usize; 3],
+    /// Each roller's slave nodes' angle on the roller [degrees, counter-clockwise from +x].
+    pub angles: [Vec<f64>; 3],
+}
+
+/// Outputs in solver units (mm, N/mm, MPa).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DrawBeadOutputs {
+    pub time: f64,
+    pub draw_displacement: f64,
+    pub bead_displacement: f64,
+    /// Drawing force F_D: the grip's reaction in +x [N/mm].
+    pub pulling_reaction: f64,
+    /// Force of the strip on each roller (order of `ROLLERS`) [N/mm].
+    pub roller_forces: [Vector2<f64>; 3],
+    /// Σ|t_T|·A / Σ t_N·A over all rollers' active nodes.
+    pub mu_avg: f64,
+    pub max_penetration: f64,
+    pub rollers: [Vec<ContactPointState>; 3],
+}
+
+impl DrawBeadOutputs {
+    /// F_C: the force of the strip on the upper roller, upward positive [N/mm].
+    pub fn clamping_force(&self) -> f64 {
+        self.roller_forces[1].y
+    }
+}
+
+pub struct DrawBead {
+    pub model: Model,
+    pub layout: DrawBeadLayout,
+}
+
+fn mesh_err(e: impl std::fmt::Display) -> ProblemError {
+    ProblemError::Other(e.to_string())
+}
+
+pub fn build(config: &DrawBeadConfig) -> Result<DrawBead, ProblemError> {
+    config.validate()?;
+    let c = config;
+    let (t, r, l) = (c.sheet_thickness, c.roller_radius, c.sheet_length);
+    let n_along = (l / c.element_length).round().max(1.0) as usize;
+    let mesh = Mesh::rectangle(Vector2::new(-0.5 * l, 0.0), l, t, n_along, c.sheet_layers, Spacing::Uniform, Spacing::Uniform).map_err(mesh_err)?;
+    let grip = mesh.node_sets["right"].clone();
+    let bottom = mesh.edge_sets["bottom"].clone();
+    let top = mesh.edge_sets["top"].clone();
+
+    // Phase 1 (t in [0, 1]): the upper roller goes down; phase 2 (t in [1, 2]): the grip draws.
+    let bead_amp = Amplitude::Table { points: vec![[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]] };
+    let draw_amp = Amplitude::Table { points: vec![[0.0, 0.0], [1.0, 0.0], [2.0, 1.0]] };
+    let bcs = vec![Dirichlet { nodes: grip.clone(), component: 0, value: c.draw_distance, amplitude: draw_amp }];
+    let mut model = Model::new(mesh, c.material.clone(), c.formulation, bcs, vec![], vec![])?;
+
+    // Rollers walked counter-clockwise (material on the left), over the half facing the strip.
+    let n_seg = c.roller_segments();
+    let half = 0.5 * c.lower_roller_spacing;
+    let upper_motion = RigidMotion { displacement: [0.0, -c.bead_depth], amplitude: bead_amp };
+    let rollers = [
+        ("left_lower", [-half, -r], 0.0, 180.0, RigidMotion::default(), &bottom),
+        ("upper", [0.0, t + r], 180.0, 360.0, upper_motion, &top),
+        ("right_lower", [half, -r], 0.0, 180.0, RigidMotion::default(), &bottom),
+    ];
+    let mut tools = [0; 3];
+    let mut pairs = [0; 3];
+    let mut angles: [Vec<f64>; 3] = Default::default();
+    let contact = ContactParameters { master_smoothing: c.roller_master_smoothing, ..c.contact.clone() };
+    for (k, (name, center, start_deg, end_deg, motion, master_edges)) in rollers.into_iter().enumerate() {
+        let piece = ProfilePiece::Arc { center, radius: r, start_deg, end_deg, segments: n_seg };
+        let tool = RigidTool::from_profile(name, &[piece], motion).map_err(mesh_err)?;
+        let tributary = tool.tributary_lengths();
+        angles[k] = (0..=n_seg).map(|i| start_deg + (end_deg - start_deg) * i as f64 / n_seg as f64).collect();
+        let n_nodes = tool.nodes.len();
+        let id = model.add_rigid_tool(tool);
+        let slaves = (0..n_nodes).map(|i| SlaveNode { node: NodeRef::Rigid { tool: id, node: i }, area: tributary[i] }).collect();
+        let edges: Vec<[NodeRef; 2]> = (1..n_nodes).map(|i| [NodeRef::Rigid { tool: id, node: i - 1 }, NodeRef::Rigid { tool: id, node: i }]).collect();
+        let master = MasterSurface::new(master_edges.iter().map(|[a, b]| [NodeRef::Mesh(*a), NodeRef::Mesh(*b)]).collect());
+        let pair = ContactPair::new(&format!("{name}_roller_on_strip"), slaves, master, contact.clone(), |n| model.node_position(n)).and_then(|p| p.with_slave_surface(&edges)).map_err(mesh_err)?;
+        tools[k] = id;
+        pairs[k] = model.add_contact(pair)?;
+    }
+    Ok(DrawBead { model, layout: DrawBeadLayout { config: config.clone(), grip, tools, pairs, angles } })
+}
+
+impl DrawBeadLayout {
+    pub fn outputs(&self, m: &Model) -> DrawBeadOutputs {
+        let (mut num, mut den) = (0.0, 0.0);
+        for k in self.pairs {
+            let pair = &m.contacts()[k];
+            for (st, sl) in pair.states().iter().zip(&pair.slaves) {
+                if st.status != ContactStatus::Open {
+                    num += st.t_t.abs() * sl.area;
+                    den += st.t_n * sl.area;
+                }
+            }
+        }
+        let time = m.state().time;
+        let c = &self.config;
+        DrawBeadOutputs {
+            time,
+            draw_displacement: c.draw_distance * (time - 1.0).clamp(0.0, 1.0),
+            bead_displacement: c.bead_depth * time.clamp(0.0, 1.0),
+            pulling_reaction: m.reaction(&self.grip, 0),
+            roller_forces: self.tools.map(|k| m.state().tool_forces[k]),
+            mu_avg: if den > 0.0 { num / den } else { 0.0 },
+            max_penetration: m.state().max_penetration,
+            rollers: self.pairs.map(|k| m.contact_states(k).to_vec()),
+        }
+    }
+}
+
+impl DrawBead {
+    /// Runs the load program (phase 1 in `bead_steps`, phase 2 in `draw_steps` increments),
+    /// calling `observe` after every committed increment.
+    pub fn run(&mut self, observe: impl FnMut(&Model, DrawBeadOutputs, &IncrementRecord)) -> Result<Vec<IncrementRecord>, SolverError> {
+        let mut solver = NewtonSolver::new(self.layout.config.newton.clone());
+        self.run_with(&mut solver, observe)
+    }
+
+    /// `run` with the caller's solver (whose timings the benchmark reads).
+    pub fn run_with(&mut self, solver: &mut NewtonSolver, mut observe: impl FnMut(&Model, DrawBeadOutputs, &IncrementRecord)) -> Result<Vec<IncrementRecord>, SolverError> {
+        let mut records = Vec::new();
+        for (t_end, steps) in [(1.0, self.layout.config.bead_steps), (2.0, self.layout.config.draw_steps)] {
+            let mut stepper = Stepper::new(self.layout.config.step_control(steps));
+            let layout = &self.layout;
+            records.extend(stepper.advance(&mut self.model, solver, t_end, |m, rec| observe(m, layout.outputs(m), rec))?);
+        }
+        Ok(records)
+    }
+
+    pub fn outputs(&self) -> DrawBeadOutputs {
+        self.layout.outputs(&self.model)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The report's mesh (2 layers, 70 elements along), a short program: 1 mm of bead in 4
+    /// steps, 0.5 mm of draw in 5.
+    fn short() -> DrawBeadConfig {
+        DrawBeadConfig { sheet_layers: 2, element_length: 80.0 / 70.0, bead_depth: 1.0, draw_distance: 0.5, bead_steps: 4, draw_steps: 5, newton: NewtonSettings { max_iterations: 60, ..DrawBeadConfig::default().newton }, ..Default::default() }
+    }
+
+    #[test]
+    fn draw_bead_forces_balance_at_every_increment_static_equilibrium() {
+        // The strip's free body: the grip's reaction (x only; y is free there) against the three
+        // rollers' contact forces on it. Newton stops at 1e-6 of the force scale, so the balance
+        // holds far inside the 0.1 % (checked here at 1e-4 of the largest force).
+        let mut dbs = build(&short()).unwrap();
+        let mut worst = 0.0f64;
+        let mut increments = 0;
+        dbs.run(|_, o, _| {
+            let sum: Vector2<f64> = o.roller_forces.iter().sum();
+            let scale = o.pulling_reaction.abs().max(o.clamping_force().abs()).max(1e-9);
+            worst = worst.max((sum.x - o.pulling_reaction).abs().max(sum.y.abs()) / scale);
+            increments += 1;
+        })
+        .unwrap();
+        let o = dbs.outputs();
+        println!("{increments} increments; F_D {:.3} N/mm, F_C {:.3} N/mm, rollers {:?}; worst imbalance {worst:.2e}", o.pulling_reaction, o.clamping_force(), o.roller_forces);
+        assert!(worst < 1e-4, "imbalance {worst:e}");
+        // The upper roller is pushed up, the lower ones down; the draw pulls in +x.
+        assert!(o.clamping_force() > 1.0 && o.roller_forces[0].y < 0.0 && o.roller_forces[2].y < 0.0);
+        assert!(o.pulling_reaction > 0.0);
+        // Every roller touches the strip.
+        for states in &o.rollers {
+            assert!(states.iter().any(|s| s.status != ContactStatus::Open));
+        }
+    }
+}
