@@ -396,6 +396,12 @@ fn draw_bead(args: &[String]) {
         if let Some(v) = a.strip_prefix("h=") {
             config.element_length = v.parse().expect("h=<element length, mm>");
         }
+        if let Some(v) = a.strip_prefix("bead_steps=") {
+            config.bead_steps = v.parse().expect("bead_steps=<n>");
+        }
+        if a == "no-guides" {
+            config.guides = false;
+        }
         if let Some(v) = a.strip_prefix("its=") {
             config.newton.max_iterations = v.parse().expect("its=<Newton iterations>");
         }
@@ -411,7 +417,7 @@ fn draw_bead(args: &[String]) {
     let mut worst_balance = 0.0f64;
     let mut count = 0;
     let result = dbs.run_with(&mut solver, |_, o, rec| {
-        let sum: nalgebra::Vector2<f64> = o.roller_forces.iter().sum();
+        let sum: nalgebra::Vector2<f64> = o.roller_forces.iter().sum::<nalgebra::Vector2<f64>>() + nalgebra::Vector2::new(0.0, o.guide_forces[0] + o.guide_forces[1]);
         // The strip's free body: the grip's reaction (x) against the rollers' forces on it.
         let scale = o.pulling_reaction.abs().max(o.clamping_force().abs());
         let imbalance = ((sum.x - o.pulling_reaction).abs()).max(sum.y.abs()) / scale.max(1e-12);
@@ -434,7 +440,31 @@ fn draw_bead(args: &[String]) {
         }
         Err(e) => println!("DBS: stopped at t = {:.4}: {e}", o.time),
     }
-    println!("  F_D {:.2} N/mm, F_C {:.2} N/mm, lower rollers {:?}, mu_avg {:.4}, largest force imbalance {worst_balance:.2e}", o.pulling_reaction, o.clamping_force(), [o.roller_forces[0], o.roller_forces[2]].map(|f| [f.x, f.y]), o.mu_avg);
+    println!("  F_D {:.2} N/mm, F_C {:.2} N/mm, lower rollers {:?}, guides {:?}, mu_avg {:.4}, largest force imbalance {worst_balance:.2e}", o.pulling_reaction, o.clamping_force(), [o.roller_forces[0], o.roller_forces[2]].map(|f| [f.x, f.y]), o.guide_forces, o.mu_avg);
+}
+
+/// `dbs-fmu [steps]`: the DrawBead slave (the FMU's Rust layer) on the report's load program
+/// (h = 0.005 s: 20 steps of bead, then the draw), increments and iterations per step.
+fn draw_bead_fmu(args: &[String]) {
+    use wearsim::cosim::draw_bead_fmu::DrawBeadFmu;
+    use wearsim::cosim::Slave;
+    let steps: usize = args.first().and_then(|a| a.parse().ok()).unwrap_or(220);
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/draw_bead.json")).expect("resource");
+    let mut fmu = DrawBeadFmu::new(&text).expect("fmu");
+    let vr = |name: &str| fmu.table().iter().find(|v| v.name == name).expect("variable").value_reference;
+    let (draw, bead, inc, its, f_d) = (vr("tool_displacement"), vr("bead_displacement"), vr("increments"), vr("newton_iterations"), vr("pulling_reaction"));
+    fmu.initialize(0.0).expect("init");
+    let h = 0.005;
+    let t0 = Instant::now();
+    for k in 1..=steps {
+        let t = (k - 1) as f64 * h;
+        fmu.set(bead, 6.35e-3 * (k as f64 / 20.0).min(1.0)).unwrap();
+        fmu.set(draw, 1e-4 * (k as f64 - 20.0).max(0.0)).unwrap();
+        let s0 = Instant::now();
+        let r = fmu.do_step(t, h);
+        println!("step {k}: {} increments, {} iterations, F_D {:.3} N, {:.2} s{}", fmu.get(inc), fmu.get(its), fmu.get(f_d), s0.elapsed().as_secs_f64(), r.err().map(|e| format!(" FAILED: {e}")).unwrap_or_default());
+    }
+    println!("dbs-fmu: {steps} steps in {:.1} s", t0.elapsed().as_secs_f64());
 }
 
 fn main() {
@@ -453,6 +483,9 @@ fn main() {
     }
     if let Some(k) = which.iter().position(|w| w == "but-mesh") {
         but_mesh(&which[k + 1..]);
+    }
+    if let Some(k) = which.iter().position(|w| w == "dbs-fmu") {
+        draw_bead_fmu(&which[k + 1..]);
     }
     if let Some(k) = which.iter().position(|w| w == "dbs") {
         draw_bead(&which[k + 1..]);

@@ -10,6 +10,7 @@ use wearsim::output::plot::{line_plot, mesh_plot, Series};
 use wearsim::output::{CsvHistory, PvdSeries};
 use wearsim::output::NodalField;
 use wearsim::scenarios::bending_under_tension::{self, BendingUnderTensionConfig};
+use wearsim::scenarios::draw_bead::{self, DrawBeadConfig, ROLLERS};
 use wearsim::scenarios::sliding_block::{self, SlidingBlockConfig};
 use wearsim::scenarios::strip_bending::{self, StripBending};
 use wearsim::solver::{NewtonSettings, NewtonSolver, StepControl, Stepper};
@@ -41,6 +42,7 @@ enum Command {
 const SCENARIOS: &[(&str, &str)] = &[
     ("sliding-block", "report 3.1: block pressed on a rigid plane and pulled 90 mm (resources/sliding_block.json)"),
     ("bending-under-tension", "report 3.2: strip pulled 30 mm over a die corner under a blank holder (resources/bending_under_tension.json)"),
+    ("draw-bead", "report 3.3: strip bent by three fixed rollers 6.35 mm deep, then drawn 20 mm (resources/draw_bead.json)"),
     ("strip-bending", "cantilever strip 100 x 10 mm in plastic bending (solid solver demo)"),
 ];
 
@@ -58,6 +60,7 @@ fn main() -> ExitCode {
             "strip-bending" => Err("strip-bending takes no --set".into()),
             "sliding-block" => run_sliding_block(&out.join("sliding-block"), &set),
             "bending-under-tension" => run_bending_under_tension(&out.join("bending-under-tension"), &set),
+            "draw-bead" => run_draw_bead(&out.join("draw-bead"), &set),
             other => Err(format!("unknown scenario '{other}' (see `wearsim list`)")),
         },
     };
@@ -317,5 +320,74 @@ fn run_bending_under_tension(dir: &std::path::Path, overrides: &[String]) -> Res
     mesh_plot(&png_mesh, "Bending under tension: equivalent plastic strain", &quads, &eps_p, &tools, (-3.0 * r, 2.5 * r, -3.0 * r, 1.5 * r), (800, 600)).map_err(|e| e.to_string())?;
     println!("{increments} increments, {iterations} Newton iterations; final F2 {:.2} N/mm, back tension {:.2} N/mm", o.pulling_reaction, o.back_tension);
     println!("wrote {}, {} (sheet and blank holder), {} (die surface), wear_profiles.csv and PNGs (forces, mu_avg, die and blank holder wear, deformed mesh) in {}", dir.join("history.csv").display(), pvd.pvd_path().display(), die_pvd.pvd_path().display(), dir.display());
+    Ok(())
+}
+
+/// Report §3.3: history CSV, the strip's VTU series, the rollers' wear maps at the end of phase 1
+/// and at steps 50, 100, 150 and 200 of phase 2 (the report's figures 3.3.4), plots.
+fn run_draw_bead(dir: &std::path::Path, overrides: &[String]) -> Result<(), String> {
+    let doc = scenario_json("draw_bead.json", overrides)?;
+    let config: DrawBeadConfig = serde_json::from_value(doc).map_err(|e| format!("draw_bead.json: {e}"))?;
+    let mut dbs = draw_bead::build(&config).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let header = ["time", "bead_mm", "draw_mm", "drawing_force_N_per_mm", "clamping_force_N_per_mm", "left_lower_fx", "left_lower_fy", "right_lower_fx", "right_lower_fy", "mu_avg", "max_penetration_mm", "newton_iterations"];
+    let mut csv = CsvHistory::create(&dir.join("history.csv"), &header).map_err(|e| e.to_string())?;
+    let mut pvd = PvdSeries::new(dir, "draw_bead").map_err(|e| e.to_string())?;
+    // Wear maps where the report shows them: end of phase 1, then every 50 of the draw steps.
+    let snapshots: Vec<f64> = std::iter::once(1.0).chain([50, 100, 150, 200].iter().map(|k| 1.0 + *k as f64 / 200.0)).collect();
+    let mut maps: Vec<(f64, [Vec<f64>; 3])> = Vec::new();
+    let bar = progress();
+    let (mut increments, mut iterations) = (0usize, 0usize);
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    let mut failure = None;
+    let result = dbs.run(|m, o, rec| {
+        increments += 1;
+        iterations += rec.newton.iterations;
+        tick(&bar, 2.0, o.time, format!("increment {increments}, {iterations} Newton iterations, bead {:.2} mm, draw {:.2} mm, F_D {:.1} N/mm", o.bead_displacement, o.draw_displacement, o.pulling_reaction));
+        let [l, _, r] = o.roller_forces;
+        let row = vec![o.time, o.bead_displacement, o.draw_displacement, o.pulling_reaction, o.clamping_force(), l.x, l.y, r.x, r.y, o.mu_avg, o.max_penetration, rec.newton.iterations as f64];
+        if let Err(e) = csv.push(&row) {
+            failure.get_or_insert(e.to_string());
+        }
+        rows.push(row);
+        if snapshots.iter().any(|t| (o.time - t).abs() < 1e-9) {
+            maps.push((o.time, o.rollers.clone().map(|states| states.iter().map(|s| s.wear).collect())));
+        }
+        if increments % 10 == 0 {
+            if let Err(e) = pvd.write_step(o.time, m, &[]) {
+                failure.get_or_insert(e.to_string());
+            }
+        }
+    });
+    bar.finish();
+    result.map_err(|e| e.to_string())?;
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    let o = dbs.outputs();
+    let curve = |col: usize| rows.iter().filter(|r| r[0] > 1.0).map(|r| (r[2], r[col])).collect::<Vec<_>>();
+    line_plot(&dir.join("forces.png"), "Draw bead: drawing and clamping force", "draw [mm]", "force [N/mm]", &[Series { label: "drawing force F_D", points: &curve(3) }, Series { label: "clamping force F_C", points: &curve(4) }], (800, 600)).map_err(|e| e.to_string())?;
+    let mut wear_csv = CsvHistory::create(&dir.join("wear_maps.csv"), &["time", "draw_step", "roller_1_left_2_upper_3_right", "angle_deg", "wear_mm"]).map_err(|e| e.to_string())?;
+    for (t, wear) in &maps {
+        for (k, w) in wear.iter().enumerate() {
+            for (angle, v) in dbs.layout.angles[k].iter().zip(w) {
+                wear_csv.push(&[*t, ((t - 1.0) * 200.0).round(), (k + 1) as f64, *angle, *v]).map_err(|e| e.to_string())?;
+            }
+        }
+    }
+    for (k, name) in ROLLERS.iter().enumerate() {
+        let points: Vec<(String, Vec<(f64, f64)>)> = maps.iter().map(|(t, w)| {
+            let label = if *t <= 1.0 { "end of phase 1".to_string() } else { format!("draw step {}", ((t - 1.0) * 200.0).round()) };
+            (label, dbs.layout.angles[k].iter().copied().zip(w[k].iter().copied()).collect())
+        }).collect();
+        let series: Vec<Series> = points.iter().map(|(label, p)| Series { label, points: p }).collect();
+        line_plot(&dir.join(format!("wear_{name}.png")), &format!("Wear of the {} roller", name.replace('_', " ")), "angle on the roller [deg, counter-clockwise from +x]", "wear [mm]", &series, (800, 600)).map_err(|e| e.to_string())?;
+    }
+    let DeformedMesh { quads, eps_p, tools } = deformed_mesh(&dbs.model);
+    let r = config.roller_radius;
+    let half = 0.5 * config.lower_roller_spacing;
+    mesh_plot(&dir.join("deformed_mesh.png"), "Draw bead: equivalent plastic strain", &quads, &eps_p, &tools, (-half - 3.0 * r, half + 3.0 * r, -2.5 * r, 2.5 * r), (900, 500)).map_err(|e| e.to_string())?;
+    println!("{increments} increments, {iterations} Newton iterations; final F_D {:.2} N/mm, F_C {:.2} N/mm", o.pulling_reaction, o.clamping_force());
+    println!("wrote {}, {}, wear_maps.csv and PNGs (forces, wear of each roller, deformed mesh) in {}", dir.join("history.csv").display(), pvd.pvd_path().display(), dir.display());
     Ok(())
 }

@@ -9,7 +9,7 @@
 //! wear at `blank_holder_station_x[j]`. Finer meshes (`mesh_refinement`) are interpolated.
 
 use super::fmu_reference::{Arrow, RigNotes};
-use super::scenario_fmu::{interpolate, FmuScenario, ScenarioFmu};
+use super::scenario_fmu::{interpolate, FmuScenario, InputDecl, InputKind, ScenarioFmu};
 use super::variables::{Causality, Decl, VarType, Variability};
 use crate::contact::ContactParameters;
 use crate::material::J2Plasticity;
@@ -56,9 +56,9 @@ impl FmuScenario for BendingUnderTensionScenario {
     type Output = Output;
     const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
     const RESOURCE_FILE: &'static str = RESOURCE_FILE;
-    const INPUTS: [&'static str; 2] = [
-        "displacement of the strip's pulled end (down over the die corner; along the strip for the straight variant)",
-        "blank holder force pressing the strip on the die's flat",
+    const INPUTS: &'static [InputDecl] = &[
+        InputDecl { name: "tool_displacement", kind: InputKind::Displacement, description: "displacement of the strip's pulled end (down over the die corner; along the strip for the straight variant)" },
+        InputDecl { name: "blank_holder_force", kind: InputKind::Force, description: "blank holder force pressing the strip on the die's flat" },
     ];
 
     fn parse(json: &str) -> Result<BendingUnderTensionConfig, String> {
@@ -95,7 +95,7 @@ impl FmuScenario for BendingUnderTensionScenario {
     fn model_mut(sim: &mut BendingUnderTension) -> &mut Model {
         &mut sim.model
     }
-    fn set_drives(sim: &mut BendingUnderTension, t: f64, h: f64, from: [f64; 2], to: [f64; 2]) -> Result<(), String> {
+    fn set_drives(sim: &mut BendingUnderTension, t: f64, h: f64, from: &[f64], to: &[f64]) -> Result<(), String> {
         let c = &sim.layout.config;
         // The sheet is meshed long enough to stay under the blank holder for `pull_distance`.
         if !(0.0..=c.pull_distance).contains(&to[0]) {

@@ -27,7 +27,7 @@ pub struct RigNotes {
     pub rig: &'static str,
     /// How the default load program drives the inputs.
     pub load_program: &'static str,
-    /// The load program as the example CSV (`time`, `tool_displacement`, `blank_holder_force`).
+    /// The load program as the example CSV (`time`, then the inputs).
     pub load_program_csv: &'static str,
     /// What the wear stations are.
     pub stations: &'static str,
@@ -45,6 +45,8 @@ pub struct ReferenceInfo<'a> {
     pub resource_file: &'a str,
     pub default_experiment: (f64, f64, f64),
     pub notes: &'a RigNotes,
+    /// The rig's bound on a step's work (`FmuScenario::WORK_PER_INCREMENT`).
+    pub work_per_increment: usize,
 }
 
 const STYLE: &str = "
@@ -285,7 +287,7 @@ pub fn fmu_reference_html<B: Clone>(info: &ReferenceInfo<'_>, vars: &VariableTab
     }
 
     h.el("h2", &[("id", "stepping")], "What a step does")?;
-    h.paragraphs(&common())?;
+    h.paragraphs(&common(info.work_per_increment))?;
 
     h.el("h2", &[("id", "variables")], "Variables")?;
     h.el("p", &[], "Every variable of modelDescription.xml, in its order (value reference = row). Values are SI; start is the text modelDescription.xml gives (outputs that are calculated have none).")?;
@@ -324,8 +326,8 @@ pub fn fmu_reference_html<B: Clone>(info: &ReferenceInfo<'_>, vars: &VariableTab
 }
 
 /// What every wearsim FMU does in a step (the scenario FMU layer, `scenario_fmu`).
-fn common() -> String {
-    use super::scenario_fmu::{MAX_CUTBACKS_IN_ROW, WORK_PER_INCREMENT};
+fn common(work_per_increment: usize) -> String {
+    use super::scenario_fmu::MAX_CUTBACKS_IN_ROW;
     let newton_limit = crate::solver::NewtonSettings::default().max_iterations;
     let smallest = 1u64 << (MAX_CUTBACKS_IN_ROW - 1);
     format!("
@@ -333,12 +335,12 @@ Units at the FMU boundary are SI (m, N, Pa, J, s); lengths display in mm. Inside
 out-of-plane thickness, and the parameter width (default 1 mm) turns those forces into newtons, so with the default the forces
 equal the report's N/mm.
 
-Each fmi2DoStep interpolates both inputs linearly across the step, from the values applied at the end of the previous step to the
+Each fmi2DoStep interpolates every input linearly across the step, from the values applied at the end of the previous step to the
 values set before this call (a master such as fmpy sets inputs at the start of a step, so the response lags the input table by one
 communication step). The step is solved by Newton's method over adaptive internal increments (at most max_increment of time each,
 halved on failure). A step that cannot be completed returns fmi2Discard, logs why, and leaves the instance exactly as before the
 step, so the master may retry with a smaller step. It gives up after a bounded amount of work: when one increment fails {MAX_CUTBACKS_IN_ROW} times
-in a row (the last attempt at 1/{smallest} of its size), when it has spent {WORK_PER_INCREMENT} times the Newton iteration limit ({newton_limit}) per max_increment it spans,
+in a row (the last attempt at 1/{smallest} of its size), when it has spent {work_per_increment} times the Newton iteration limit ({newton_limit}) per max_increment it spans,
 failed attempts included, or when it would need more than max_increments_per_step increments. newton_iterations, increments and
 converged report on the last step.
 

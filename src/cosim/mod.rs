@@ -4,6 +4,7 @@
 //! calls into calls on `Instance`.
 
 pub mod bending_under_tension_fmu;
+pub mod draw_bead_fmu;
 pub mod fmu_reference;
 pub mod instance;
 pub mod model_description;
@@ -62,6 +63,17 @@ pub const FMUS: &[FmuKind] = &[
         default_experiment: (0.0, 1.05, 1.0 / 300.0),
         notes: &bending_under_tension_fmu::REFERENCE_NOTES,
     },
+    FmuKind {
+        model_identifier: draw_bead_fmu::MODEL_IDENTIFIER,
+        model_name: "wearsim draw bead simulator",
+        description: "Report 3.3: a strip bent by three fixed rigid rollers and drawn through them, with mu(alpha) friction and Archard wear on the rollers",
+        resource_file: draw_bead_fmu::RESOURCE_FILE,
+        create: |json| draw_bead_fmu::DrawBeadFmu::new(json).map(|s| Box::new(s) as Box<dyn Slave>),
+        // The report's load program: 6.35 mm of bead on [0, 0.1] s in 20 steps, 20 mm of draw
+        // on [0.1, 1.1] s in 200.
+        default_experiment: (0.0, 1.1, 0.005),
+        notes: &draw_bead_fmu::REFERENCE_NOTES,
+    },
 ];
 
 /// modelDescription.xml of an FMU, from the defaults in its resource file.
@@ -76,6 +88,7 @@ pub fn model_description(kind: &FmuKind, resource_json: &str) -> Result<String, 
     match kind.model_identifier {
         sliding_block_fmu::MODEL_IDENTIFIER => xml::<sliding_block_fmu::SlidingBlockScenario>(kind, resource_json),
         bending_under_tension_fmu::MODEL_IDENTIFIER => xml::<bending_under_tension_fmu::BendingUnderTensionScenario>(kind, resource_json),
+        draw_bead_fmu::MODEL_IDENTIFIER => xml::<draw_bead_fmu::DrawBeadScenario>(kind, resource_json),
         other => Err(format!("unknown FMU {other}")),
     }
 }
@@ -95,12 +108,14 @@ pub fn fmu_reference(kind: &FmuKind, resource_json: &str) -> Result<String, Stri
             resource_file: kind.resource_file,
             default_experiment: kind.default_experiment,
             notes: kind.notes,
+            work_per_increment: S::WORK_PER_INCREMENT,
         };
         fmu_reference::fmu_reference_html(&info, fmu.table(), S::model(&sim)).map_err(|e| e.to_string())
     }
     match kind.model_identifier {
         sliding_block_fmu::MODEL_IDENTIFIER => html::<sliding_block_fmu::SlidingBlockScenario>(kind, resource_json),
         bending_under_tension_fmu::MODEL_IDENTIFIER => html::<bending_under_tension_fmu::BendingUnderTensionScenario>(kind, resource_json),
+        draw_bead_fmu::MODEL_IDENTIFIER => html::<draw_bead_fmu::DrawBeadScenario>(kind, resource_json),
         other => Err(format!("unknown FMU {other}")),
     }
 }

@@ -1,10 +1,12 @@
-//! What every scenario FMU shares: the two inputs, the material / friction / penalty / solver
+//! What every scenario FMU shares: its inputs, the material / friction / penalty / solver
 //! parameters in SI units, doStep over adaptive internal increments with exact rollback, and the
-//! FMU state. A scenario adds its model, its drives and its outputs through `FmuScenario`.
+//! FMU state. A scenario adds its model, its inputs, its drives and its outputs through
+//! `FmuScenario`.
 //!
-//! Inputs: `tool_displacement` [m] and `blank_holder_force` [N] are interpolated linearly from
-//! their values at the start of the step to the new ones across the step (fmpy sets them at the
-//! start of a step; the FMU takes them as the end-of-step targets).
+//! Inputs (a displacement [m] or a force [N] each, e.g. `tool_displacement` and
+//! `blank_holder_force`) are interpolated linearly from their values at the start of the step to
+//! the new ones across the step (fmpy sets them at the start of a step; the FMU takes them as the
+//! end-of-step targets).
 
 use serde::{Deserialize, Serialize};
 
@@ -26,6 +28,40 @@ pub const MAX_CUTBACKS_IN_ROW: usize = 16;
 /// converged in ever smaller increments for 730 s before this bound).
 pub const WORK_PER_INCREMENT: usize = 16;
 
+/// What an input is, which sets its unit and its conversion to solver units.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum InputKind {
+    /// [m], to mm.
+    Displacement,
+    /// [N], to N/mm per unit of the out-of-plane `width`.
+    Force,
+}
+
+/// One input of a scenario FMU.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct InputDecl {
+    pub name: &'static str,
+    pub kind: InputKind,
+    pub description: &'static str,
+}
+
+impl InputKind {
+    fn unit(self) -> (&'static str, Option<&'static str>) {
+        match self {
+            InputKind::Displacement => ("m", Some("mm")),
+            InputKind::Force => ("N", None),
+        }
+    }
+
+    /// SI value to solver units; `width` [mm].
+    fn to_solver(self, v: f64, width: f64) -> f64 {
+        match self {
+            InputKind::Displacement => v * 1e3,
+            InputKind::Force => v / width,
+        }
+    }
+}
+
 /// A scenario packaged as an FMU.
 pub trait FmuScenario: 'static {
     type Config: Clone + Send;
@@ -34,8 +70,11 @@ pub trait FmuScenario: 'static {
     type Output: Copy + PartialEq + std::fmt::Debug + Send;
     const MODEL_IDENTIFIER: &'static str;
     const RESOURCE_FILE: &'static str;
-    /// Descriptions of `tool_displacement` and `blank_holder_force` for this rig.
-    const INPUTS: [&'static str; 2];
+    /// The rig's inputs, in value-reference order.
+    const INPUTS: &'static [InputDecl];
+    /// Newton iterations a step may spend per increment of max_increment it spans, in units of
+    /// the Newton iteration limit (see `WORK_PER_INCREMENT`, the default).
+    const WORK_PER_INCREMENT: usize = WORK_PER_INCREMENT;
 
     fn parse(json: &str) -> Result<Self::Config, String>;
     fn material(c: &mut Self::Config) -> &mut J2Plasticity;
@@ -46,9 +85,9 @@ pub trait FmuScenario: 'static {
     fn build(c: &Self::Config) -> Result<Self::Sim, String>;
     fn model(sim: &Self::Sim) -> &Model;
     fn model_mut(sim: &mut Self::Sim) -> &mut Model;
-    /// Drives the step from the inputs `from` at `t` to `to` at `t + h`, in solver units:
-    /// [displacement mm, force per unit width N/mm].
-    fn set_drives(sim: &mut Self::Sim, t: f64, h: f64, from: [f64; 2], to: [f64; 2]) -> Result<(), String>;
+    /// Drives the step from the inputs `from` at `t` to `to` at `t + h` (in the order of
+    /// `INPUTS`), in solver units: displacements in mm, forces per unit width in N/mm.
+    fn set_drives(sim: &mut Self::Sim, t: f64, h: f64, from: &[f64], to: &[f64]) -> Result<(), String>;
     /// Output declarations (binding = the scenario's output).
     fn outputs(base: &Self::Config) -> Vec<Decl<Self::Output>>;
     /// An output in SI units; `width` is the out-of-plane width [mm]. `sim` is `None` before the
@@ -93,8 +132,8 @@ pub enum Param {
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Binding<O> {
-    ToolDisplacement,
-    BlankHolderForce,
+    /// Input k of `FmuScenario::INPUTS`.
+    Input(usize),
     Output(O),
     NewtonIterations,
     Increments,
@@ -236,8 +275,10 @@ pub fn variables<S: FmuScenario>(base: &S::Config, defaults: &Parameters) -> Var
     use Variability::*;
     let mut t = VariableTable::default();
     let decl = |name: &str, ty, causality, variability, start: Option<f64>, unit, display_unit, description: &str, binding| Decl { name: name.into(), ty, causality, variability, start, unit, display_unit, min: None, max: None, description: description.into(), binding };
-    t.push(decl("tool_displacement", Real, Input, Continuous, Some(0.0), Some("m"), Some("mm"), S::INPUTS[0], Binding::ToolDisplacement));
-    t.push(decl("blank_holder_force", Real, Input, Continuous, Some(0.0), Some("N"), None, S::INPUTS[1], Binding::BlankHolderForce));
+    for (k, input) in S::INPUTS.iter().enumerate() {
+        let (unit, display_unit) = input.kind.unit();
+        t.push(decl(input.name, Real, Input, Continuous, Some(0.0), Some(unit), display_unit, input.description, Binding::Input(k)));
+    }
     for d in S::outputs(base) {
         t.push(Decl { name: d.name, ty: d.ty, causality: d.causality, variability: d.variability, start: d.start, unit: d.unit, display_unit: d.display_unit, min: d.min, max: d.max, description: d.description, binding: Binding::Output(d.binding) });
     }
@@ -282,16 +323,16 @@ struct Persistent {
     params: Parameters,
     time: f64,
     /// Current input values and the ones applied at the end of the last step [SI].
-    inputs: [f64; 2],
-    applied: [f64; 2],
+    inputs: Vec<f64>,
+    applied: Vec<f64>,
     stats: StepStats,
     model: Option<ModelState>,
     last_increment: f64,
 }
 
 impl Persistent {
-    fn fresh(params: Parameters) -> Self {
-        Persistent { params, time: 0.0, inputs: [0.0; 2], applied: [0.0; 2], stats: StepStats::default(), model: None, last_increment: f64::INFINITY }
+    fn fresh(params: Parameters, inputs: usize) -> Self {
+        Persistent { params, time: 0.0, inputs: vec![0.0; inputs], applied: vec![0.0; inputs], stats: StepStats::default(), model: None, last_increment: f64::INFINITY }
     }
 }
 
@@ -309,7 +350,7 @@ impl<S: FmuScenario> ScenarioFmu<S> {
         let base = S::parse(resource_json).map_err(|e| format!("{}: {e}", S::RESOURCE_FILE))?;
         let defaults = Parameters::from_config::<S>(&base);
         let table = variables::<S>(&base, &defaults);
-        Ok(ScenarioFmu { p: Persistent::fresh(defaults.clone()), base, defaults, table, sim: None, solver: NewtonSolver::default() })
+        Ok(ScenarioFmu { p: Persistent::fresh(defaults.clone(), S::INPUTS.len()), base, defaults, table, sim: None, solver: NewtonSolver::default() })
     }
 
     pub fn table(&self) -> &VariableTable<Binding<S::Output>> {
@@ -340,8 +381,7 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
     fn get(&self, vr: u32) -> f64 {
         let Some(v) = self.table.get(vr) else { return f64::NAN };
         match v.binding {
-            Binding::ToolDisplacement => self.p.inputs[0],
-            Binding::BlankHolderForce => self.p.inputs[1],
+            Binding::Input(k) => self.p.inputs[k],
             Binding::Output(_) if v.variability == Variability::Constant => v.start.unwrap_or(0.0),
             Binding::Output(o) => S::output(self.sim.as_ref(), o, self.p.params.width * 1e3),
             Binding::NewtonIterations => self.p.stats.newton_iterations as f64,
@@ -354,11 +394,10 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
     fn set(&mut self, vr: u32, value: f64) -> Result<(), String> {
         let Some(v) = self.table.get(vr) else { return Err("unknown value reference".into()) };
         match v.binding {
-            Binding::ToolDisplacement | Binding::BlankHolderForce => {
+            Binding::Input(k) => {
                 if !value.is_finite() {
                     return Err(format!("input {} must be finite (got {value})", v.name));
                 }
-                let k = if v.binding == Binding::ToolDisplacement { 0 } else { 1 };
                 self.p.inputs[k] = value;
                 Ok(())
             }
@@ -375,7 +414,7 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
         model.restore(st).map_err(|e| e.to_string())?;
         self.p.time = start_time;
         // The model starts unloaded; the inputs at initialization are applied by the first step.
-        self.p.applied = [0.0, 0.0];
+        self.p.applied = vec![0.0; S::INPUTS.len()];
         self.p.stats = StepStats { converged: true, ..Default::default() };
         self.p.model = None;
         Ok(())
@@ -385,19 +424,18 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
         let w = self.p.params.width * 1e3;
         let max_increment = self.p.params.max_increment;
         let last = self.p.last_increment;
-        let [u0, f0] = self.p.applied;
-        let [u1, f1] = self.p.inputs;
+        let solver_units = |values: &[f64]| -> Vec<f64> { S::INPUTS.iter().zip(values).map(|(i, v)| i.kind.to_solver(*v, w)).collect() };
+        let (from, to) = (solver_units(&self.p.applied), solver_units(&self.p.inputs));
         let sim = self.sim.as_mut().ok_or("not initialized")?;
         let before = S::model(sim).state().clone();
-        // Displacement in mm, force per unit width in N/mm.
-        S::set_drives(sim, t, h, [u0 * 1e3, f0 / w], [u1 * 1e3, f1 / w])?;
+        S::set_drives(sim, t, h, &from, &to)?;
         let max = max_increment.min(h);
         let max_increments = self.p.params.max_increments_per_step as usize;
         // Contact increments take up to about 10 iterations: grow the increment back after
         // those too, not only after the default 4.
         // A step that cannot succeed gives up after a bounded multiple of a normal step's work.
         let nominal = (h / max).ceil().min(1e9) as usize;
-        let max_iterations = nominal.max(1).saturating_mul(WORK_PER_INCREMENT * self.solver.settings.max_iterations);
+        let max_iterations = nominal.max(1).saturating_mul(S::WORK_PER_INCREMENT * self.solver.settings.max_iterations);
         let control = StepControl {
             initial_increment: last.min(max),
             max_increment: max,
@@ -414,7 +452,7 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
         match result {
             Ok(records) => {
                 self.p.time = t + h;
-                self.p.applied = self.p.inputs;
+                self.p.applied.clone_from(&self.p.inputs);
                 self.p.stats = StepStats { newton_iterations: iterations as i32, increments: records.len() as i32, converged: true };
                 self.p.last_increment = stepper.increment;
                 Ok(())
@@ -459,7 +497,7 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
     }
 
     fn reset(&mut self) -> Result<(), String> {
-        self.p = Persistent::fresh(self.defaults.clone());
+        self.p = Persistent::fresh(self.defaults.clone(), S::INPUTS.len());
         self.sim = None;
         Ok(())
     }

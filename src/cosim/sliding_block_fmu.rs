@@ -10,7 +10,7 @@
 //! with `mesh_refinement` = 1 the stations are the slave nodes, finer meshes are interpolated.
 
 use super::fmu_reference::{Arrow, RigNotes};
-use super::scenario_fmu::{interpolate, FmuScenario, ScenarioFmu};
+use super::scenario_fmu::{interpolate, FmuScenario, InputDecl, InputKind, ScenarioFmu};
 use super::variables::{Causality, Decl, VarType, Variability};
 use crate::contact::ContactParameters;
 use crate::material::J2Plasticity;
@@ -51,7 +51,10 @@ impl FmuScenario for SlidingBlockScenario {
     type Output = Output;
     const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
     const RESOURCE_FILE: &'static str = RESOURCE_FILE;
-    const INPUTS: [&'static str; 2] = ["horizontal displacement of the block's pulled top edge", "vertical load pressing the block on the surface"];
+    const INPUTS: &'static [InputDecl] = &[
+        InputDecl { name: "tool_displacement", kind: InputKind::Displacement, description: "horizontal displacement of the block's pulled top edge" },
+        InputDecl { name: "blank_holder_force", kind: InputKind::Force, description: "vertical load pressing the block on the surface" },
+    ];
 
     fn parse(json: &str) -> Result<SlidingBlockConfig, String> {
         let c = SlidingBlockConfig::from_json(json).map_err(|e| format!("line {}, column {}: {e}", e.line(), e.column()))?;
@@ -79,7 +82,7 @@ impl FmuScenario for SlidingBlockScenario {
     fn model_mut(sim: &mut SlidingBlock) -> &mut Model {
         &mut sim.model
     }
-    fn set_drives(sim: &mut SlidingBlock, t: f64, h: f64, from: [f64; 2], to: [f64; 2]) -> Result<(), String> {
+    fn set_drives(sim: &mut SlidingBlock, t: f64, h: f64, from: &[f64], to: &[f64]) -> Result<(), String> {
         let table = |a: f64, b: f64| Amplitude::Table { points: vec![[t, a], [t + h, b]] };
         // Pressure [MPa] = force per unit width [N/mm] / block width [mm].
         let b = sim.layout.config.block_width;

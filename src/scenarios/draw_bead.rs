@@ -45,6 +45,11 @@ pub struct DrawBeadConfig {
     pub contact: ContactParameters,
     /// Mortar contact: the strip's surfaces as C¹ Hermite curves where they wrap the rollers.
     pub roller_master_smoothing: bool,
+    /// Guides at the entry and the exit (the report's two guide rollers): both ends of the
+    /// strip held at their height (y), free to move along it at the entry, so the strip runs in
+    /// and out at the lower rollers' height and wraps all three rollers as in a real DBS.
+    /// Without them the tails turn freely and the strip barely wraps the lower rollers.
+    pub guides: bool,
     pub newton: NewtonSettings,
     /// Increments of phase 1 and phase 2 (the solver may cut back below them).
     pub bead_steps: usize,
@@ -77,6 +82,7 @@ impl Default for DrawBeadConfig {
                 master_smoothing: false,
             },
             roller_master_smoothing: true,
+            guides: true,
             // As the BUT: steps capped at 0.01 mm (a strip sliding over a curved tool lifts off
             // it by δ²/2R in a linearized step, far more than the penalty penetration).
             newton: NewtonSettings { residual_tolerance: 1e-6, max_step: Some(0.01), ..Default::default() },
@@ -134,11 +140,13 @@ impl DrawBeadConfig {
 /// The three rollers, in the order of the outputs.
 pub const ROLLERS: [&str; 3] = ["left_lower", "upper", "right_lower"];
 
+
 /// Where the outputs are read in the model.
 pub struct DrawBeadLayout {
     pub config: DrawBeadConfig,
-    /// Strip nodes of the right end (the grip).
+    /// Strip nodes of the right end (the grip) and of the left end (the entry).
     pub grip: Vec<usize>,
+    pub entry: Vec<usize>,
     /// Rigid tool and contact pair of each roller (order of `ROLLERS`).
     pub tools: [usize; 3],
     pub pairs: [usize; 3],
@@ -156,6 +164,8 @@ pub struct DrawBeadOutputs {
     pub pulling_reaction: f64,
     /// Force of the strip on each roller (order of `ROLLERS`) [N/mm].
     pub roller_forces: [Vector2<f64>; 3],
+    /// Force of the strip on the guides, entry and exit [N/mm] (y only; zero without guides).
+    pub guide_forces: [f64; 2],
     /// Σ|t_T|·A / Σ t_N·A over all rollers' active nodes.
     pub mu_avg: f64,
     pub max_penetration: f64,
@@ -185,13 +195,18 @@ pub fn build(config: &DrawBeadConfig) -> Result<DrawBead, ProblemError> {
     let n_along = (l / c.element_length).round().max(1.0) as usize;
     let mesh = Mesh::rectangle(Vector2::new(-0.5 * l, 0.0), l, t, n_along, c.sheet_layers, Spacing::Uniform, Spacing::Uniform).map_err(mesh_err)?;
     let grip = mesh.node_sets["right"].clone();
+    let entry = mesh.node_sets["left"].clone();
     let bottom = mesh.edge_sets["bottom"].clone();
     let top = mesh.edge_sets["top"].clone();
 
     // Phase 1 (t in [0, 1]): the upper roller goes down; phase 2 (t in [1, 2]): the grip draws.
     let bead_amp = Amplitude::Table { points: vec![[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]] };
     let draw_amp = Amplitude::Table { points: vec![[0.0, 0.0], [1.0, 0.0], [2.0, 1.0]] };
-    let bcs = vec![Dirichlet { nodes: grip.clone(), component: 0, value: c.draw_distance, amplitude: draw_amp }];
+    let mut bcs = vec![Dirichlet { nodes: grip.clone(), component: 0, value: c.draw_distance, amplitude: draw_amp }];
+    if c.guides {
+        bcs.push(Dirichlet::fixed(&entry, 1));
+        bcs.push(Dirichlet::fixed(&grip, 1));
+    }
     let mut model = Model::new(mesh, c.material.clone(), c.formulation, bcs, vec![], vec![])?;
 
     // Rollers walked counter-clockwise (material on the left), over the half facing the strip.
@@ -221,7 +236,7 @@ pub fn build(config: &DrawBeadConfig) -> Result<DrawBead, ProblemError> {
         tools[k] = id;
         pairs[k] = model.add_contact(pair)?;
     }
-    Ok(DrawBead { model, layout: DrawBeadLayout { config: config.clone(), grip, tools, pairs, angles } })
+    Ok(DrawBead { model, layout: DrawBeadLayout { config: config.clone(), grip, entry, tools, pairs, angles } })
 }
 
 impl DrawBeadLayout {
@@ -244,6 +259,8 @@ impl DrawBeadLayout {
             bead_displacement: c.bead_depth * time.clamp(0.0, 1.0),
             pulling_reaction: m.reaction(&self.grip, 0),
             roller_forces: self.tools.map(|k| m.state().tool_forces[k]),
+            // The reaction on a held end is the force of the guide on the strip.
+            guide_forces: if c.guides { [-m.reaction(&self.entry, 1), -m.reaction(&self.grip, 1)] } else { [0.0; 2] },
             mu_avg: if den > 0.0 { num / den } else { 0.0 },
             max_penetration: m.state().max_penetration,
             rollers: self.pairs.map(|k| m.contact_states(k).to_vec()),
@@ -286,15 +303,21 @@ mod tests {
     }
 
     #[test]
+    fn resource_file_is_the_default_configuration() {
+        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/draw_bead.json")).unwrap();
+        assert_eq!(DrawBeadConfig::from_json(&text).unwrap(), DrawBeadConfig::default());
+    }
+
+    #[test]
     fn draw_bead_forces_balance_at_every_increment_static_equilibrium() {
-        // The strip's free body: the grip's reaction (x only; y is free there) against the three
-        // rollers' contact forces on it. Newton stops at 1e-6 of the force scale, so the balance
+        // The strip's free body: the grip's pull (x) against the rollers' contact forces and the
+        // guides' (y) on it. Newton stops at 1e-6 of the force scale, so the balance
         // holds far inside the 0.1 % (checked here at 1e-4 of the largest force).
         let mut dbs = build(&short()).unwrap();
         let mut worst = 0.0f64;
         let mut increments = 0;
         dbs.run(|_, o, _| {
-            let sum: Vector2<f64> = o.roller_forces.iter().sum();
+            let sum: Vector2<f64> = o.roller_forces.iter().sum::<Vector2<f64>>() + Vector2::new(0.0, o.guide_forces[0] + o.guide_forces[1]);
             let scale = o.pulling_reaction.abs().max(o.clamping_force().abs()).max(1e-9);
             worst = worst.max((sum.x - o.pulling_reaction).abs().max(sum.y.abs()) / scale);
             increments += 1;

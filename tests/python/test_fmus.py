@@ -21,6 +21,7 @@ LOAD_PROGRAM = os.path.join(ROOT, "examples", "sliding_block_load_program.csv")
 CLI_RUNS = {
     "SlidingBlock.fmu": ("sliding_block_load_program.csv", "2", "0.1"),
     "BendingUnderTension.fmu": ("bending_under_tension_load_program.csv", "0.1", "0.0033333333333333335"),
+    "DrawBead.fmu": ("draw_bead_load_program.csv", "0.03", "0.001"),
 }
 sys.path.insert(0, os.path.join(ROOT, "examples"))
 
@@ -116,6 +117,31 @@ def test_bending_under_tension_report_run_converges_through_fmpy():
         k = int(np.argmin(np.abs(pull - target)))
         wear = np.array([result[n][k] for n in die_wear])
         assert die_s[int(np.argmax(wear))] <= math.pi * 5.0 / 2, (target, die_s[int(np.argmax(wear))])
+
+
+def test_draw_bead_report_run_converges_through_fmpy_and_balances_the_strip(tmp_path):
+    # The report's whole DBS run with the FMU's defaults (6.35 mm of bead in 20 steps, 20 mm of
+    # draw in 200), friction on in both phases, through the example script. Every step converged;
+    # at every step the strip's free body balances from the outputs: F_D against the rollers' x
+    # forces, the rollers' and guides' vertical forces summing to zero, within the issue's 0.1 %
+    # of the largest force (Newton stops at 1e-6 of the force scale).
+    import draw_bead_fmpy as dbs
+    result = dbs.simulate()
+    assert result["converged"].all()
+    assert 1e3 * result["tool_displacement"][-1] > 19.99 and 1e3 * result["bead_displacement"][-1] > 6.34
+    f_d, f_c = result["pulling_reaction"], result["clamping_force"]
+    x = result["left_lower_roller_force_x"] + result["upper_roller_force_x"] + result["right_lower_roller_force_x"]
+    y = (result["left_lower_roller_force_y"] + f_c + result["right_lower_roller_force_y"]
+         + result["entry_guide_force"] + result["exit_guide_force"])
+    scale = np.maximum(np.abs(f_d), np.abs(f_c))[1:]
+    assert np.all(np.abs(x - f_d)[1:] <= 1e-3 * scale) and np.all(np.abs(y)[1:] <= 1e-3 * scale)
+    # Drawing: the strip pulls on the rollers, F_C pushes the upper roller up.
+    assert np.all(f_c[result["time"] > 0.05] > 0) and f_d[-1] > 0
+    # Every roller wears.
+    wear, roller, _ = dbs.stations()
+    final = np.array([result[n][-1] for n in wear])
+    assert all(final[roller == r].max() > 0 for r in (1, 2, 3))
+    assert len(dbs.snapshot_rows(result)) == 5
 
 
 def test_tool_life_sweep_on_a_local_cluster_matches_the_cases_run_one_by_one():

@@ -1,0 +1,194 @@
+//! The DrawBead FMU (report §3.3): `bead_displacement` [m] moves the upper roller down (the
+//! bead), `tool_displacement` [m] draws the strip's right end through the three fixed rollers;
+//! each doStep runs the Newton FE solver over adaptive internal increments.
+//!
+//! Wear stations: `wear_depth[i]` is the wear of roller `wear_station_roller[i]` (1 left lower,
+//! 2 upper, 3 right lower) at its surface node at `wear_station_angle[i]` (degrees,
+//! counter-clockwise from +x about the roller's centre) of the default mesh; finer meshes
+//! (`mesh_refinement`) are interpolated.
+
+use super::fmu_reference::{Arrow, RigNotes};
+use super::scenario_fmu::{interpolate, FmuScenario, InputDecl, InputKind, ScenarioFmu};
+use super::variables::{Causality, Decl, VarType, Variability};
+use crate::contact::{ContactParameters, RigidMotion};
+use crate::material::J2Plasticity;
+use crate::model::{Amplitude, Model};
+use crate::scenarios::draw_bead::{self, DrawBead, DrawBeadConfig};
+use crate::solver::NewtonSettings;
+
+pub const MODEL_IDENTIFIER: &str = "DrawBead";
+pub const RESOURCE_FILE: &str = "draw_bead.json";
+
+pub type DrawBeadFmu = ScenarioFmu<DrawBeadScenario>;
+
+pub struct DrawBeadScenario;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Output {
+    PullingReaction,
+    ClampingForce,
+    /// Force of the strip on roller k (0 left lower, 1 upper, 2 right lower), component c.
+    RollerForce(usize, usize),
+    /// Force of the strip on the entry (0) or exit (1) guide, upward positive.
+    GuideForce(usize),
+    MuAvg,
+    MaxWearDepth,
+    MaxPenetration,
+    /// Wear of roller k at an angle [deg].
+    WearDepth(usize, f64),
+    /// A station's roller or angle (a constant: its start value).
+    Station,
+}
+
+/// The station (roller, angle) of every roller node of the default mesh.
+fn stations(base: &DrawBeadConfig) -> Vec<(usize, f64)> {
+    match draw_bead::build(base) {
+        Ok(d) => d.layout.angles.iter().enumerate().flat_map(|(k, a)| a.iter().map(move |x| (k, *x))).collect(),
+        Err(_) => Vec::new(),
+    }
+}
+
+impl FmuScenario for DrawBeadScenario {
+    type Config = DrawBeadConfig;
+    type Sim = DrawBead;
+    type Output = Output;
+    const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
+    const RESOURCE_FILE: &'static str = RESOURCE_FILE;
+    /// A step of the report's phase 1 (0.32 mm of roller travel) takes 20 to 40 internal
+    /// increments of about 10 iterations (docs/draw_bead.md): 400 iterations, the bound of the
+    /// other rigs, stops it (measured: steps 10 to 25 discarded).
+    const WORK_PER_INCREMENT: usize = 80;
+    const INPUTS: &'static [InputDecl] = &[
+        InputDecl { name: "tool_displacement", kind: InputKind::Displacement, description: "draw of the strip's right end (+x), the stroke" },
+        InputDecl { name: "bead_displacement", kind: InputKind::Displacement, description: "travel of the upper roller downward (the bead depth)" },
+    ];
+
+    fn parse(json: &str) -> Result<DrawBeadConfig, String> {
+        let c = DrawBeadConfig::from_json(json).map_err(|e| format!("line {}, column {}: {e}", e.line(), e.column()))?;
+        c.validate().map_err(|e| e.to_string())?;
+        Ok(c)
+    }
+    fn material(c: &mut DrawBeadConfig) -> &mut J2Plasticity {
+        &mut c.material
+    }
+    fn contact(c: &mut DrawBeadConfig) -> &mut ContactParameters {
+        &mut c.contact
+    }
+    fn newton(c: &mut DrawBeadConfig) -> &mut NewtonSettings {
+        &mut c.newton
+    }
+    fn refine(base: &DrawBeadConfig, factor: usize) -> DrawBeadConfig {
+        DrawBeadConfig { sheet_layers: base.sheet_layers * factor, element_length: base.element_length / factor as f64, ..base.clone() }
+    }
+    fn build(c: &DrawBeadConfig) -> Result<DrawBead, String> {
+        draw_bead::build(c).map_err(|e| e.to_string())
+    }
+    fn model(sim: &DrawBead) -> &Model {
+        &sim.model
+    }
+    fn model_mut(sim: &mut DrawBead) -> &mut Model {
+        &mut sim.model
+    }
+    fn set_drives(sim: &mut DrawBead, t: f64, h: f64, from: &[f64], to: &[f64]) -> Result<(), String> {
+        let c = &sim.layout.config;
+        // The strip is long enough for `draw_distance` past the rollers.
+        if !(0.0..=c.draw_distance).contains(&to[0]) {
+            return Err(format!("tool_displacement must lie in [0, {} mm] (the draw the strip is long enough for, draw_distance in the resource file), got {} mm", c.draw_distance, to[0]));
+        }
+        let deepest = 2.0 * c.roller_radius;
+        if !(0.0..deepest).contains(&to[1]) {
+            return Err(format!("bead_displacement must lie in [0, {deepest} mm) (the upper roller would pass the lower ones), got {} mm", to[1]));
+        }
+        let table = |a: f64, b: f64| Amplitude::Table { points: vec![[t, a], [t + h, b]] };
+        sim.model.set_dirichlet_drive(0, 1.0, table(from[0], to[0])).map_err(|e| e.to_string())?;
+        let upper = sim.layout.tools[1];
+        sim.model.rigid_tools[upper].motion = RigidMotion { displacement: [0.0, -1.0], amplitude: table(from[1], to[1]) };
+        Ok(())
+    }
+
+    fn outputs(base: &DrawBeadConfig) -> Vec<Decl<Output>> {
+        use Causality::Output as Out;
+        use VarType::{Integer, Real};
+        use Variability::*;
+        let decl = |name: String, variability, start: Option<f64>, unit, display_unit, description: &str, binding| Decl { name, ty: Real, causality: Out, variability, start, unit, display_unit, min: None, max: None, description: description.into(), binding };
+        let stations = stations(base);
+        let mut v = vec![
+            decl("pulling_reaction".into(), Continuous, None, Some("N"), None, "drawing force F_D: the pull on the strip's right end", Output::PullingReaction),
+            decl("clamping_force".into(), Continuous, None, Some("N"), None, "clamping force F_C: the force of the strip on the upper roller, upward positive", Output::ClampingForce),
+            decl("mu_avg".into(), Continuous, None, None, None, "sum |t_T| A / sum t_N A over the roller nodes in contact", Output::MuAvg),
+        ];
+        for (i, (k, angle)) in stations.iter().enumerate() {
+            v.push(decl(format!("wear_depth[{}]", i + 1), Continuous, None, Some("m"), Some("mm"), "Archard wear depth (K/H) sum t_N gamma of the roller at the station", Output::WearDepth(*k, *angle)));
+        }
+        for (i, (k, _)) in stations.iter().enumerate() {
+            v.push(Decl { ty: Integer, ..decl(format!("wear_station_roller[{}]", i + 1), Constant, Some((k + 1) as f64), None, None, "roller of the station: 1 left lower, 2 upper, 3 right lower", Output::Station) });
+        }
+        for (i, (_, angle)) in stations.iter().enumerate() {
+            v.push(decl(format!("wear_station_angle[{}]", i + 1), Constant, Some(*angle), Some("deg"), None, "angle of the station on its roller, counter-clockwise from +x about the roller's centre", Output::Station));
+        }
+        for (k, name) in [(0, "left_lower"), (2, "right_lower")] {
+            for (c, axis) in ["x", "y"].iter().enumerate() {
+                v.push(decl(format!("{name}_roller_force_{axis}"), Continuous, None, Some("N"), None, &format!("force of the strip on the {} roller, {axis} component", name.replace('_', " ")), Output::RollerForce(k, c)));
+            }
+        }
+        v.push(decl("upper_roller_force_x".into(), Continuous, None, Some("N"), None, "force of the strip on the upper roller, x component (its y component is clamping_force)", Output::RollerForce(1, 0)));
+        v.push(decl("entry_guide_force".into(), Continuous, None, Some("N"), None, "force of the strip on the entry guide (its left end held at its height), upward positive", Output::GuideForce(0)));
+        v.push(decl("exit_guide_force".into(), Continuous, None, Some("N"), None, "force of the strip on the grip across the draw (its right end held at its height), upward positive", Output::GuideForce(1)));
+        v.push(decl("max_wear_depth".into(), Continuous, None, Some("m"), Some("mm"), "largest wear depth over all roller nodes, whatever the stations", Output::MaxWearDepth));
+        v.push(decl("max_penetration".into(), Continuous, None, Some("m"), Some("mm"), "largest penetration of a roller node", Output::MaxPenetration));
+        v
+    }
+
+    fn output(sim: Option<&DrawBead>, o: Output, w: f64) -> f64 {
+        let Some(sim) = sim else { return 0.0 };
+        let l = &sim.layout;
+        let m = &sim.model;
+        let wear = |k: usize| -> Vec<f64> { m.contact_states(l.pairs[k]).iter().map(|s| s.wear).collect() };
+        match o {
+            Output::PullingReaction => l.outputs(m).pulling_reaction * w,
+            Output::ClampingForce => l.outputs(m).clamping_force() * w,
+            Output::RollerForce(k, c) => m.state().tool_forces[l.tools[k]][c] * w,
+            Output::GuideForce(k) => l.outputs(m).guide_forces[k] * w,
+            Output::MuAvg => l.outputs(m).mu_avg,
+            Output::MaxWearDepth => (0..3).flat_map(wear).fold(0.0, f64::max) * 1e-3,
+            Output::MaxPenetration => m.state().max_penetration * 1e-3,
+            Output::WearDepth(k, angle) => interpolate(&l.angles[k], &wear(k), angle) * 1e-3,
+            Output::Station => 0.0,
+        }
+    }
+}
+
+/// The FMU reference's text about this rig (`fmu_reference`).
+pub const REFERENCE_NOTES: RigNotes = RigNotes {
+    rig: "Report §3.3, the draw bead simulator. A strip 80 mm x 1 mm (4 layers of mixed Q1/P0 plane-strain elements of 0.5 mm, the
+report's steel) lies flat between three rigid rollers of radius 5 mm: two lower ones centred at (-11.5, -5) and (11.5, -5) mm
+touch its bottom, the upper one at (0, 6) mm its top. bead_displacement moves the upper roller down (the report: 6.35 mm).
+tool_displacement draws the strip's right end in +x (the report: 20 mm) through the fixed rollers. The strip's ends are held at
+their height (the report's guide rollers at the entry, the grip at the exit); the left end moves freely along the strip.
+
+The rollers are the slave sides, so the wear history lives on them; the strip's surfaces are the masters. Contact is
+node-to-segment with a smoothed normal field by default (contact_discretization = 1: mortar). Friction follows mu(alpha) =
+mu0 + a1 alpha, with mu0 = 0.144 and alpha the density of frictional work, in both phases. The penalties are 1e6 / 2e4 N/mm^3
+(1e15 / 2e13 Pa/m): the report's 5e11 / 1e10 scaled as for the other rigs, with the report's ratio of 50.
+
+pulling_reaction is the drawing force F_D and clamping_force the force of the strip on the upper roller, F_C. The forces on the
+lower rollers and on the two guides close the strip's balance: F_D equals the sum of the roller forces' x components, and the
+vertical forces sum to zero.",
+    load_program: "The report's program, examples/draw_bead_load_program.csv: bead_displacement goes to 6.35 mm over [0, 0.1] s, then
+tool_displacement goes to 0.02 m (20 mm of draw) over [0.1, 1.1] s with the roller held. Inputs are linear between the rows. The
+default experiment's step of 0.005 s gives the report's 20 steps of bead and 200 steps of draw. tool_displacement may not exceed
+the 20 mm the strip is long enough for (draw_distance in the resource file), and bead_displacement must stay below 10 mm: other
+values make the step fail with fmi2Discard, and the state stays unchanged.",
+    load_program_csv: include_str!("../../examples/draw_bead_load_program.csv"),
+    stations: "wear_depth[i] is the wear depth of roller wear_station_roller[i] (1 left lower, 2 upper, 3 right lower) at
+wear_station_angle[i], the angle of the station on its roller in degrees, counter-clockwise from +x about the roller's centre:
+the lower rollers' stations run from 0 to 180 degrees over their tops, the upper roller's from 180 to 360 over its bottom. With
+mesh_refinement = 1 the stations are the rollers' slave nodes of the default mesh; finer meshes are interpolated linearly in the
+angle. max_wear_depth is the largest wear over all roller nodes.
+
+The depth is (K/H) sum t_N dgamma, where dgamma is the frictional slip of each increment's return mapping. With the default
+K_over_H = 1e-6 1/Pa (1 in solver units), wear_depth read in mm is the report's unscaled wear measure sum q ds in MPa mm. Set
+K_over_H to your tool's K/H for a physical depth.",
+    window: [-24.0, 24.0, -14.0, 14.0],
+    arrows: &[Arrow { from: [17.0, 3.0], to: [23.0, 3.0], label: "tool_displacement" }, Arrow { from: [0.0, 13.5], to: [0.0, 11.5], label: "bead_displacement" }],
+};
