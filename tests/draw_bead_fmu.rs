@@ -93,3 +93,22 @@ fn a_serialized_state_continues_bit_for_bit_in_a_fresh_instance() {
         }
     }
 }
+
+#[test]
+fn a_state_with_another_number_of_inputs_is_refused_and_changes_nothing() {
+    // A state whose envelope and GUID are right but whose input vectors do not match the FMU's
+    // inputs (a corrupted or hand-edited state) is refused: indexing by value reference would
+    // otherwise panic inside the host.
+    use wearsim::cosim::serialization::{read_envelope, write_envelope};
+    let mut fmu = started();
+    step(&mut fmu, 1);
+    let saved = fmu.serialize();
+    let guid = fmu.guid();
+    let mut json: serde_json::Value = serde_json::from_slice(read_envelope(&guid, &saved).unwrap()).unwrap();
+    json["inputs"] = serde_json::json!([0.0]);
+    let bad = write_envelope(&guid, &serde_json::to_vec(&json).unwrap());
+    let e = fmu.deserialize(&bad).unwrap_err();
+    assert!(e.contains("input values"), "{e}");
+    assert!(fmu.serialize() == saved, "the refused state changed the instance");
+    step(&mut fmu, 2);
+}

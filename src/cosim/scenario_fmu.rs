@@ -479,6 +479,10 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
         let json = read_envelope(&self.guid(), bytes)?;
         let p: Persistent = serde_json::from_slice(json).map_err(|e| format!("corrupt FMU state: {e}"))?;
+        // Input values are indexed by value reference: a state with another count would panic later.
+        if p.inputs.len() != S::INPUTS.len() || p.applied.len() != S::INPUTS.len() {
+            return Err(format!("corrupt FMU state: {} and {} input values for {} inputs", p.inputs.len(), p.applied.len(), S::INPUTS.len()));
+        }
         let previous = std::mem::replace(&mut self.p, p);
         let previous_sim = self.sim.take();
         let restored = match self.p.model.take() {
