@@ -6,9 +6,10 @@
 //! their tops touch the strip's bottom; the upper roller (the blank holder) at (0, t + R) touches
 //! its top. Time is the load parameter: on [0, 1] the upper roller goes down by `bead_depth`
 //! (phase 1), on [1, 2] the strip's right end is drawn by `draw_distance` in +x (phase 2), the
-//! roller held. The right end is held in x throughout (the grip); the left end is free. The
-//! report's two small guide rollers only steer the strip and are left out: with the left end
-//! free, the tail left of the bead follows the strip without load.
+//! roller held. The right end is held in x throughout (the grip). With `guides` (the default)
+//! both ends are also held at their height, for the report's two guide rollers and the puller:
+//! the strip runs in and out level with the lower rollers' tops, the left end free to move along
+//! it. Without them the tails turn freely and the strip barely wraps the lower rollers.
 //!
 //! The rollers are rigid slave surfaces (their wear is a slave-node history), half circles facing
 //! the strip; the strip's surfaces are the masters. Their segments have about the strip's
@@ -158,6 +159,8 @@ pub struct DrawBeadLayout {
 #[derive(Clone, Debug, PartialEq)]
 pub struct DrawBeadOutputs {
     pub time: f64,
+    /// Draw and bead travel of the scenario's load program at `time` [mm] (the FMU's inputs
+    /// drive the model instead).
     pub draw_displacement: f64,
     pub bead_displacement: f64,
     /// Drawing force F_D: the grip's reaction in +x [N/mm].
