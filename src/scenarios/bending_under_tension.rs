@@ -28,7 +28,7 @@ use crate::contact::{ContactDiscretization, ContactPair, ContactParameters, Cont
 use crate::fe::{Formulation, Mesh, Spacing};
 use crate::material::J2Plasticity;
 use crate::model::{Amplitude, Dirichlet, EdgePressure, Model};
-use crate::solver::{IncrementRecord, NewtonSettings, NewtonSolver, ProblemError, SolverError, StepControl, Stepper};
+use crate::solver::{IncrementRecord, NewtonSettings, NewtonSolver, ProblemError, SolverError, StepControl};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
@@ -420,14 +420,11 @@ impl BendingUnderTension {
     }
 
     /// `run` with the caller's solver (whose timings the benchmark reads).
-    pub fn run_with(&mut self, solver: &mut NewtonSolver, mut observe: impl FnMut(&Model, ButOutputs, &IncrementRecord)) -> Result<Vec<IncrementRecord>, SolverError> {
-        let mut records = Vec::new();
-        for (t_end, steps) in [(1.0, self.layout.config.load_steps), (2.0, self.layout.config.pull_steps)] {
-            let mut stepper = Stepper::new(self.layout.config.step_control(steps));
-            let layout = &self.layout;
-            records.extend(stepper.advance(&mut self.model, solver, t_end, |m, rec| observe(m, layout.outputs(m), rec))?);
-        }
-        Ok(records)
+    pub fn run_with(&mut self, solver: &mut NewtonSolver, observe: impl FnMut(&Model, ButOutputs, &IncrementRecord)) -> Result<Vec<IncrementRecord>, SolverError> {
+        let c = &self.layout.config;
+        let phases = [(1.0, c.step_control(c.load_steps)), (2.0, c.step_control(c.pull_steps))];
+        let layout = &self.layout;
+        super::run_phases(&mut self.model, solver, &phases, |m| layout.outputs(m), observe)
     }
 
     pub fn outputs(&self) -> ButOutputs {

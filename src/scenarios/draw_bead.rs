@@ -22,7 +22,7 @@ use crate::contact::{ContactDiscretization, ContactPair, ContactParameters, Cont
 use crate::fe::{Formulation, Mesh, Spacing};
 use crate::material::J2Plasticity;
 use crate::model::{Amplitude, Dirichlet, Model};
-use crate::solver::{IncrementRecord, NewtonSettings, NewtonSolver, ProblemError, SolverError, StepControl, Stepper};
+use crate::solver::{IncrementRecord, NewtonSettings, NewtonSolver, ProblemError, SolverError, StepControl};
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -280,14 +280,11 @@ impl DrawBead {
     }
 
     /// `run` with the caller's solver (whose timings the benchmark reads).
-    pub fn run_with(&mut self, solver: &mut NewtonSolver, mut observe: impl FnMut(&Model, DrawBeadOutputs, &IncrementRecord)) -> Result<Vec<IncrementRecord>, SolverError> {
-        let mut records = Vec::new();
-        for (t_end, steps) in [(1.0, self.layout.config.bead_steps), (2.0, self.layout.config.draw_steps)] {
-            let mut stepper = Stepper::new(self.layout.config.step_control(steps));
-            let layout = &self.layout;
-            records.extend(stepper.advance(&mut self.model, solver, t_end, |m, rec| observe(m, layout.outputs(m), rec))?);
-        }
-        Ok(records)
+    pub fn run_with(&mut self, solver: &mut NewtonSolver, observe: impl FnMut(&Model, DrawBeadOutputs, &IncrementRecord)) -> Result<Vec<IncrementRecord>, SolverError> {
+        let c = &self.layout.config;
+        let phases = [(1.0, c.step_control(c.bead_steps)), (2.0, c.step_control(c.draw_steps))];
+        let layout = &self.layout;
+        super::run_phases(&mut self.model, solver, &phases, |m| layout.outputs(m), observe)
     }
 
     pub fn outputs(&self) -> DrawBeadOutputs {

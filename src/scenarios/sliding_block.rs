@@ -11,7 +11,7 @@ use crate::contact::{ContactPair, ContactParameters, ContactPointState, MasterSu
 use crate::fe::{Formulation, Mesh, Spacing};
 use crate::material::J2Plasticity;
 use crate::model::{Amplitude, Dirichlet, EdgePressure, Model};
-use crate::solver::{IncrementRecord, NewtonSettings, NewtonSolver, ProblemError, SolverError, StepControl, Stepper};
+use crate::solver::{IncrementRecord, NewtonSettings, NewtonSolver, ProblemError, SolverError, StepControl};
 
 /// Where the horizontal displacement is prescribed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -201,15 +201,12 @@ impl BlockLayout {
 impl SlidingBlock {
     /// Runs the load program (phase 1 in `load_steps`, phase 2 in `slide_steps` increments, the
     /// solver cutting back where it must), calling `observe` after every committed increment.
-    pub fn run(&mut self, mut observe: impl FnMut(&Model, SlidingBlockOutputs, &IncrementRecord)) -> Result<Vec<IncrementRecord>, SolverError> {
-        let mut solver = NewtonSolver::new(self.layout.config.newton.clone());
-        let mut records = Vec::new();
-        for (t_end, steps) in [(1.0, self.layout.config.load_steps), (2.0, self.layout.config.slide_steps)] {
-            let mut stepper = Stepper::new(self.layout.config.step_control(steps));
-            let layout = &self.layout;
-            records.extend(stepper.advance(&mut self.model, &mut solver, t_end, |m, rec| observe(m, layout.outputs(m), rec))?);
-        }
-        Ok(records)
+    pub fn run(&mut self, observe: impl FnMut(&Model, SlidingBlockOutputs, &IncrementRecord)) -> Result<Vec<IncrementRecord>, SolverError> {
+        let c = &self.layout.config;
+        let mut solver = NewtonSolver::new(c.newton.clone());
+        let phases = [(1.0, c.step_control(c.load_steps)), (2.0, c.step_control(c.slide_steps))];
+        let layout = &self.layout;
+        super::run_phases(&mut self.model, &mut solver, &phases, |m| layout.outputs(m), observe)
     }
 
     pub fn outputs(&self) -> SlidingBlockOutputs {
