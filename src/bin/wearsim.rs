@@ -351,7 +351,7 @@ fn run_draw_bead(dir: &std::path::Path, overrides: &[String]) -> Result<(), Stri
         }
         rows.push(row);
         if snapshots.iter().any(|t| (o.time - t).abs() < 1e-9) {
-            maps.push((o.time, o.rollers.clone().map(|states| states.iter().map(|s| s.wear).collect())));
+            maps.push((o.time, o.rollers.each_ref().map(|states| states.iter().map(|s| s.wear).collect())));
         }
         if increments % 10 == 0 {
             if let Err(e) = pvd.write_step(o.time, m, &[]) {
