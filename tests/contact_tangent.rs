@@ -1,5 +1,7 @@
 //! The assembled tangent of a model with contact between two deformable bodies (slave nodes on
-//! a deformable master surface) against central differences of the assembled residual.
+//! a deformable master surface), and with a rigid roller whose translation and rotation are free
+//! coordinates, against central differences of the assembled residual; and the statics of the
+//! free roller (force control carries its load, a free roller rolls).
 
 use nalgebra::Vector2;
 use wearsim::contact::{ContactDiscretization, ContactPair, ContactParameters, FrictionLaw, MasterSurface, NodeRef, SlaveNode};
@@ -123,4 +125,105 @@ fn newton_converges_quadratically_with_mortar_contact_while_sliding() {
         }
     }
     assert!(checked >= 3, "too few increments showed an asymptotic pair: {checked}");
+}
+
+/// A strip (bottom held) under a full rigid roller of radius 4 (slave, 96 segments) pressed down by
+/// a force (its y a free coordinate) and dragged in x, turning freely or not.
+fn roller_on_strip(free_rotation: bool, discretization: ContactDiscretization) -> (Model, usize) {
+    use wearsim::contact::{FreeCoordinate, ProfilePiece, RigidMotion, RigidTool};
+    let mesh = Mesh::rectangle(Vector2::new(0.0, 0.0), 8.0, 1.0, 32, 2, Spacing::Uniform, Spacing::Uniform).unwrap();
+    let bcs = vec![Dirichlet::fixed(&mesh.node_sets["bottom"], 0), Dirichlet::fixed(&mesh.node_sets["bottom"], 1)];
+    let top = mesh.edge_sets["top"].clone();
+    let mut model = Model::new(mesh, J2Plasticity::default(), Formulation::MixedQ1P0, bcs, vec![], vec![]).unwrap();
+    let (r, centre) = (4.0, [3.0, 5.0]);
+    let circle = ProfilePiece::Arc { center: centre, radius: r, start_deg: -90.0, end_deg: 270.0, segments: 96 };
+    let drag = RigidMotion { displacement: [0.8, 0.0], amplitude: Amplitude::Table { points: vec![[0.0, 0.0], [1.0, 0.0], [2.0, 1.0]] } };
+    let press = Amplitude::Table { points: vec![[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]] };
+    let mut free = vec![FreeCoordinate::Translation { component: 1, force: -800.0, amplitude: press }];
+    if free_rotation {
+        free.push(FreeCoordinate::Rotation { pivot: centre, radius: r });
+    }
+    let tool = RigidTool::closed_profile("roller", &[circle], drag).unwrap().with_free_coordinates(free).unwrap();
+    let tributary = tool.tributary_lengths();
+    let edges: Vec<[NodeRef; 2]> = tool.segments.iter().map(|[a, b]| [NodeRef::Rigid { tool: 0, node: *a }, NodeRef::Rigid { tool: 0, node: *b }]).collect();
+    let id = model.add_rigid_tool(tool);
+    let slaves = tributary.iter().enumerate().map(|(i, a)| SlaveNode { node: NodeRef::Rigid { tool: id, node: i }, area: *a }).collect();
+    let master = MasterSurface::new(top.iter().map(|[a, b]| [NodeRef::Mesh(*a), NodeRef::Mesh(*b)]).collect());
+    let params = ContactParameters {
+        penalty_normal: 1e6,
+        penalty_tangential: 2e5,
+        friction: FrictionLaw { mu0: 0.15, alpha_coefficients: [-2e-3, 0.0, 0.0, 0.0, 0.0], omega: 1.0, ..Default::default() },
+        search_radius: 0.5,
+        discretization,
+        ..Default::default()
+    };
+    let pair = ContactPair::new("roller_on_strip", slaves, master, params, |n| model.node_position(n)).unwrap().with_slave_surface(&edges).unwrap();
+    model.add_contact(pair).unwrap();
+    (model, id)
+}
+
+#[test]
+fn assembled_tangent_with_free_rigid_tool_coordinates_matches_central_differences() {
+    // The free coordinates' rows and columns (force-controlled translation, free rotation) are
+    // chained from the contact forces on the tool's nodes, with the rotation's second
+    // derivative: the whole assembled tangent against central differences, 1e-6 relative to
+    // the largest entry as above, at a trial state inside the dragging increment (t = 1.03; at
+    // 1.05 the mortar case with rotation lies on a non-smooth point of the integrals: central
+    // differences disagree there in strip-strip entries that involve no free coordinate).
+    for discretization in [ContactDiscretization::NodeToSegment, ContactDiscretization::Mortar] {
+        for free_rotation in [false, true] {
+            let (mut model, tool) = roller_on_strip(free_rotation, discretization);
+            // The step cap lets the contact engage before the force-controlled roller moves far.
+            let mut solver = NewtonSolver::new(NewtonSettings { max_iterations: 40, max_step: Some(0.01), ..Default::default() });
+            let control = StepControl { initial_increment: 0.25, max_increment: 0.25, min_increment: 1e-4, ..Default::default() };
+            Stepper::new(control).advance(&mut model, &mut solver, 1.0, |_, _| {}).unwrap();
+            let q = model.tool_coordinates(tool).to_vec();
+            let mut x = Vec::new();
+            model.begin_increment(1.03, &mut x).unwrap();
+            let mut probe = NewtonSolver::new(NewtonSettings { max_iterations: 2, ..Default::default() });
+            let _ = probe.solve(&mut model, &mut x);
+            let states = model.contacts()[0].trial_states();
+            let closed = states.iter().filter(|s| s.status != wearsim::contact::ContactStatus::Open).count();
+            let err = tangent_error(&mut model, 1.03, &x);
+            println!("{discretization:?}, free rotation {free_rotation}: pressed to {q:?}, {closed} nodes in contact, tangent error {err:.2e}");
+            // Pressed 800 N/mm into the strip: the roller went down by more than the penetration.
+            assert!(q[0] < -1e-4 && closed >= 3, "q {q:?}, {closed} closed");
+            assert!(err < 1e-6, "{discretization:?}, rotation {free_rotation}: relative tangent error {err}");
+        }
+    }
+}
+
+/// Presses the roller (t = 1) and drags it 0.8 mm (t = 2); returns the contact force on it, its
+/// free coordinates and their residuals, and the largest slip of its nodes at the end.
+fn press_and_drag(free_rotation: bool) -> (Vector2<f64>, Vec<f64>, Vec<f64>, f64) {
+    let (mut model, tool) = roller_on_strip(free_rotation, ContactDiscretization::NodeToSegment);
+    let mut solver = NewtonSolver::new(NewtonSettings { max_iterations: 40, max_step: Some(0.01), ..Default::default() });
+    let control = StepControl { initial_increment: 0.05, max_increment: 0.05, min_increment: 1e-5, ..Default::default() };
+    Stepper::new(control).advance(&mut model, &mut solver, 2.0, |_, _| {}).unwrap();
+    let slip = model.contact_states(0).iter().map(|s| s.slip).fold(0.0, f64::max);
+    (model.state().tool_forces[tool], model.tool_coordinates(tool).to_vec(), model.tool_coordinate_residuals(tool).to_vec(), slip)
+}
+
+#[test]
+fn force_controlled_roller_carries_its_load_and_a_free_roller_rolls() {
+    // Statics of a rigid body: the strip's contact force on the force-controlled roller equals
+    // the applied 800 N/mm (Newton's tolerance is 1e-6 of the force scale; the holding spring
+    // adds 2e-4 N/mm per mm of travel, so 1e-5 relative holds). Dragged 0.8 mm with its rotation
+    // locked, its nodes slide by about the drag; turning freely (zero moment: its residual below
+    // 1e-4 N/mm) it rolls: its nodes slip by less than 5 % of the drag, and the turn is the drag
+    // within 10 % (at 800 N/mm the contact is fully plastic and a bow wave of strip material
+    // runs ahead of the roller, carrying the surface forward: measured 0.746 mm of arc, turning
+    // clockwise). What resists the free roller is ploughing (the tilted normals of the bow
+    // wave), less than the locked roller's friction and ploughing together.
+    let (sliding, q_sliding, _, slip_sliding) = press_and_drag(false);
+    let (rolling, q_rolling, r_rolling, slip_rolling) = press_and_drag(true);
+    println!("locked: F {sliding:?}, q {q_sliding:?}, largest slip {slip_sliding:.4}; free: F {rolling:?}, q {q_rolling:?}, residuals {r_rolling:?}, largest slip {slip_rolling:.4}");
+    for f in [sliding, rolling] {
+        assert!((f.y - 800.0).abs() < 800.0 * 1e-5, "contact force {f:?}");
+    }
+    assert!(slip_sliding > 0.6 * 0.8, "locked roller slid {slip_sliding} mm");
+    assert!(slip_rolling < 0.05 * 0.8, "free roller slid {slip_rolling} mm");
+    assert!((q_rolling[1] + 0.8).abs() < 0.8 * 0.1, "turn {} mm of arc for 0.8 mm of drag", q_rolling[1]);
+    assert!(r_rolling[1].abs() < 1e-4, "moment residual {r_rolling:?}");
+    assert!(rolling.x.abs() < sliding.x.abs(), "rolling {rolling:?} against sliding {sliding:?}");
 }

@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
+use wearsim::contact::NodeRef;
 use wearsim::model::Model;
 use wearsim::output::plot::{line_plot, mesh_plot, Series};
 use wearsim::output::{CsvHistory, PvdSeries};
@@ -134,11 +135,15 @@ fn deformed_mesh(m: &Model) -> DeformedMesh {
         (x.x, x.y)
     })).collect();
     let eps_p = m.points().iter().map(|p| p.iter().map(|g| g.eps_p).sum::<f64>() / 4.0).collect();
-    let t = m.state().time;
-    let tools = m.rigid_tools.iter().map(|tool| (0..tool.nodes.len()).map(|k| {
-        let x = tool.position(k, t);
-        (x.x, x.y)
-    }).collect()).collect();
+    // Each tool as the chain of its segments' start nodes and the last end (a closed roller
+    // ends where it starts).
+    let tools = m.rigid_tools.iter().enumerate().map(|(i, tool)| {
+        let chain = tool.segments.iter().map(|s| s[0]).chain(tool.segments.last().map(|s| s[1]));
+        chain.map(|k| {
+            let x = m.node_position(NodeRef::Rigid { tool: i, node: k });
+            (x.x, x.y)
+        }).collect()
+    }).collect();
     DeformedMesh { quads, eps_p, tools }
 }
 
@@ -242,8 +247,8 @@ fn run_bending_under_tension(dir: &std::path::Path, overrides: &[String]) -> Res
     let mut die_pvd = PvdSeries::new(dir, "die").map_err(|e| e.to_string())?;
     // The die's slave nodes are its tool nodes, in order.
     let die_tool = match but.model.contacts()[but.layout.die_pair].slaves[0].node {
-        wearsim::contact::NodeRef::Rigid { tool, .. } => tool,
-        wearsim::contact::NodeRef::Mesh(_) => return Err("the die pair's slaves are not a rigid tool".into()),
+        NodeRef::Rigid { tool, .. } => tool,
+        NodeRef::Mesh(_) => return Err("the die pair's slaves are not a rigid tool".into()),
     };
     // A VTU about every 1 mm of pull (and at the end of phase 1).
     let every = (config.pull_steps as f64 / config.pull_distance.max(1e-9)).ceil().max(1.0) as usize;
@@ -279,7 +284,7 @@ fn run_bending_under_tension(dir: &std::path::Path, overrides: &[String]) -> Res
             // The die surface with its contact pressure, slip and wear.
             let die = &m.rigid_tools[die_tool];
             let nodes: Vec<(f64, f64)> = (0..die.nodes.len()).map(|k| {
-                let x = die.position(k, m.state().time);
+                let x = m.node_position(NodeRef::Rigid { tool: die_tool, node: k });
                 (x.x, x.y)
             }).collect();
             let field = |f: fn(&wearsim::contact::ContactPointState) -> f64| o.die.iter().map(f).collect::<Vec<f64>>();

@@ -6,16 +6,20 @@ use super::surface::NodeRef;
 
 /// Forces on `nodes` (x and y of each) and their Jacobian d forces / d x, row-major. A node may
 /// appear twice (a missing neighbour repeats a segment's node) with zero entries in its slot.
+/// The coordinates of rigid-tool nodes have no dof; when their tool has free coordinates, the
+/// model appends those as `generalized` dofs after the nodes' coordinates (forces = generalized
+/// forces, Jacobian extended by the chain rule).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ContactContribution {
     pub nodes: Vec<NodeRef>,
     pub forces: Vec<f64>,
     pub jacobian: Vec<f64>,
+    pub generalized: Vec<usize>,
 }
 
 impl ContactContribution {
     pub fn coordinates(&self) -> usize {
-        2 * self.nodes.len()
+        2 * self.nodes.len() + self.generalized.len()
     }
 
     /// Jacobian entry (row i, column j) in coordinates.
@@ -25,6 +29,9 @@ impl ContactContribution {
 
     /// Global dof of coordinate k (none for a rigid-tool node).
     pub fn dof(&self, k: usize) -> Option<usize> {
+        if k >= 2 * self.nodes.len() {
+            return Some(self.generalized[k - 2 * self.nodes.len()]);
+        }
         match self.nodes[k / 2] {
             NodeRef::Mesh(i) => Some(2 * i + k % 2),
             NodeRef::Rigid { .. } => None,
@@ -53,6 +60,7 @@ impl ContactBuffer {
         self.len += 1;
         c.nodes.clear();
         c.nodes.extend_from_slice(nodes);
+        c.generalized.clear();
         let n = 2 * nodes.len();
         c.forces.clear();
         c.forces.resize(n, 0.0);
@@ -63,6 +71,10 @@ impl ContactBuffer {
 
     pub fn iter(&self) -> impl Iterator<Item = &ContactContribution> {
         self.items[..self.len].iter()
+    }
+
+    pub fn iter_mut(&mut self) -> impl Iterator<Item = &mut ContactContribution> {
+        self.items[..self.len].iter_mut()
     }
 
     pub fn len(&self) -> usize {

@@ -274,6 +274,9 @@ impl ContactPair {
             // A side without dofs is one rigid tool (slave or master surface): its resultant
             // goes on its first slot.
             let (slave_rigid, master_rigid) = (Some(SLOT_A), Some(4));
+            // A tool with free coordinates needs its own derivatives (a rotation is not a
+            // translation): all coordinates seeded, as between two deformable bodies.
+            let (slave_free, master_free) = if self.rigid_derivatives { (true, true) } else { (slave_free, master_free) };
             let d = match (slave_free, master_free, topology.smooth_master) {
                 (false, false, _) => continue,
                 (false, true, false) => segment_derivatives::<4, 10>(MASTER_FREE, slave_rigid, &x, &u, &un, t, weights, with_tangent),

@@ -158,6 +158,9 @@ pub struct ContactPair {
     pub(super) grid: SegmentGrid,
     pub(super) ends: Vec<[Vector2<f64>; 2]>,
     pub(super) mortar: super::mortar_pair::MortarScratch,
+    /// Mortar: differentiate the rigid tools' coordinates too (set when a tool of the pair has
+    /// free coordinates; otherwise only their translation resultant is kept, which is cheaper).
+    pub(super) rigid_derivatives: bool,
 }
 
 impl ContactPair {
@@ -181,6 +184,7 @@ impl ContactPair {
             slave_segments: Vec::new(),
             slave_neighbours: Vec::new(),
             mortar: Default::default(),
+            rigid_derivatives: false,
         };
         // The search structures are built once here so that `closest` works before the first
         // evaluation too.
@@ -258,6 +262,12 @@ impl ContactPair {
 
     pub fn states(&self) -> &[ContactPointState] {
         &self.committed
+    }
+
+    /// Whether the contact forces must be differentiated with respect to the rigid tools'
+    /// node coordinates (a tool of the pair has free coordinates).
+    pub fn set_rigid_derivatives(&mut self, on: bool) {
+        self.rigid_derivatives = on;
     }
 
     pub fn set_states(&mut self, states: Vec<ContactPointState>, lengths: Vec<f64>) -> Result<(), String> {

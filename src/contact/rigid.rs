@@ -38,6 +38,22 @@ pub struct RigidMotion {
     pub amplitude: Amplitude,
 }
 
+/// A coordinate of a rigid tool left to equilibrium instead of prescribed: a degree of freedom
+/// of the model, on top of the prescribed `RigidMotion`, balanced by the contact forces and an
+/// applied load.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case")]
+pub enum FreeCoordinate {
+    /// Translation along `component` (0 x, 1 y) [mm] under the applied force `force`·a(t)
+    /// [N/mm]: force control of the tool in that direction.
+    Translation { component: usize, force: f64, amplitude: Amplitude },
+    /// Rotation about `pivot` (a reference position, carried along by the tool's translation)
+    /// under zero moment: a roller that turns freely. The coordinate is the turn as arc length at
+    /// `radius`, θ·radius [mm], counter-clockwise positive, so that it has the units (and the
+    /// Newton step cap) of the displacements.
+    Rotation { pivot: [f64; 2], radius: f64 },
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct RigidTool {
     pub name: String,
@@ -46,6 +62,8 @@ pub struct RigidTool {
     /// Consecutive node pairs of the sampled profile.
     pub segments: Vec<[usize; 2]>,
     pub motion: RigidMotion,
+    /// Coordinates solved for (empty: the tool's motion is fully prescribed).
+    pub free: Vec<FreeCoordinate>,
 }
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -62,7 +80,49 @@ impl RigidTool {
         }
         motion.amplitude.validate().map_err(|e| RigidToolError(name.into(), e))?;
         let segments = (0..points.len() - 1).map(|i| [i, i + 1]).collect();
-        Ok(RigidTool { name: name.into(), nodes: points, segments, motion })
+        Ok(RigidTool { name: name.into(), nodes: points, segments, motion, free: Vec::new() })
+    }
+
+    /// A closed profile: the last point, which coincides with the first (within 1e-9 mm), is
+    /// dropped and the last segment ends at node 0 (a full roller).
+    pub fn closed_profile(name: &str, pieces: &[ProfilePiece], motion: RigidMotion) -> Result<Self, RigidToolError> {
+        let mut tool = RigidTool::from_profile(name, pieces, motion)?;
+        let n = tool.nodes.len();
+        if n < 4 || (tool.nodes[n - 1] - tool.nodes[0]).norm() > 1e-9 {
+            return Err(RigidToolError(name.into(), "a closed profile must end where it starts and have at least three segments".into()));
+        }
+        tool.nodes.pop();
+        tool.segments.last_mut().expect("three segments")[1] = 0;
+        Ok(tool)
+    }
+
+    /// Leaves `free` coordinates to equilibrium: at most one translation per component and one
+    /// rotation.
+    pub fn with_free_coordinates(mut self, free: Vec<FreeCoordinate>) -> Result<Self, RigidToolError> {
+        let err = |m: &str| Err(RigidToolError(self.name.clone(), m.into()));
+        let mut seen = [false; 3];
+        for c in &free {
+            let slot = match c {
+                FreeCoordinate::Translation { component, force, amplitude } => {
+                    if *component > 1 || !force.is_finite() {
+                        return err("a free translation needs component 0 or 1 and a finite force");
+                    }
+                    amplitude.validate().map_err(|e| RigidToolError(self.name.clone(), e))?;
+                    *component
+                }
+                FreeCoordinate::Rotation { pivot, radius } => {
+                    if !(pivot.iter().all(|v| v.is_finite()) && radius.is_finite() && *radius > 0.0) {
+                        return err("a free rotation needs a finite pivot and a radius > 0");
+                    }
+                    2
+                }
+            };
+            if std::mem::replace(&mut seen[slot], true) {
+                return err("a coordinate is free twice");
+            }
+        }
+        self.free = free;
+        Ok(self)
     }
 
     /// Pieces are joined end to start (a gap of more than 1e-9 mm is an error).
@@ -86,8 +146,49 @@ impl RigidTool {
         Vector2::from(self.motion.displacement) * self.motion.amplitude.at(t)
     }
 
-    pub fn position(&self, node: usize, t: f64) -> Vector2<f64> {
-        self.nodes[node] + self.displacement(t)
+    /// Position of `node` at time `t` with the free coordinates at `q` (one value per entry of
+    /// `free`).
+    pub fn position(&self, node: usize, t: f64, q: &[f64]) -> Vector2<f64> {
+        let x = self.nodes[node];
+        let mut p = x + self.displacement(t);
+        for (c, v) in self.free.iter().zip(q) {
+            match c {
+                FreeCoordinate::Translation { component, .. } => p[*component] += v,
+                FreeCoordinate::Rotation { pivot, radius } => {
+                    let arm = x - Vector2::from(*pivot);
+                    p += rotate(arm, v / radius) - arm;
+                }
+            }
+        }
+        p
+    }
+
+    /// ∂x/∂q_k of `node` at `q`.
+    pub fn position_derivative(&self, node: usize, k: usize, q: &[f64]) -> Vector2<f64> {
+        match &self.free[k] {
+            FreeCoordinate::Translation { component, .. } => Vector2::ith(*component, 1.0),
+            FreeCoordinate::Rotation { pivot, radius } => {
+                let r = rotate(self.nodes[node] - Vector2::from(*pivot), q[k] / radius);
+                Vector2::new(-r.y, r.x) / *radius
+            }
+        }
+    }
+
+    /// ∂²x/∂q_k∂q_l of `node` at `q` (only the rotation's own is not zero).
+    pub fn position_second_derivative(&self, node: usize, k: usize, l: usize, q: &[f64]) -> Vector2<f64> {
+        match &self.free[k] {
+            FreeCoordinate::Rotation { pivot, radius } if k == l => -rotate(self.nodes[node] - Vector2::from(*pivot), q[k] / radius) / (radius * radius),
+            _ => Vector2::zeros(),
+        }
+    }
+
+    /// The load applied on free coordinate k at time t: the force of a free translation, zero
+    /// (no moment) for a rotation [N/mm].
+    pub fn applied_load(&self, k: usize, t: f64) -> f64 {
+        match &self.free[k] {
+            FreeCoordinate::Translation { force, amplitude, .. } => force * amplitude.at(t),
+            FreeCoordinate::Rotation { .. } => 0.0,
+        }
     }
 
     /// Half the length of the segments adjacent to each node (the tributary length of a node
@@ -101,6 +202,11 @@ impl RigidTool {
         }
         a
     }
+}
+
+fn rotate(v: Vector2<f64>, angle: f64) -> Vector2<f64> {
+    let (s, c) = angle.sin_cos();
+    Vector2::new(c * v.x - s * v.y, s * v.x + c * v.y)
 }
 
 #[cfg(test)]
@@ -121,5 +227,45 @@ mod tests {
         let chord = 2.0 * 5.0 * (std::f64::consts::FRAC_PI_4 / 10.0).sin() * 10.0;
         assert!((total - (20.0 + chord)).abs() < 1e-12);
         assert!(RigidTool::from_profile("bad", &[pieces[1].clone(), pieces[0].clone()], RigidMotion::default()).is_err());
+    }
+
+    #[test]
+    fn position_derivatives_of_free_coordinates_match_central_differences() {
+        // A full roller of radius 5 about (1, 2), free in y (force control) and in rotation.
+        let circle = ProfilePiece::Arc { center: [1.0, 2.0], radius: 5.0, start_deg: 0.0, end_deg: 360.0, segments: 12 };
+        let motion = RigidMotion { displacement: [0.5, -1.0], amplitude: Amplitude::Ramp };
+        let free = vec![
+            FreeCoordinate::Translation { component: 1, force: -3.0, amplitude: Amplitude::Ramp },
+            FreeCoordinate::Rotation { pivot: [1.0, 2.0], radius: 5.0 },
+        ];
+        let tool = RigidTool::closed_profile("roller", &[circle], motion).unwrap().with_free_coordinates(free).unwrap();
+        assert_eq!((tool.nodes.len(), tool.segments.last().unwrap()[1]), (12, 0));
+        let (t, q) = (0.3, [0.2, 1.7]);
+        // A rigid motion: every node keeps its distance to the moving pivot.
+        let pivot = Vector2::new(1.0, 2.0) + Vector2::new(0.15, -0.3 + 0.2);
+        assert!(tool.nodes.iter().enumerate().all(|(i, _)| ((tool.position(i, t, &q) - pivot).norm() - 5.0).abs() < 1e-12));
+        let h = 1e-6;
+        for node in [0, 5] {
+            for k in 0..2 {
+                let (mut qp, mut qm) = (q, q);
+                qp[k] += h;
+                qm[k] -= h;
+                let fd = (tool.position(node, t, &qp) - tool.position(node, t, &qm)) / (2.0 * h);
+                // Central differences: error O(h²) ~ 1e-12, plus round-off 1e-16/h ~ 1e-10.
+                assert!((fd - tool.position_derivative(node, k, &q)).norm() < 1e-9);
+                for l in 0..2 {
+                    let fd2 = (tool.position_derivative(node, k, &qp_at(q, l, h)) - tool.position_derivative(node, k, &qp_at(q, l, -h))) / (2.0 * h);
+                    assert!((fd2 - tool.position_second_derivative(node, k, l, &q)).norm() < 1e-9);
+                }
+            }
+        }
+        assert_eq!(tool.applied_load(0, 0.5), -1.5);
+        let twice = vec![FreeCoordinate::Rotation { pivot: [0.0; 2], radius: 1.0 }; 2];
+        assert!(tool.clone().with_free_coordinates(twice).is_err());
+    }
+
+    fn qp_at(mut q: [f64; 2], k: usize, h: f64) -> [f64; 2] {
+        q[k] += h;
+        q
     }
 }

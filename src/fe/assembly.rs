@@ -26,6 +26,13 @@ impl DofMap {
         self.constrained.len()
     }
 
+    /// Appends `count` free dofs (e.g. a rigid tool's free coordinates) after the nodes' ones.
+    pub fn push_free(&mut self, count: usize) -> std::ops::Range<usize> {
+        let start = self.constrained.len();
+        self.constrained.resize(start + count, false);
+        start..start + count
+    }
+
     pub fn is_constrained(&self, dof: usize) -> bool {
         self.constrained[dof]
     }

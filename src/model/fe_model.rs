@@ -27,7 +27,8 @@ pub struct PointResult {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ModelState {
     pub time: f64,
-    /// Nodal displacements, dof = 2·node + component.
+    /// Nodal displacements, dof = 2·node + component, followed by the rigid tools' free
+    /// coordinates (`Model::tool_coordinates`).
     pub displacement: Vec<f64>,
     pub history: Vec<[PlasticState; 4]>,
     /// Internal minus external force on every dof: the reactions on the constrained ones.
@@ -47,6 +48,12 @@ pub struct ModelState {
     pub coupling_blocks: Vec<Vec<usize>>,
 }
 
+/// Stiffness of the spring that holds each free coordinate of a rigid tool to its committed
+/// value, relative to the constraint rows' E·(1 mm): without it a free roller out of contact has
+/// an empty row. Its force, 2e-4 N/mm per mm of the increment's motion for steel, stays well
+/// below the Newton tolerance (1e-6 of forces of 1..100 N/mm), so equilibrium is unchanged.
+const FREE_COORDINATE_STIFFNESS: f64 = 1e-9;
+
 #[derive(Clone, Debug)]
 pub struct Model {
     pub mesh: Mesh,
@@ -57,6 +64,9 @@ pub struct Model {
     pressures: Vec<EdgePressure>,
     geometry: Vec<Q4Geometry>,
     pub rigid_tools: Vec<RigidTool>,
+    /// First global dof of each rigid tool's free coordinates (none free: the end of the dofs
+    /// when it was added, and an empty range).
+    tool_dof_start: Vec<usize>,
     contacts: Vec<ContactPair>,
     dofs: DofMap,
     /// Static blocks (elements, pressure edges, constraint rows) followed by the contact
@@ -176,6 +186,7 @@ impl Model {
             pattern_version: 0,
             pressure_block_start,
             rigid_tools: Vec::new(),
+            tool_dof_start: Vec::new(),
             contacts: Vec::new(),
             contact_buffer: ContactBuffer::default(),
             contact_positions: Vec::new(),
@@ -205,15 +216,46 @@ impl Model {
         Ok(())
     }
 
-    /// Adds a rigid tool; returns its index for `NodeRef::Rigid`.
+    /// Adds a rigid tool; returns its index for `NodeRef::Rigid`. Its free coordinates become
+    /// dofs after all the existing ones, starting at 0.
     pub fn add_rigid_tool(&mut self, tool: RigidTool) -> usize {
+        let dofs = self.dofs.push_free(tool.free.len());
+        self.tool_dof_start.push(dofs.start);
+        if !dofs.is_empty() {
+            for v in [&mut self.committed.displacement, &mut self.committed.residual, &mut self.trial_u, &mut self.trial_residual, &mut self.prescribed] {
+                v.resize(dofs.end, 0.0);
+            }
+            // Each free coordinate's diagonal, so that its row exists while no contact touches
+            // the tool (see `FREE_COORDINATE_STIFFNESS`).
+            let at = self.blocks.len() - self.committed.coupling_blocks.len();
+            self.blocks.splice(at..at, dofs.map(|d| Block { rows: vec![Some(d)], cols: vec![d] }));
+            self.rebuild_pattern();
+        }
         self.rigid_tools.push(tool);
         self.committed.tool_forces.push(Vector2::zeros());
         self.trial_tool_forces.push(Vector2::zeros());
         self.rigid_tools.len() - 1
     }
 
-    pub fn add_contact(&mut self, pair: ContactPair) -> Result<usize, ProblemError> {
+    /// Global dofs of tool k's free coordinates.
+    fn tool_dofs(&self, tool: usize) -> std::ops::Range<usize> {
+        let start = self.tool_dof_start[tool];
+        start..start + self.rigid_tools[tool].free.len()
+    }
+
+    /// Committed values of tool k's free coordinates (order of `RigidTool::free`) [mm].
+    pub fn tool_coordinates(&self, tool: usize) -> &[f64] {
+        &self.committed.displacement[self.tool_dofs(tool)]
+    }
+
+    /// Committed residual of tool k's free coordinates: the applied load minus the contact's
+    /// generalized force, i.e. what equilibrium leaves unbalanced (the moment on a free
+    /// roller over its radius) [N/mm].
+    pub fn tool_coordinate_residuals(&self, tool: usize) -> &[f64] {
+        &self.committed.residual[self.tool_dofs(tool)]
+    }
+
+    pub fn add_contact(&mut self, mut pair: ContactPair) -> Result<usize, ProblemError> {
         let valid = |n: &NodeRef| match *n {
             NodeRef::Mesh(i) => i < self.mesh.nodes.len(),
             NodeRef::Rigid { tool, node } => tool < self.rigid_tools.len() && node < self.rigid_tools[tool].nodes.len(),
@@ -221,15 +263,22 @@ impl Model {
         if !pair.slaves.iter().all(|s| valid(&s.node)) || !pair.master.nodes().all(|n| valid(&n)) {
             return Err(ProblemError::Other(format!("contact pair '{}' refers to unknown nodes", pair.name)));
         }
+        let moves_freely = |n: NodeRef| matches!(n, NodeRef::Rigid { tool, .. } if !self.rigid_tools[tool].free.is_empty());
+        pair.set_rigid_derivatives(pair.slaves.iter().any(|s| moves_freely(s.node)) || pair.master.nodes().any(moves_freely));
         // The couplings a rigid tool's contact can reach go in as static blocks, ahead of the
         // ones added as contact appears (see `ContactPair::coupling_windows`).
         let windows = pair.coupling_windows();
         if !windows.is_empty() {
             let at = self.blocks.len() - self.committed.coupling_blocks.len();
+            // A slave tool's free coordinates couple with every window it can reach.
+            let mut tools: Vec<usize> = pair.slaves.iter().filter_map(|s| if let NodeRef::Rigid { tool, .. } = s.node { Some(tool) } else { None }).collect();
+            tools.dedup();
+            let tool_dofs: Vec<usize> = tools.iter().flat_map(|t| self.tool_dofs(*t)).collect();
             let reserved: Vec<Block> = windows
                 .iter()
                 .map(|nodes| {
-                    let cols: Vec<usize> = nodes.iter().filter_map(|n| if let NodeRef::Mesh(i) = n { Some(*i) } else { None }).flat_map(|i| [2 * i, 2 * i + 1]).collect();
+                    let mut cols: Vec<usize> = nodes.iter().filter_map(|n| if let NodeRef::Mesh(i) = n { Some(*i) } else { None }).flat_map(|i| [2 * i, 2 * i + 1]).collect();
+                    cols.extend_from_slice(&tool_dofs);
                     Block { rows: cols.iter().map(|d| self.dofs.row(*d)).collect(), cols }
                 })
                 .collect();
@@ -252,9 +301,12 @@ impl Model {
         self.contact_positions.resize(start + n * n, usize::MAX);
         let mut complete = true;
         // A node's two rows, one column: a block adds both rows of a node, so the second row
-        // sits right after the first in the column and one search finds both.
-        for node in 0..n / 2 {
-            let rows = [2 * node, 2 * node + 1].map(|i| c.dof(i).and_then(|d| self.dofs.row(d)));
+        // sits right after the first in the column and one search finds both. The generalized
+        // coordinates after the nodes go one row at a time.
+        let node_coords = 2 * c.nodes.len();
+        for first in (0..node_coords).step_by(2).chain(node_coords..n) {
+            let local = if first < node_coords { [Some(first), Some(first + 1)] } else { [Some(first), None] };
+            let rows = local.map(|i| i.and_then(|i| c.dof(i)).and_then(|d| self.dofs.row(d)));
             if rows == [None, None] {
                 continue;
             }
@@ -264,7 +316,7 @@ impl Model {
                 for (i, (row, p)) in rows.iter().zip([p0, p1]).enumerate() {
                     if row.is_some() {
                         complete &= p.is_some();
-                        self.contact_positions[start + (2 * node + i) * n + j] = p.unwrap_or(usize::MAX);
+                        self.contact_positions[start + (first + i) * n + j] = p.unwrap_or(usize::MAX);
                     }
                 }
             }
@@ -289,7 +341,7 @@ impl Model {
     pub fn node_position(&self, n: NodeRef) -> Vector2<f64> {
         match n {
             NodeRef::Mesh(i) => self.current_position(i),
-            NodeRef::Rigid { tool, node } => self.rigid_tools[tool].position(node, self.committed.time),
+            NodeRef::Rigid { tool, node } => self.rigid_tools[tool].position(node, self.committed.time, self.tool_coordinates(tool)),
         }
     }
 
@@ -452,6 +504,29 @@ impl NonlinearProblem for Model {
             }
         }
 
+        // The rigid tools' free coordinates: the applied load, and a spring to the committed value
+        // that keeps the row regular while no contact holds the tool.
+        let spring = FREE_COORDINATE_STIFFNESS * self.constraint_stiffness;
+        for (tool, start) in self.tool_dof_start.iter().enumerate() {
+            for k in 0..self.rigid_tools[tool].free.len() {
+                let d = start + k;
+                let load = self.rigid_tools[tool].applied_load(k, t);
+                let travel = x[d] - self.committed.displacement[d];
+                // A tool pushed by a load that no contact holds runs off until the spring holds
+                // it: refuse such a state (the solver cuts back) instead of converging to it.
+                if travel.abs() > 1.0 + 1e-3 * load.abs() / spring {
+                    let name = &self.rigid_tools[tool].name;
+                    return Err(ProblemError::Other(format!("rigid tool '{name}': free coordinate {k} moved {travel:.3e} mm in one increment; its load {load:.3e} N/mm is not held by any contact")));
+                }
+                self.trial_residual[d] += spring * travel - load;
+                external_sq += load * load;
+                if with_tangent {
+                    let p = self.pattern.position(d, d).expect("free coordinates have their diagonal in the pattern");
+                    self.tangent_values[p] += spring;
+                }
+            }
+        }
+
         let k = self.constraint_stiffness;
         for (d, r) in residual.iter_mut().enumerate() {
             *r = if self.dofs.is_constrained(d) { k * (x[d] - self.prescribed[d]) } else { self.trial_residual[d] };
@@ -479,9 +554,85 @@ impl Model {
             }
             NodeRef::Rigid { tool, node } => {
                 let t = &self.rigid_tools[tool];
-                (t.nodes[node], t.displacement(self.trial_time), t.displacement(self.committed.time))
+                let dofs = self.tool_dofs(tool);
+                let x = t.nodes[node];
+                let trial = t.position(node, self.trial_time, &self.trial_u[dofs.clone()]);
+                let committed = t.position(node, self.committed.time, &self.committed.displacement[dofs]);
+                (x, trial - x, committed - x)
             }
         }
+    }
+
+    /// Appends to `c` the free coordinates of the rigid tools among its nodes: the generalized
+    /// forces Q_a = Σ_i (∂x_i/∂q_a)·f_i and their Jacobian by the chain rule,
+    /// dQ_a/dq_b = Gᵀ J G + Σ_i f_i·∂²x_i/∂q_a∂q_b, with the couplings GᵀJ and JG to the
+    /// other coordinates (G = ∂x/∂q of the tools' nodes, J = d forces / d x).
+    fn append_free_coordinates(&self, c: &mut ContactContribution) {
+        let mut coords: Vec<(usize, usize)> = Vec::new();
+        for n in &c.nodes {
+            if let NodeRef::Rigid { tool, .. } = *n {
+                if !coords.iter().any(|(t, _)| *t == tool) {
+                    coords.extend((0..self.rigid_tools[tool].free.len()).map(|k| (tool, k)));
+                }
+            }
+        }
+        if coords.is_empty() {
+            return;
+        }
+        let (n, m) = (2 * c.nodes.len(), coords.len());
+        let q = |tool: usize| &self.trial_u[self.tool_dofs(tool)];
+        let mut g = vec![0.0; n * m];
+        for (a, (tool, k)) in coords.iter().enumerate() {
+            for (i, node) in c.nodes.iter().enumerate() {
+                if let NodeRef::Rigid { tool: t, node: j } = *node {
+                    if t == *tool {
+                        let d = self.rigid_tools[t].position_derivative(j, *k, q(t));
+                        g[2 * i * m + a] = d.x;
+                        g[(2 * i + 1) * m + a] = d.y;
+                    }
+                }
+            }
+        }
+        let nn = n + m;
+        let (f, jac) = (&c.forces, &c.jacobian);
+        let mut forces = vec![0.0; nn];
+        let mut jacobian = vec![0.0; nn * nn];
+        forces[..n].copy_from_slice(f);
+        for a in 0..m {
+            forces[n + a] = (0..n).map(|i| g[i * m + a] * f[i]).sum();
+        }
+        // J G (n × m) first: it gives the column block and, with Gᵀ, the corner.
+        let mut jg = vec![0.0; n * m];
+        for i in 0..n {
+            jacobian[i * nn..i * nn + n].copy_from_slice(&jac[i * n..(i + 1) * n]);
+            for b in 0..m {
+                jg[i * m + b] = (0..n).map(|j| jac[i * n + j] * g[j * m + b]).sum();
+                jacobian[i * nn + n + b] = jg[i * m + b];
+            }
+        }
+        for a in 0..m {
+            for j in 0..n {
+                jacobian[(n + a) * nn + j] = (0..n).map(|i| g[i * m + a] * jac[i * n + j]).sum();
+            }
+            for b in 0..m {
+                let mut v: f64 = (0..n).map(|i| g[i * m + a] * jg[i * m + b]).sum();
+                let ((ta, ka), (tb, kb)) = (coords[a], coords[b]);
+                if ta == tb {
+                    for (i, node) in c.nodes.iter().enumerate() {
+                        if let NodeRef::Rigid { tool, node: j } = *node {
+                            if tool == ta {
+                                let h = self.rigid_tools[ta].position_second_derivative(j, ka, kb, q(ta));
+                                v += f[2 * i] * h.x + f[2 * i + 1] * h.y;
+                            }
+                        }
+                    }
+                }
+                jacobian[(n + a) * nn + n + b] = v;
+            }
+        }
+        c.forces = forces;
+        c.jacobian = jacobian;
+        c.generalized = coords.iter().map(|(t, k)| self.tool_dof_start[*t] + k).collect();
     }
 
     /// Evaluates every contact pair at the trial state into `contact_buffer`, grows the pattern
@@ -505,6 +656,9 @@ impl Model {
         self.trial_max_penetration = contacts.iter().flat_map(|p| p.trial_states()).map(|s| s.penetration).fold(0.0, f64::max);
         self.contacts = contacts;
         result?;
+        for c in buffer.iter_mut() {
+            self.append_free_coordinates(c);
+        }
 
         for f in self.trial_tool_forces.iter_mut() {
             *f = Vector2::zeros();
