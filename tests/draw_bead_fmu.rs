@@ -112,3 +112,80 @@ fn a_state_with_another_number_of_inputs_is_refused_and_changes_nothing() {
     assert!(fmu.serialize() == saved, "the refused state changed the instance");
     step(&mut fmu, 2);
 }
+
+/// An instance with fixed or free rollers (`roller_mode`) in force control (`bead_control` = 1).
+fn started_in_force_control(roller_mode: f64) -> DrawBeadFmu {
+    let mut fmu = DrawBeadFmu::new(&resource()).unwrap();
+    fmu.set(vr(&fmu, "roller_mode"), roller_mode).unwrap();
+    fmu.set(vr(&fmu, "bead_control"), 1.0).unwrap();
+    fmu.initialize(0.0).unwrap();
+    fmu
+}
+
+/// Step k of a force-controlled program (h = 0.01 s): the bead force ramps to 10 N (10 N/mm on
+/// the default 1 mm width) in 5 steps, then 0.1 mm of draw per step.
+fn force_step(fmu: &mut DrawBeadFmu, k: usize) {
+    let (draw, force) = (vr(fmu, "tool_displacement"), vr(fmu, "blank_holder_force"));
+    fmu.set(force, 2.0 * (k as f64).min(5.0)).unwrap();
+    fmu.set(draw, 1e-4 * (k as f64 - 5.0).max(0.0)).unwrap();
+    let t = fmu.time();
+    fmu.do_step(t, 0.01).unwrap_or_else(|e| panic!("step {k}: {e}"));
+}
+
+#[test]
+fn force_control_balances_the_bead_force_and_free_rollers_turn_with_the_strip() {
+    // Statics of the upper roller: the strip's force on it (clamping_force) equals the
+    // blank_holder_force pressing it down, within Newton's 1e-6 of the force scale plus the
+    // holding spring's 2e-4 N/mm per mm of travel (1e-4 relative asserted). With free rollers the
+    // strip running in +x turns the lower rollers clockwise and the upper one counter-clockwise;
+    // rolling, each turns by about draw / R (0.3 mm / 5 mm = 0.06 rad after 3 steps of draw;
+    // within 5 %, measured 1.5 %: the strip's surface fibres stretch and shorten as it bends
+    // over each roller, and the bead force sets the bend).
+    // Fixed rollers do not turn.
+    for mode in [0.0, 1.0] {
+        let mut fmu = started_in_force_control(mode);
+        for k in 1..=8 {
+            force_step(&mut fmu, k);
+            let (f_c, applied) = (get(&fmu, "clamping_force"), fmu.get(vr(&fmu, "blank_holder_force")));
+            assert!((f_c - applied).abs() <= 1e-4 * applied, "mode {mode}, step {k}: F_C {f_c} N against {applied} N");
+        }
+        let turns = ["left_lower", "upper", "right_lower"].map(|r| get(&fmu, &format!("{r}_roller_rotation")));
+        let travel = get(&fmu, "upper_roller_travel");
+        println!("roller_mode {mode}: F_D {:.4} N, F_C {:.4} N, bead travel {:.4} mm, turns {turns:?} rad", get(&fmu, "pulling_reaction"), get(&fmu, "clamping_force"), travel * 1e3);
+        assert!(travel > 0.0, "the force pushes the roller down: {travel}");
+        if mode == 0.0 {
+            assert_eq!(turns, [0.0; 3]);
+        } else {
+            for (turn, sign) in turns.iter().zip([-1.0, 1.0, -1.0]) {
+                assert!((turn * sign - 0.06).abs() < 0.05 * 0.06, "turns {turns:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn free_rollers_in_force_control_continue_bit_for_bit_and_refuse_bad_values() {
+    let mut a = started_in_force_control(1.0);
+    for k in 1..=6 {
+        force_step(&mut a, k);
+    }
+    let saved = a.serialize();
+    let mut b = DrawBeadFmu::new(&resource()).unwrap();
+    b.deserialize(&saved).unwrap();
+    for k in 7..=8 {
+        force_step(&mut a, k);
+        force_step(&mut b, k);
+        for n in ["pulling_reaction", "clamping_force", "upper_roller_travel", "upper_roller_rotation", "wear_depth[100]"] {
+            assert_eq!(get(&a, n).to_bits(), get(&b, n).to_bits(), "{n} after step {k}");
+        }
+    }
+    // A negative bead force is refused with the state unchanged; a switch out of range too.
+    let force = vr(&a, "blank_holder_force");
+    a.set(force, -1.0).unwrap();
+    let before = a.serialize();
+    let e = a.do_step(a.time(), 0.01).unwrap_err();
+    assert!(e.contains("blank_holder_force"), "{e}");
+    assert!(a.serialize() == before);
+    let e = DrawBeadFmu::new(&resource()).unwrap().set(vr(&a, "roller_mode"), 2.0).unwrap_err();
+    assert!(e.contains("roller_mode"), "{e}");
+}

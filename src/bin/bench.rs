@@ -374,8 +374,10 @@ fn fmu() {
     println!("  state serialization       {:8.3} ms, {} bytes  (checksum {sum:.3})", ser * 1e3, bytes.len());
 }
 
-/// `dbs [mortar] [refinement=N]`: the report's draw bead run (6.35 mm of bead in 20 steps, 20 mm
-/// of draw in 200) with the default rollers; drawing and clamping force, force balance, cost.
+/// `dbs [mortar] [free] [force] [bead_force=N/mm] [mu0=] [layers=] [h=] [cap=] [its=] [draw=]
+/// [bead_steps=] [no-guides]`: the report's draw bead run (6.35 mm of bead in 20 steps, 20 mm of
+/// draw in 200), by default with fixed rollers in displacement control; drawing and clamping
+/// force (at the end and steady over the last quarter of the draw), force balance, cost.
 fn draw_bead(args: &[String]) {
     use wearsim::contact::ContactDiscretization;
     use wearsim::scenarios::draw_bead::{build, DrawBeadConfig};
@@ -402,6 +404,15 @@ fn draw_bead(args: &[String]) {
         if a == "no-guides" {
             config.guides = false;
         }
+        if a == "free" {
+            config.rollers = wearsim::scenarios::draw_bead::RollerSupport::Free;
+        }
+        if a == "force" {
+            config.bead_control = wearsim::scenarios::draw_bead::BeadControl::Force;
+        }
+        if let Some(v) = a.strip_prefix("bead_force=") {
+            config.bead_force = v.parse().expect("bead_force=<N/mm>");
+        }
         if let Some(v) = a.strip_prefix("its=") {
             config.newton.max_iterations = v.parse().expect("its=<Newton iterations>");
         }
@@ -416,7 +427,12 @@ fn draw_bead(args: &[String]) {
     let t0 = Instant::now();
     let mut worst_balance = 0.0f64;
     let mut count = 0;
+    // F_D and F_C averaged over the last quarter of the draw (the steady state), per increment.
+    let mut steady = (0.0, 0.0, 0usize);
     let result = dbs.run_with(&mut solver, |_, o, rec| {
+        if o.time > 1.75 {
+            steady = (steady.0 + o.pulling_reaction, steady.1 + o.clamping_force(), steady.2 + 1);
+        }
         let sum: nalgebra::Vector2<f64> = o.roller_forces.iter().sum::<nalgebra::Vector2<f64>>() + nalgebra::Vector2::new(0.0, o.guide_forces[0] + o.guide_forces[1]);
         // The strip's free body: the grip's reaction (x) against the rollers' forces on it.
         let scale = o.pulling_reaction.abs().max(o.clamping_force().abs());
@@ -441,6 +457,25 @@ fn draw_bead(args: &[String]) {
         Err(e) => println!("DBS: stopped at t = {:.4}: {e}", o.time),
     }
     println!("  F_D {:.2} N/mm, F_C {:.2} N/mm, lower rollers {:?}, guides {:?}, mu_avg {:.4}, largest force imbalance {worst_balance:.2e}", o.pulling_reaction, o.clamping_force(), [o.roller_forces[0], o.roller_forces[2]].map(|f| [f.x, f.y]), o.guide_forces, o.mu_avg);
+    // How closely the strip wraps each roller at the end: the largest curvature of its
+    // mid-plane (circle through nodes 1 mm apart) near each roller, times R + t/2 (1: it bends
+    // to the roller's radius), and the contact arc (nodes in contact times their spacing).
+    let m = &dbs.model;
+    let mut mid: Vec<usize> = (0..m.mesh.nodes.len()).filter(|&i| (m.mesh.nodes[i].y - 0.5 * config.sheet_thickness).abs() < 1e-9).collect();
+    mid.sort_by(|a, b| m.mesh.nodes[*a].x.total_cmp(&m.mesh.nodes[*b].x));
+    let step = (1.0 / config.element_length).round().max(1.0) as usize;
+    let rho = config.roller_radius + 0.5 * config.sheet_thickness;
+    let mut wrap = [0.0f64; 3];
+    for w in (step..mid.len().saturating_sub(step)).map(|i| [mid[i - step], mid[i], mid[i + step]]) {
+        let [a, b, c] = w.map(|i| m.current_position(i));
+        let curvature = 2.0 * ((b - a).perp(&(c - a))).abs() / ((b - a).norm() * (c - b).norm() * (c - a).norm());
+        let k = if b.x < -0.25 * config.lower_roller_spacing { 0 } else if b.x > 0.25 * config.lower_roller_spacing { 2 } else { 1 };
+        wrap[k] = wrap[k].max(curvature * rho);
+    }
+    let arcs = dbs.layout.pairs.map(|p| m.contact_states(p).iter().filter(|s| s.status != wearsim::contact::ContactStatus::Open).count() as f64 * 2.0 * std::f64::consts::PI * config.roller_radius / config.roller_segments() as f64);
+    println!("  largest mid-plane curvature x (R + t/2) near each roller {:?}; contact arcs {:?} mm", wrap.map(|v| (v * 1000.0).round() / 1000.0), arcs.map(|v| (v * 100.0).round() / 100.0));
+    let n = steady.2.max(1) as f64;
+    println!("  last quarter of the draw ({} increments): mean F_D {:.3} N/mm, mean F_C {:.3} N/mm; bead travel {:.3} mm, roller turns {:?} rad", steady.2, steady.0 / n, steady.1 / n, o.bead_displacement, o.roller_rotations);
 }
 
 /// `dbs-fmu [steps]`: the DrawBead slave (the FMU's Rust layer) on the report's load program

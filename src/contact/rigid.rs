@@ -149,8 +149,14 @@ impl RigidTool {
     /// Position of `node` at time `t` with the free coordinates at `q` (one value per entry of
     /// `free`).
     pub fn position(&self, node: usize, t: f64, q: &[f64]) -> Vector2<f64> {
+        self.nodes[node] + self.node_displacement(node, t, q)
+    }
+
+    /// Displacement of `node` from its reference position (computed without it, so that a tool
+    /// without free coordinates moves by exactly `displacement(t)`).
+    pub fn node_displacement(&self, node: usize, t: f64, q: &[f64]) -> Vector2<f64> {
         let x = self.nodes[node];
-        let mut p = x + self.displacement(t);
+        let mut p = self.displacement(t);
         for (c, v) in self.free.iter().zip(q) {
             match c {
                 FreeCoordinate::Translation { component, .. } => p[*component] += v,
@@ -179,6 +185,20 @@ impl RigidTool {
         match &self.free[k] {
             FreeCoordinate::Rotation { pivot, radius } if k == l => -rotate(self.nodes[node] - Vector2::from(*pivot), q[k] / radius) / (radius * radius),
             _ => Vector2::zeros(),
+        }
+    }
+
+    /// Replaces the applied force of free translation k (e.g. the inputs of a co-simulation
+    /// step).
+    pub fn set_applied_force(&mut self, k: usize, value: f64, time_function: Amplitude) -> Result<(), RigidToolError> {
+        time_function.validate().map_err(|e| RigidToolError(self.name.clone(), e))?;
+        match self.free.get_mut(k) {
+            Some(FreeCoordinate::Translation { force, amplitude, .. }) if value.is_finite() => {
+                *force = value;
+                *amplitude = time_function;
+                Ok(())
+            }
+            _ => Err(RigidToolError(self.name.clone(), format!("free coordinate {k} is not a translation, or the force {value} is not finite"))),
         }
     }
 

@@ -1,19 +1,20 @@
 //! The DrawBead FMU (report §3.3): `bead_displacement` [m] moves the upper roller down (the
-//! bead), `tool_displacement` [m] draws the strip's right end through the three fixed rollers;
-//! each doStep runs the Newton FE solver over adaptive internal increments.
+//! bead), or `blank_holder_force` [N] presses it down (`bead_control` = 1); `tool_displacement`
+//! [m] draws the strip's right end through the three rollers, fixed or turning freely
+//! (`roller_mode`); each doStep runs the Newton FE solver over adaptive internal increments.
 //!
 //! Wear stations: `wear_depth[i]` is the wear of roller `wear_station_roller[i]` (1 left lower,
 //! 2 upper, 3 right lower) at its surface node at `wear_station_angle[i]` (degrees,
-//! counter-clockwise from +x about the roller's centre) of the default mesh; finer meshes
-//! (`mesh_refinement`) are interpolated.
+//! counter-clockwise from +x about the roller's centre, in the roller's reference position) of
+//! the default mesh; finer meshes (`mesh_refinement`) are interpolated.
 
 use super::fmu_reference::{Arrow, RigNotes};
-use super::scenario_fmu::{interpolate, FmuScenario, InputDecl, InputKind, ScenarioFmu};
+use super::scenario_fmu::{interpolate, FmuScenario, InputDecl, InputKind, ScenarioFmu, SwitchDecl};
 use super::variables::{Causality, Decl, VarType, Variability};
 use crate::contact::{ContactParameters, RigidMotion};
 use crate::material::J2Plasticity;
 use crate::model::{Amplitude, Model};
-use crate::scenarios::draw_bead::{self, DrawBead, DrawBeadConfig};
+use crate::scenarios::draw_bead::{self, BeadControl, DrawBead, DrawBeadConfig, RollerSupport};
 use crate::solver::NewtonSettings;
 
 pub const MODEL_IDENTIFIER: &str = "DrawBead";
@@ -34,6 +35,10 @@ pub enum Output {
     MuAvg,
     MaxWearDepth,
     MaxPenetration,
+    /// The upper roller's travel downward.
+    BeadTravel,
+    /// Roller k's turn, counter-clockwise.
+    RollerRotation(usize),
     /// Wear of roller k at an angle [deg].
     WearDepth(usize, f64),
     /// A station's roller or angle (a constant: its start value).
@@ -60,7 +65,12 @@ impl FmuScenario for DrawBeadScenario {
     const WORK_PER_INCREMENT: usize = 80;
     const INPUTS: &'static [InputDecl] = &[
         InputDecl { name: "tool_displacement", kind: InputKind::Displacement, description: "draw of the strip's right end (+x), the stroke" },
-        InputDecl { name: "bead_displacement", kind: InputKind::Displacement, description: "travel of the upper roller downward (the bead depth)" },
+        InputDecl { name: "bead_displacement", kind: InputKind::Displacement, description: "travel of the upper roller downward, the bead depth (bead_control = 0)" },
+        InputDecl { name: "blank_holder_force", kind: InputKind::Force, description: "force pressing the upper roller down (bead_control = 1)" },
+    ];
+    const SWITCHES: &'static [SwitchDecl] = &[
+        SwitchDecl { name: "roller_mode", options: &["fixed", "free"], description: "the rollers are locked (the report) or each turns freely about its axis" },
+        SwitchDecl { name: "bead_control", options: &["displacement", "force"], description: "the upper roller is driven by bead_displacement or pressed by blank_holder_force" },
     ];
 
     fn parse(json: &str) -> Result<DrawBeadConfig, String> {
@@ -76,6 +86,18 @@ impl FmuScenario for DrawBeadScenario {
     }
     fn newton(c: &mut DrawBeadConfig) -> &mut NewtonSettings {
         &mut c.newton
+    }
+    fn switch(c: &DrawBeadConfig, k: usize) -> usize {
+        match k {
+            0 => c.rollers as usize,
+            _ => c.bead_control as usize,
+        }
+    }
+    fn set_switch(c: &mut DrawBeadConfig, k: usize, value: usize) {
+        match k {
+            0 => c.rollers = [RollerSupport::Fixed, RollerSupport::Free][value],
+            _ => c.bead_control = [BeadControl::Displacement, BeadControl::Force][value],
+        }
     }
     fn refine(base: &DrawBeadConfig, factor: usize) -> DrawBeadConfig {
         DrawBeadConfig { sheet_layers: base.sheet_layers * factor, element_length: base.element_length / factor as f64, ..base.clone() }
@@ -95,14 +117,24 @@ impl FmuScenario for DrawBeadScenario {
         if !(0.0..=c.draw_distance).contains(&to[0]) {
             return Err(format!("tool_displacement must lie in [0, {} mm] (the draw the strip is long enough for, draw_distance in the resource file), got {} mm", c.draw_distance, to[0]));
         }
-        let deepest = 2.0 * c.roller_radius;
-        if !(0.0..deepest).contains(&to[1]) {
-            return Err(format!("bead_displacement must lie in [0, {deepest} mm) (the upper roller would pass the lower ones), got {} mm", to[1]));
-        }
         let table = |a: f64, b: f64| Amplitude::Table { points: vec![[t, a], [t + h, b]] };
         sim.model.set_dirichlet_drive(0, 1.0, table(from[0], to[0])).map_err(|e| e.to_string())?;
         let upper = sim.layout.tools[1];
-        sim.model.rigid_tools[upper].motion = RigidMotion { displacement: [0.0, -1.0], amplitude: table(from[1], to[1]) };
+        match sim.layout.upper_height {
+            None => {
+                let deepest = 2.0 * c.roller_radius;
+                if !(0.0..deepest).contains(&to[1]) {
+                    return Err(format!("bead_displacement must lie in [0, {deepest} mm) (the upper roller would pass the lower ones), got {} mm", to[1]));
+                }
+                sim.model.rigid_tools[upper].motion = RigidMotion { displacement: [0.0, -1.0], amplitude: table(from[1], to[1]) };
+            }
+            Some(k) => {
+                if !(to[2].is_finite() && to[2] >= 0.0) {
+                    return Err(format!("blank_holder_force must be finite and >= 0 (it presses the upper roller down), got {} N/mm", to[2]));
+                }
+                sim.model.rigid_tools[upper].set_applied_force(k, -1.0, table(from[2], to[2])).map_err(|e| e.to_string())?;
+            }
+        }
         Ok(())
     }
 
@@ -134,6 +166,10 @@ impl FmuScenario for DrawBeadScenario {
         v.push(decl("upper_roller_force_x".into(), Continuous, None, Some("N"), None, "force of the strip on the upper roller, x component (its y component is clamping_force)", Output::RollerForce(1, 0)));
         v.push(decl("entry_guide_force".into(), Continuous, None, Some("N"), None, "force of the strip on the entry guide (its left end held at its height), upward positive", Output::GuideForce(0)));
         v.push(decl("exit_guide_force".into(), Continuous, None, Some("N"), None, "force of the strip on the grip across the draw (its right end held at its height), upward positive", Output::GuideForce(1)));
+        v.push(decl("upper_roller_travel".into(), Continuous, None, Some("m"), Some("mm"), "travel of the upper roller downward: bead_displacement, or what blank_holder_force pressed it to", Output::BeadTravel));
+        for (k, name) in draw_bead::ROLLERS.iter().enumerate() {
+            v.push(decl(format!("{name}_roller_rotation"), Continuous, None, Some("rad"), None, &format!("turn of the {} roller, counter-clockwise (0 with roller_mode = 0)", name.replace('_', " ")), Output::RollerRotation(k)));
+        }
         v.push(decl("max_wear_depth".into(), Continuous, None, Some("m"), Some("mm"), "largest wear depth over all roller nodes, whatever the stations", Output::MaxWearDepth));
         v.push(decl("max_penetration".into(), Continuous, None, Some("m"), Some("mm"), "largest penetration of a roller node", Output::MaxPenetration));
         v
@@ -152,6 +188,8 @@ impl FmuScenario for DrawBeadScenario {
             Output::MuAvg => l.outputs(m).mu_avg,
             Output::MaxWearDepth => (0..3).flat_map(wear).fold(0.0, f64::max) * 1e-3,
             Output::MaxPenetration => m.state().max_penetration * 1e-3,
+            Output::BeadTravel => l.outputs(m).bead_displacement * 1e-3,
+            Output::RollerRotation(k) => l.outputs(m).roller_rotations[k],
             Output::WearDepth(k, angle) => interpolate(&l.angles[k], &wear(k), angle) * 1e-3,
             Output::Station => 0.0,
         }
@@ -163,8 +201,14 @@ pub const REFERENCE_NOTES: RigNotes = RigNotes {
     rig: "Report §3.3, the draw bead simulator. A strip 80 mm x 1 mm (4 layers of mixed Q1/P0 plane-strain elements of 0.5 mm, the
 report's steel) lies flat between three rigid rollers of radius 5 mm: two lower ones centred at (-11.5, -5) and (11.5, -5) mm
 touch its bottom, the upper one at (0, 6) mm its top. bead_displacement moves the upper roller down (the report: 6.35 mm).
-tool_displacement draws the strip's right end in +x (the report: 20 mm) through the fixed rollers. The strip's ends are held at
-their height (the report's guide rollers at the entry, the grip at the exit); the left end moves freely along the strip.
+tool_displacement draws the strip's right end in +x (the report: 20 mm) through the rollers. The strip's ends are held at their
+height (the report's guide rollers at the entry, the grip at the exit); the left end moves freely along the strip.
+
+roller_mode = 0 locks the rollers (the report); roller_mode = 1 lets each turn freely about its axis (a rotation of the model with
+zero moment), so that the strip rolls over them instead of sliding: the drawing force is then the bending and unbending alone,
+and the difference of the two runs is what friction costs (Nine's relation, docs/draw_bead.md). The turns are the outputs
+*_roller_rotation. bead_control = 0 drives the upper roller by bead_displacement (the report); bead_control = 1 presses it down
+with blank_holder_force and its height follows from equilibrium (upper_roller_travel), as a blank holder presses a real bead.
 
 The rollers are the slave sides, so the wear history lives on them; the strip's surfaces are the masters. Contact is
 node-to-segment with a smoothed normal field by default (contact_discretization = 1: mortar). Friction follows mu(alpha) =
@@ -177,14 +221,17 @@ vertical forces sum to zero.",
     load_program: "The report's program, examples/draw_bead_load_program.csv: bead_displacement goes to 6.35 mm over [0, 0.1] s, then
 tool_displacement goes to 0.02 m (20 mm of draw) over [0.1, 1.1] s with the roller held. Inputs are linear between the rows. The
 default experiment's step of 0.005 s gives the report's 20 steps of bead and 200 steps of draw. tool_displacement may not exceed
-the 20 mm the strip is long enough for (draw_distance in the resource file), and bead_displacement must stay below 10 mm: other
-values make the step fail with fmi2Discard, and the state stays unchanged.",
+the 20 mm the strip is long enough for (draw_distance in the resource file), and bead_displacement must stay below 10 mm (a
+negative blank_holder_force is refused likewise): other values make the step fail with fmi2Discard, and the state stays
+unchanged. In force control, ramp blank_holder_force instead of bead_displacement: 55 N per mm of width at the end of the bead
+phase is what the report's 6.35 mm take.",
     load_program_csv: include_str!("../../examples/draw_bead_load_program.csv"),
     stations: "wear_depth[i] is the wear depth of roller wear_station_roller[i] (1 left lower, 2 upper, 3 right lower) at
-wear_station_angle[i], the angle of the station on its roller in degrees, counter-clockwise from +x about the roller's centre:
-the lower rollers' stations run from 0 to 180 degrees over their tops, the upper roller's from 180 to 360 over its bottom. With
-mesh_refinement = 1 the stations are the rollers' slave nodes of the default mesh; finer meshes are interpolated linearly in the
-angle. max_wear_depth is the largest wear over all roller nodes.
+wear_station_angle[i], the angle of the station on its roller in degrees, counter-clockwise from +x about the roller's centre
+in the roller's reference position (a free roller carries its stations round as it turns): 64 stations per roller, every
+5.625 degrees from 0. Fixed rollers wear where the strip wraps them: at the end of the report's run about 60 to 90 degrees on
+the left lower roller, 90 to 130 on the right lower one and 220 to 310 on the upper one. With mesh_refinement = 1 the stations are the rollers' slave nodes of the default mesh; finer
+meshes are interpolated linearly in the angle. max_wear_depth is the largest wear over all roller nodes.
 
 The depth is (K/H) sum t_N dgamma, where dgamma is the frictional slip of each increment's return mapping. With the default
 K_over_H = 1e-6 1/Pa (1 in solver units), wear_depth read in mm is the report's unscaled wear measure sum q ds in MPa mm. Set

@@ -62,6 +62,14 @@ impl InputKind {
     }
 }
 
+/// A choice of a rig's build, an Integer parameter of the FMU: value i is `options[i]`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SwitchDecl {
+    pub name: &'static str,
+    pub options: &'static [&'static str],
+    pub description: &'static str,
+}
+
 /// A scenario packaged as an FMU.
 pub trait FmuScenario: 'static {
     type Config: Clone + Send;
@@ -75,11 +83,18 @@ pub trait FmuScenario: 'static {
     /// Newton iterations a step may spend per increment of max_increment it spans, in units of
     /// the Newton iteration limit (see `WORK_PER_INCREMENT`, the default).
     const WORK_PER_INCREMENT: usize = WORK_PER_INCREMENT;
+    /// The rig's own switches (e.g. fixed or free rollers), in value-reference order.
+    const SWITCHES: &'static [SwitchDecl] = &[];
 
     fn parse(json: &str) -> Result<Self::Config, String>;
     fn material(c: &mut Self::Config) -> &mut J2Plasticity;
     fn contact(c: &mut Self::Config) -> &mut ContactParameters;
     fn newton(c: &mut Self::Config) -> &mut NewtonSettings;
+    /// Switch k's value in `c` (an index into its options) and setting it.
+    fn switch(_c: &Self::Config, _k: usize) -> usize {
+        0
+    }
+    fn set_switch(_c: &mut Self::Config, _k: usize, _value: usize) {}
     /// `base` with every element count multiplied by `factor`.
     fn refine(base: &Self::Config, factor: usize) -> Self::Config;
     fn build(c: &Self::Config) -> Result<Self::Sim, String>;
@@ -128,6 +143,8 @@ pub enum Param {
     MaxIncrementsPerStep,
     NewtonTolerance,
     ContactDiscretization,
+    /// The rig's switch k (`FmuScenario::SWITCHES`).
+    Switch(usize),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -163,6 +180,9 @@ pub struct Parameters {
     /// 0 node-to-segment, 1 mortar (`ContactDiscretization::code`).
     #[serde(default)]
     pub contact_discretization: i32,
+    /// The rig's switches (`FmuScenario::SWITCHES`), each an index into its options.
+    #[serde(default)]
+    pub switches: Vec<i32>,
 }
 
 impl Parameters {
@@ -197,6 +217,7 @@ impl Parameters {
             max_increments_per_step: 10_000,
             newton_tolerance,
             contact_discretization: contact.discretization.code(),
+            switches: (0..S::SWITCHES.len()).map(|k| S::switch(&c, k) as i32).collect(),
         }
     }
 
@@ -217,10 +238,13 @@ impl Parameters {
         m.poisson = self.poisson;
         m.hardening = Hardening::PowerLaw { k: self.hardening_k * 1e-6, eps0: self.hardening_eps0, n: self.hardening_n };
         S::newton(&mut c).residual_tolerance = self.newton_tolerance;
+        for (k, v) in self.switches.iter().enumerate() {
+            S::set_switch(&mut c, k, *v as usize);
+        }
         c
     }
 
-    fn set(&mut self, p: Param, v: f64) -> Result<(), String> {
+    fn set<S: FmuScenario>(&mut self, p: Param, v: f64) -> Result<(), String> {
         let finite = |v: f64| if v.is_finite() { Ok(v) } else { Err(format!("must be finite (got {v})")) };
         let positive = |v: f64| if v.is_finite() && v > 0.0 { Ok(v) } else { Err(format!("must be > 0 (got {v})")) };
         match p {
@@ -241,6 +265,13 @@ impl Parameters {
             Param::MaxIncrementsPerStep => self.max_increments_per_step = if v.fract() == 0.0 && v >= 1.0 && v <= i32::MAX as f64 { v as i32 } else { return Err(format!("max_increments_per_step must be an integer >= 1 (got {v})")) },
             Param::NewtonTolerance => self.newton_tolerance = if v.is_finite() && v > 0.0 && v < 0.1 { v } else { return Err(format!("newton_tolerance must lie in (0, 0.1) (got {v})")) },
             Param::ContactDiscretization => self.contact_discretization = if v == 0.0 || v == 1.0 { v as i32 } else { return Err(format!("contact_discretization must be 0 (node-to-segment) or 1 (mortar) (got {v})")) },
+            Param::Switch(k) => {
+                let d = &S::SWITCHES[k];
+                if !(v.fract() == 0.0 && v >= 0.0 && (v as usize) < d.options.len()) {
+                    return Err(format!("{} must be one of {} (got {v})", d.name, switch_options(d)));
+                }
+                self.switches[k] = v as i32;
+            }
         }
         Ok(())
     }
@@ -264,8 +295,14 @@ impl Parameters {
             Param::MaxIncrementsPerStep => self.max_increments_per_step as f64,
             Param::NewtonTolerance => self.newton_tolerance,
             Param::ContactDiscretization => self.contact_discretization as f64,
+            Param::Switch(k) => self.switches[k] as f64,
         }
     }
+}
+
+/// "0 (fixed), 1 (free)".
+fn switch_options(d: &SwitchDecl) -> String {
+    d.options.iter().enumerate().map(|(i, o)| format!("{i} ({o})")).collect::<Vec<_>>().join(", ")
 }
 
 /// Declares every variable once: inputs, the scenario's outputs, solver statistics, parameters.
@@ -307,6 +344,10 @@ pub fn variables<S: FmuScenario>(base: &S::Config, defaults: &Parameters) -> Var
     t.push(integer("max_increments_per_step", p.max_increments_per_step as f64, 1.0, None, "a step needing more internal increments returns fmi2Discard (bounded work per doStep)", Param::MaxIncrementsPerStep));
     t.push(real("newton_tolerance", p.newton_tolerance, None, "relative residual tolerance of Newton's method", Param::NewtonTolerance));
     t.push(integer("contact_discretization", p.contact_discretization as f64, 0.0, Some(1.0), "0: node-to-segment (the report's method), 1: segment-to-segment mortar", Param::ContactDiscretization));
+    for (k, d) in S::SWITCHES.iter().enumerate() {
+        let description = format!("{}: {}", d.description, switch_options(d));
+        t.push(integer(d.name, p.switches[k] as f64, 0.0, Some((d.options.len() - 1) as f64), &description, Param::Switch(k)));
+    }
     t
 }
 
@@ -401,7 +442,7 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
                 self.p.inputs[k] = value;
                 Ok(())
             }
-            Binding::Param(p) => self.p.params.set(p, value),
+            Binding::Param(p) => self.p.params.set::<S>(p, value),
             _ => Err(format!("{} is not settable", v.name)),
         }
     }
@@ -482,6 +523,9 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
         // Input values are indexed by value reference: a state with another count would panic later.
         if p.inputs.len() != S::INPUTS.len() || p.applied.len() != S::INPUTS.len() {
             return Err(format!("corrupt FMU state: {} and {} input values for {} inputs", p.inputs.len(), p.applied.len(), S::INPUTS.len()));
+        }
+        if p.params.switches.len() != S::SWITCHES.len() || p.params.switches.iter().zip(S::SWITCHES).any(|(v, d)| *v < 0 || *v as usize >= d.options.len()) {
+            return Err(format!("corrupt FMU state: switches {:?} for {} switches of this FMU", p.params.switches, S::SWITCHES.len()));
         }
         let previous = std::mem::replace(&mut self.p, p);
         let previous_sim = self.sim.take();

@@ -555,10 +555,9 @@ impl Model {
             NodeRef::Rigid { tool, node } => {
                 let t = &self.rigid_tools[tool];
                 let dofs = self.tool_dofs(tool);
-                let x = t.nodes[node];
-                let trial = t.position(node, self.trial_time, &self.trial_u[dofs.clone()]);
-                let committed = t.position(node, self.committed.time, &self.committed.displacement[dofs]);
-                (x, trial - x, committed - x)
+                let trial = t.node_displacement(node, self.trial_time, &self.trial_u[dofs.clone()]);
+                let committed = t.node_displacement(node, self.committed.time, &self.committed.displacement[dofs]);
+                (t.nodes[node], trial, committed)
             }
         }
     }

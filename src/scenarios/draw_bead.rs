@@ -11,18 +11,44 @@
 //! the strip runs in and out level with the lower rollers' tops, the left end free to move along
 //! it. Without them the tails turn freely and the strip barely wraps the lower rollers.
 //!
-//! The rollers are rigid slave surfaces (their wear is a slave-node history), half circles facing
-//! the strip; the strip's surfaces are the masters. Their segments have about the strip's
-//! element length, so that the two sides of each contact are alike.
+//! The rollers are rigid slave surfaces (their wear is a slave-node history), full circles; the
+//! strip's surfaces are the masters. Their segments have about the strip's element length, so
+//! that the two sides of each contact are alike. The rollers are `fixed` (the report) or `free`:
+//! each turns about its axis under zero moment (a free coordinate of the model), so that the
+//! contact rolls and what is left of F_D is bending. The upper roller is driven by its travel
+//! (`bead_control` = displacement, the report) or pressed by the force `bead_force` (force
+//! control: its height is a free coordinate).
 
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use crate::contact::{ContactDiscretization, ContactPair, ContactParameters, ContactPointState, ContactStatus, FrictionLaw, MasterSurface, NodeRef, ProfilePiece, RigidMotion, RigidTool, SlaveNode};
+use crate::contact::{ContactDiscretization, ContactPair, ContactParameters, ContactPointState, ContactStatus, FreeCoordinate, FrictionLaw, MasterSurface, NodeRef, ProfilePiece, RigidMotion, RigidTool, SlaveNode};
 use crate::fe::{Formulation, Mesh, Spacing};
 use crate::material::J2Plasticity;
 use crate::model::{Amplitude, Dirichlet, Model};
 use crate::solver::{IncrementRecord, NewtonSettings, NewtonSolver, ProblemError, SolverError, StepControl};
+
+/// How the rollers are held.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RollerSupport {
+    /// Locked (the report): the strip slides over them.
+    #[default]
+    Fixed,
+    /// Each turns freely about its axis: the contact rolls.
+    Free,
+}
+
+/// What drives the upper roller in phase 1.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BeadControl {
+    /// Its travel, `bead_depth` (the report).
+    #[default]
+    Displacement,
+    /// The force `bead_force` pressing it down; its height follows from equilibrium.
+    Force,
+}
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -41,6 +67,11 @@ pub struct DrawBeadConfig {
     pub bead_depth: f64,
     /// Draw of the strip's right end in phase 2 [mm] (the report: 20).
     pub draw_distance: f64,
+    pub rollers: RollerSupport,
+    pub bead_control: BeadControl,
+    /// Force control: the force pressing the upper roller down at the end of phase 1 (ramped
+    /// over phase 1, held in phase 2) [N/mm].
+    pub bead_force: f64,
     pub material: J2Plasticity,
     pub formulation: Formulation,
     pub contact: ContactParameters,
@@ -68,6 +99,9 @@ impl Default for DrawBeadConfig {
             lower_roller_spacing: 23.0,
             bead_depth: 6.35,
             draw_distance: 20.0,
+            rollers: RollerSupport::Fixed,
+            bead_control: BeadControl::Displacement,
+            bead_force: BEAD_FORCE,
             material: J2Plasticity::default(),
             formulation: Formulation::MixedQ1P0,
             // The report's 5e11 / 1e10 N/mm³ scaled as in the BUT (see there): 1e6 N/mm³ normal,
@@ -103,9 +137,9 @@ impl DrawBeadConfig {
         StepControl { initial_increment: dt, max_increment: dt, min_increment: 1e-7, easy_iterations: 10, ..Default::default() }
     }
 
-    /// Segments of a roller's half circle: about the strip's element length at its surface.
+    /// Segments of a roller's circle: about the strip's element length at its surface.
     pub fn roller_segments(&self) -> usize {
-        (std::f64::consts::PI * self.roller_radius / self.element_length).ceil() as usize
+        2 * (std::f64::consts::PI * self.roller_radius / self.element_length).ceil() as usize
     }
 
     pub fn validate(&self) -> Result<(), ProblemError> {
@@ -132,6 +166,9 @@ impl DrawBeadConfig {
         if !(self.draw_distance.is_finite() && self.draw_distance >= 0.0) {
             return bad("draw_distance must be finite and >= 0");
         }
+        if !(self.bead_force.is_finite() && self.bead_force >= 0.0) {
+            return bad("bead_force must be finite and >= 0");
+        }
         self.contact.validate().map_err(|e| ProblemError::Other(e.to_string()))?;
         self.material.validate()?;
         Ok(())
@@ -140,6 +177,10 @@ impl DrawBeadConfig {
 
 /// The three rollers, in the order of the outputs.
 pub const ROLLERS: [&str; 3] = ["left_lower", "upper", "right_lower"];
+
+/// The default force of force control [N/mm]: F_C at the end of the report's phase 1 in
+/// displacement control (docs/draw_bead.md), so that both controls reach a like bead.
+pub const BEAD_FORCE: f64 = 55.0;
 
 
 /// Where the outputs are read in the model.
@@ -151,18 +192,26 @@ pub struct DrawBeadLayout {
     /// Rigid tool and contact pair of each roller (order of `ROLLERS`).
     pub tools: [usize; 3],
     pub pairs: [usize; 3],
-    /// Each roller's slave nodes' angle on the roller [degrees, counter-clockwise from +x].
+    /// Each roller's slave nodes' angle on the roller [degrees, counter-clockwise from +x, in
+    /// the reference configuration].
     pub angles: [Vec<f64>; 3],
+    /// Index of each roller's rotation, and of the upper roller's height, among its tool's free
+    /// coordinates (none: fixed, displacement control).
+    pub rotation: [Option<usize>; 3],
+    pub upper_height: Option<usize>,
 }
 
 /// Outputs in solver units (mm, N/mm, MPa).
 #[derive(Clone, Debug, PartialEq)]
 pub struct DrawBeadOutputs {
     pub time: f64,
-    /// Draw and bead travel of the scenario's load program at `time` [mm] (the FMU's inputs
-    /// drive the model instead).
+    /// Draw of the scenario's load program at `time` [mm] (the FMU's inputs drive the model
+    /// instead).
     pub draw_displacement: f64,
+    /// The upper roller's travel downward, prescribed or (force control) solved for [mm].
     pub bead_displacement: f64,
+    /// Each roller's turn, counter-clockwise [rad] (0 when fixed).
+    pub roller_rotations: [f64; 3],
     /// Drawing force F_D: the grip's reaction in +x [N/mm].
     pub pulling_reaction: f64,
     /// Force of the strip on each roller (order of `ROLLERS`) [N/mm].
@@ -212,34 +261,39 @@ pub fn build(config: &DrawBeadConfig) -> Result<DrawBead, ProblemError> {
     }
     let mut model = Model::new(mesh, c.material.clone(), c.formulation, bcs, vec![], vec![])?;
 
-    // Rollers walked counter-clockwise (material on the left), over the half facing the strip.
+    // Rollers as closed circles walked counter-clockwise (material on the left) from 0°.
     let n_seg = c.roller_segments();
     let half = 0.5 * c.lower_roller_spacing;
-    let upper_motion = RigidMotion { displacement: [0.0, -c.bead_depth], amplitude: bead_amp };
-    let rollers = [
-        ("left_lower", [-half, -r], 0.0, 180.0, RigidMotion::default(), &bottom),
-        ("upper", [0.0, t + r], 180.0, 360.0, upper_motion, &top),
-        ("right_lower", [half, -r], 0.0, 180.0, RigidMotion::default(), &bottom),
-    ];
+    let (upper_motion, upper_free) = match c.bead_control {
+        BeadControl::Displacement => (RigidMotion { displacement: [0.0, -c.bead_depth], amplitude: bead_amp }, vec![]),
+        BeadControl::Force => (RigidMotion::default(), vec![FreeCoordinate::Translation { component: 1, force: -c.bead_force, amplitude: bead_amp }]),
+    };
+    let upper_height = (!upper_free.is_empty()).then_some(0);
+    let rollers = [("left_lower", [-half, -r], RigidMotion::default(), vec![], &bottom), ("upper", [0.0, t + r], upper_motion, upper_free, &top), ("right_lower", [half, -r], RigidMotion::default(), vec![], &bottom)];
     let mut tools = [0; 3];
     let mut pairs = [0; 3];
     let mut angles: [Vec<f64>; 3] = Default::default();
+    let mut rotation = [None; 3];
     let contact = ContactParameters { master_smoothing: c.roller_master_smoothing, ..c.contact.clone() };
-    for (k, (name, center, start_deg, end_deg, motion, master_edges)) in rollers.into_iter().enumerate() {
-        let piece = ProfilePiece::Arc { center, radius: r, start_deg, end_deg, segments: n_seg };
-        let tool = RigidTool::from_profile(name, &[piece], motion).map_err(mesh_err)?;
+    for (k, (name, center, motion, mut free, master_edges)) in rollers.into_iter().enumerate() {
+        if c.rollers == RollerSupport::Free {
+            rotation[k] = Some(free.len());
+            free.push(FreeCoordinate::Rotation { pivot: center, radius: r });
+        }
+        let piece = ProfilePiece::Arc { center, radius: r, start_deg: 0.0, end_deg: 360.0, segments: n_seg };
+        let tool = RigidTool::closed_profile(name, &[piece], motion).and_then(|t| t.with_free_coordinates(free)).map_err(mesh_err)?;
         let tributary = tool.tributary_lengths();
-        angles[k] = (0..=n_seg).map(|i| start_deg + (end_deg - start_deg) * i as f64 / n_seg as f64).collect();
+        angles[k] = (0..n_seg).map(|i| 360.0 * i as f64 / n_seg as f64).collect();
         let n_nodes = tool.nodes.len();
+        let edges: Vec<[NodeRef; 2]> = tool.segments.iter().map(|[a, b]| [NodeRef::Rigid { tool: model.rigid_tools.len(), node: *a }, NodeRef::Rigid { tool: model.rigid_tools.len(), node: *b }]).collect();
         let id = model.add_rigid_tool(tool);
         let slaves = (0..n_nodes).map(|i| SlaveNode { node: NodeRef::Rigid { tool: id, node: i }, area: tributary[i] }).collect();
-        let edges: Vec<[NodeRef; 2]> = (1..n_nodes).map(|i| [NodeRef::Rigid { tool: id, node: i - 1 }, NodeRef::Rigid { tool: id, node: i }]).collect();
         let master = MasterSurface::new(master_edges.iter().map(|[a, b]| [NodeRef::Mesh(*a), NodeRef::Mesh(*b)]).collect());
         let pair = ContactPair::new(&format!("{name}_roller_on_strip"), slaves, master, contact.clone(), |n| model.node_position(n)).and_then(|p| p.with_slave_surface(&edges)).map_err(mesh_err)?;
         tools[k] = id;
         pairs[k] = model.add_contact(pair)?;
     }
-    Ok(DrawBead { model, layout: DrawBeadLayout { config: config.clone(), grip, entry, tools, pairs, angles } })
+    Ok(DrawBead { model, layout: DrawBeadLayout { config: config.clone(), grip, entry, tools, pairs, angles, rotation, upper_height } })
 }
 
 impl DrawBeadLayout {
@@ -256,10 +310,14 @@ impl DrawBeadLayout {
         }
         let time = m.state().time;
         let c = &self.config;
+        let upper = self.tools[1];
+        let bead_displacement = -m.rigid_tools[upper].displacement(time).y - self.upper_height.map_or(0.0, |k| m.tool_coordinates(upper)[k]);
+        let rotation = |k: usize| self.rotation[k].map_or(0.0, |i| m.tool_coordinates(self.tools[k])[i] / c.roller_radius);
         DrawBeadOutputs {
             time,
             draw_displacement: c.draw_distance * (time - 1.0).clamp(0.0, 1.0),
-            bead_displacement: c.bead_depth * time.clamp(0.0, 1.0),
+            bead_displacement,
+            roller_rotations: [0, 1, 2].map(rotation),
             pulling_reaction: m.reaction(&self.grip, 0),
             roller_forces: self.tools.map(|k| m.state().tool_forces[k]),
             // The reaction on a held end is the force of the guide on the strip.
