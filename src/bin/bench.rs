@@ -374,7 +374,7 @@ fn fmu() {
     println!("  state serialization       {:8.3} ms, {} bytes  (checksum {sum:.3})", ser * 1e3, bytes.len());
 }
 
-/// `dbs [mortar] [free] [force] [bead_force=N/mm] [mu0=] [layers=] [h=] [cap=] [its=] [draw=]
+/// `dbs [mortar] [free] [force] [bead_force=N/mm] [roller_ratio=] [mu0=] [layers=] [h=] [cap=] [its=] [draw=]
 /// [bead_steps=] [no-guides]`: the report's draw bead run (6.35 mm of bead in 20 steps, 20 mm of
 /// draw in 200), by default with fixed rollers in displacement control; drawing and clamping
 /// force (at the end and steady over the last quarter of the draw), force balance, cost.
@@ -410,6 +410,9 @@ fn draw_bead(args: &[String]) {
         if a == "force" {
             config.bead_control = wearsim::scenarios::draw_bead::BeadControl::Force;
         }
+        if let Some(v) = a.strip_prefix("roller_ratio=") {
+            config.roller_segment_ratio = v.parse().expect("roller_ratio=<segment length / element length>");
+        }
         if let Some(v) = a.strip_prefix("bead_force=") {
             config.bead_force = v.parse().expect("bead_force=<N/mm>");
         }
@@ -427,11 +430,23 @@ fn draw_bead(args: &[String]) {
     let t0 = Instant::now();
     let mut worst_balance = 0.0f64;
     let mut count = 0;
-    // F_D and F_C averaged over the last quarter of the draw (the steady state), per increment.
-    let mut steady = (0.0, 0.0, 0usize);
-    let result = dbs.run_with(&mut solver, |_, o, rec| {
+    // F_D and F_C averaged over the last quarter of the draw (the steady state), weighted by
+    // each increment's length.
+    let mut steady = (0.0, 0.0, 0.0);
+    let debug = std::env::var_os("DBS_DEBUG").is_some();
+    let mut last_state = None;
+    if let Ok(path) = std::env::var("DBS_DEBUG_LOAD") {
+        let state: wearsim::model::ModelState = serde_json::from_slice(&std::fs::read(path).expect("read")).expect("state");
+        debug_failed_increment(&mut dbs, state, &config);
+        return;
+    }
+    let result = dbs.run_with(&mut solver, |m, o, rec| {
+        if debug {
+            last_state = Some(m.state().clone());
+        }
         if o.time > 1.75 {
-            steady = (steady.0 + o.pulling_reaction, steady.1 + o.clamping_force(), steady.2 + 1);
+            let dt = rec.increment.min(o.time - 1.75);
+            steady = (steady.0 + o.pulling_reaction * dt, steady.1 + o.clamping_force() * dt, steady.2 + dt);
         }
         let sum: nalgebra::Vector2<f64> = o.roller_forces.iter().sum::<nalgebra::Vector2<f64>>() + nalgebra::Vector2::new(0.0, o.guide_forces[0] + o.guide_forces[1]);
         // The strip's free body: the grip's reaction (x) against the rollers' forces on it.
@@ -454,7 +469,12 @@ fn draw_bead(args: &[String]) {
             let iterations: usize = records.iter().map(|r| r.newton.iterations).sum();
             println!("DBS {:?} ({n_dofs} dofs): {} increments, {:.2} Newton iterations per increment, wall {wall:.2} s (assembly {:.2} s, contact {:.2} s, linear {:.2} s, {} symbolic analyses)", config.contact.discretization, records.len(), iterations as f64 / records.len() as f64, timings.assembly.as_secs_f64(), dbs.model.contact_time.as_secs_f64(), timings.linear.as_secs_f64(), solver.lu.symbolic_count);
         }
-        Err(e) => println!("DBS: stopped at t = {:.4}: {e}", o.time),
+        Err(e) => {
+            println!("DBS: stopped at t = {:.4}: {e}", o.time);
+            if let Some(state) = last_state {
+                debug_failed_increment(&mut dbs, state, &config);
+            }
+        }
     }
     println!("  F_D {:.2} N/mm, F_C {:.2} N/mm, lower rollers {:?}, guides {:?}, mu_avg {:.4}, largest force imbalance {worst_balance:.2e}", o.pulling_reaction, o.clamping_force(), [o.roller_forces[0], o.roller_forces[2]].map(|f| [f.x, f.y]), o.guide_forces, o.mu_avg);
     // How closely the strip wraps each roller at the end: the largest curvature of its
@@ -474,8 +494,45 @@ fn draw_bead(args: &[String]) {
     }
     let arcs = dbs.layout.pairs.map(|p| m.contact_states(p).iter().filter(|s| s.status != wearsim::contact::ContactStatus::Open).count() as f64 * 2.0 * std::f64::consts::PI * config.roller_radius / config.roller_segments() as f64);
     println!("  largest mid-plane curvature x (R + t/2) near each roller {:?}; contact arcs {:?} mm", wrap.map(|v| (v * 1000.0).round() / 1000.0), arcs.map(|v| (v * 100.0).round() / 100.0));
-    let n = steady.2.max(1) as f64;
-    println!("  last quarter of the draw ({} increments): mean F_D {:.3} N/mm, mean F_C {:.3} N/mm; bead travel {:.3} mm, roller turns {:?} rad", steady.2, steady.0 / n, steady.1 / n, o.bead_displacement, o.roller_rotations);
+    let n = steady.2.max(1e-12);
+    println!("  last quarter of the draw: mean F_D {:.3} N/mm, mean F_C {:.3} N/mm; bead travel {:.3} mm, roller turns {:?} rad", steady.0 / n, steady.1 / n, o.bead_displacement, o.roller_rotations);
+}
+
+/// DBS_DEBUG: Newton one iteration at a time from the last committed state over a tiny
+/// increment, with the largest residual's dof and the contact statuses after each.
+fn debug_failed_increment(dbs: &mut wearsim::scenarios::draw_bead::DrawBead, state: wearsim::model::ModelState, config: &wearsim::scenarios::draw_bead::DrawBeadConfig) {
+    use wearsim::contact::ContactStatus;
+    use wearsim::solver::{IncrementalProblem, NonlinearProblem};
+    if let Ok(path) = std::env::var("DBS_DEBUG_SAVE") {
+        std::fs::write(&path, serde_json::to_vec(&state).expect("json")).expect("write");
+    }
+    let dts: Vec<f64> = std::env::var("DBS_DEBUG_DT").ok().map(|v| v.split(',').map(|x| x.parse().expect("dt")).collect()).unwrap_or(vec![1e-4, 1e-6, 2e-7]);
+    for dt in dts {
+    println!("increment {dt:e} from t = {}", state.time);
+    let m = &mut dbs.model;
+    let t = state.time + dt;
+    m.restore(state.clone()).expect("restore");
+    let mut x = Vec::new();
+    m.begin_increment(t, &mut x).expect("begin");
+    let mut solver = NewtonSolver::new(wearsim::solver::NewtonSettings { max_iterations: 1, ..config.newton.clone() });
+    let n_mesh = 2 * m.mesh.nodes.len();
+    for it in 0..25 {
+        let report = solver.solve(m, &mut x);
+        let mut r = vec![0.0; x.len()];
+        let ev = m.evaluate(&x, &mut r, false).expect("evaluate");
+        let (worst, value) = r.iter().enumerate().fold((0, 0.0f64), |b, (i, v)| if v.abs() > b.1.abs() { (i, *v) } else { b });
+        let statuses: Vec<String> = dbs.layout.pairs.iter().map(|p| {
+            let st = m.contacts()[*p].trial_states();
+            let count = |s: ContactStatus| st.iter().filter(|x| x.status == s).count();
+            format!("{}st/{}sl", count(ContactStatus::Stick), count(ContactStatus::Slip))
+        }).collect();
+        let where_ = if worst < n_mesh { format!("node {} {}", worst / 2, ["x", "y"][worst % 2]) } else { format!("tool dof {}", worst - n_mesh) };
+        println!("  it {it}: relative {:.2e} (scale {:.1}), largest residual {value:.3e} at {where_}, contacts {statuses:?}, tool dofs {:?}, {}", r.iter().map(|v| v * v).sum::<f64>().sqrt() / ev.force_scale, ev.force_scale, &x[n_mesh..].iter().map(|v| format!("{v:.6}")).collect::<Vec<_>>(), if report.is_ok() { "converged" } else { "" });
+        if report.is_ok() {
+            break;
+        }
+    }
+    }
 }
 
 /// `dbs-fmu [steps]`: the DrawBead slave (the FMU's Rust layer) on the report's load program

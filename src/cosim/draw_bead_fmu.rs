@@ -5,8 +5,8 @@
 //!
 //! Wear stations: `wear_depth[i]` is the wear of roller `wear_station_roller[i]` (1 left lower,
 //! 2 upper, 3 right lower) at its surface node at `wear_station_angle[i]` (degrees,
-//! counter-clockwise from +x about the roller's centre, in the roller's reference position) of
-//! the default mesh; finer meshes (`mesh_refinement`) are interpolated.
+//! counter-clockwise from +x about the roller's centre, in the roller's reference position),
+//! interpolated linearly in the angle between the roller's nodes.
 
 use super::fmu_reference::{Arrow, RigNotes};
 use super::scenario_fmu::{interpolate, FmuScenario, InputDecl, InputKind, ScenarioFmu, SwitchDecl};
@@ -45,12 +45,12 @@ pub enum Output {
     Station,
 }
 
-/// The station (roller, angle) of every roller node of the default mesh.
-fn stations(base: &DrawBeadConfig) -> Vec<(usize, f64)> {
-    match draw_bead::build(base) {
-        Ok(d) => d.layout.angles.iter().enumerate().flat_map(|(k, a)| a.iter().map(move |x| (k, *x))).collect(),
-        Err(_) => Vec::new(),
-    }
+/// Wear stations per roller, every 360/64 = 5.625 degrees.
+pub const STATIONS_PER_ROLLER: usize = 64;
+
+/// The stations (roller, angle [deg]), roller by roller.
+fn stations() -> Vec<(usize, f64)> {
+    (0..3).flat_map(|k| (0..STATIONS_PER_ROLLER).map(move |i| (k, 360.0 * i as f64 / STATIONS_PER_ROLLER as f64))).collect()
 }
 
 impl FmuScenario for DrawBeadScenario {
@@ -138,12 +138,12 @@ impl FmuScenario for DrawBeadScenario {
         Ok(())
     }
 
-    fn outputs(base: &DrawBeadConfig) -> Vec<Decl<Output>> {
+    fn outputs(_base: &DrawBeadConfig) -> Vec<Decl<Output>> {
         use Causality::Output as Out;
         use VarType::{Integer, Real};
         use Variability::*;
         let decl = |name: String, variability, start: Option<f64>, unit, display_unit, description: &str, binding| Decl { name, ty: Real, causality: Out, variability, start, unit, display_unit, min: None, max: None, description: description.into(), binding };
-        let stations = stations(base);
+        let stations = stations();
         let mut v = vec![
             decl("pulling_reaction".into(), Continuous, None, Some("N"), None, "drawing force F_D: the pull on the strip's right end", Output::PullingReaction),
             decl("clamping_force".into(), Continuous, None, Some("N"), None, "clamping force F_C: the force of the strip on the upper roller, upward positive", Output::ClampingForce),
@@ -229,9 +229,8 @@ phase is what the report's 6.35 mm take.",
     stations: "wear_depth[i] is the wear depth of roller wear_station_roller[i] (1 left lower, 2 upper, 3 right lower) at
 wear_station_angle[i], the angle of the station on its roller in degrees, counter-clockwise from +x about the roller's centre
 in the roller's reference position (a free roller carries its stations round as it turns): 64 stations per roller, every
-5.625 degrees from 0. Fixed rollers wear where the strip wraps them: at the end of the report's run about 60 to 90 degrees on
-the left lower roller, 90 to 130 on the right lower one and 220 to 310 on the upper one. With mesh_refinement = 1 the stations are the rollers' slave nodes of the default mesh; finer
-meshes are interpolated linearly in the angle. max_wear_depth is the largest wear over all roller nodes.
+5.625 degrees from 0, the wear interpolated linearly in the angle between the roller's nodes (256 per roller by default). Fixed rollers wear where the strip wraps them: at the end of the report's run about 60 to 90 degrees on
+the left lower roller, 90 to 130 on the right lower one and 220 to 310 on the upper one. max_wear_depth is the largest wear over all roller nodes, between the stations too.
 
 The depth is (K/H) sum t_N dgamma, where dgamma is the frictional slip of each increment's return mapping. With the default
 K_over_H = 1e-6 1/Pa (1 in solver units), wear_depth read in mm is the report's unscaled wear measure sum q ds in MPa mm. Set

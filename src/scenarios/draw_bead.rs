@@ -12,8 +12,8 @@
 //! it. Without them the tails turn freely and the strip barely wraps the lower rollers.
 //!
 //! The rollers are rigid slave surfaces (their wear is a slave-node history), full circles; the
-//! strip's surfaces are the masters. Their segments have about the strip's element length, so
-//! that the two sides of each contact are alike. The rollers are `fixed` (the report) or `free`:
+//! strip's surfaces are the masters. Their segments are a quarter of the strip's element length
+//! (the slave side finer than the master, as node to segment wants it). The rollers are `fixed` (the report) or `free`:
 //! each turns about its axis under zero moment (a free coordinate of the model), so that the
 //! contact rolls and what is left of F_D is bending. The upper roller is driven by its travel
 //! (`bead_control` = displacement, the report) or pressed by the force `bead_force` (force
@@ -61,6 +61,12 @@ pub struct DrawBeadConfig {
     /// rollers) [mm].
     pub element_length: f64,
     pub roller_radius: f64,
+    /// Roller segment length over the strip's element length. The default 0.25 (256 segments
+    /// per roller on 0.5 mm elements): with segments as long as the elements (1), each roller
+    /// node rocks over the strip's nodes, the wear maps zigzag from node to node (roughness 1.1
+    /// to 1.6 against 0.17 to 0.34) and sum to twice Σ F_N·slip, and the run takes 1074
+    /// increments instead of 909 (docs/draw_bead.md).
+    pub roller_segment_ratio: f64,
     /// Lower rollers' centres at (∓lower_roller_spacing/2, −roller_radius) [mm].
     pub lower_roller_spacing: f64,
     /// Travel of the upper roller in phase 1 (downward) [mm] (the report: 6.35).
@@ -96,6 +102,7 @@ impl Default for DrawBeadConfig {
             sheet_layers: 4,
             element_length: 0.5,
             roller_radius: 5.0,
+            roller_segment_ratio: 0.25,
             lower_roller_spacing: 23.0,
             bead_depth: 6.35,
             draw_distance: 20.0,
@@ -137,22 +144,23 @@ impl DrawBeadConfig {
         StepControl { initial_increment: dt, max_increment: dt, min_increment: 1e-7, easy_iterations: 10, ..Default::default() }
     }
 
-    /// Segments of a roller's circle: about the strip's element length at its surface.
+    /// Segments of a roller's circle: about `roller_segment_ratio` times the strip's element
+    /// length at its surface.
     pub fn roller_segments(&self) -> usize {
-        2 * (std::f64::consts::PI * self.roller_radius / self.element_length).ceil() as usize
+        2 * (std::f64::consts::PI * self.roller_radius / (self.element_length * self.roller_segment_ratio)).ceil() as usize
     }
 
     pub fn validate(&self) -> Result<(), ProblemError> {
         let bad = |m: &str| Err(ProblemError::Other(format!("draw bead: {m}")));
-        let positive = [self.sheet_thickness, self.sheet_length, self.element_length, self.roller_radius, self.lower_roller_spacing];
+        let positive = [self.sheet_thickness, self.sheet_length, self.element_length, self.roller_radius, self.lower_roller_spacing, self.roller_segment_ratio];
         if !positive.iter().all(|v| v.is_finite() && *v > 0.0) {
             return bad("sizes must be finite and > 0");
         }
         if self.sheet_layers == 0 || self.sheet_layers > 20 {
             return bad("sheet_layers must lie in 1..=20");
         }
-        if self.sheet_length / self.element_length > 1e4 {
-            return bad("more than 10000 elements along the strip");
+        if self.sheet_length / self.element_length > 1e4 || self.roller_segments() > 1e4 as usize {
+            return bad("more than 10000 elements along the strip or segments around a roller");
         }
         if self.lower_roller_spacing <= 2.0 * self.roller_radius + self.sheet_thickness {
             return bad("the lower rollers must leave room for the strip and the upper roller between them");
