@@ -42,30 +42,39 @@ fn two_blocks(omega: f64, discretization: ContactDiscretization) -> Model {
 }
 
 /// Largest entry error of the assembled tangent against central differences, relative to the
-/// largest tangent entry, at the trial state `time` from the committed state.
-fn tangent_error(model: &mut Model, time: f64, x: &[f64]) -> f64 {
+/// largest tangent entry, at the trial state `time` from the committed state, and the number of
+/// entries left out because the residual is not smooth there: where differences with h = 1e-7
+/// and 1e-6 disagree by more than 1e-6 of the largest entry, a contact switch (stick/slip, a
+/// node passing a segment end) lies within h and no difference quotient stands for the
+/// derivative. A wrong tangent entry is smooth and still counts.
+fn tangent_error(model: &mut Model, time: f64, x: &[f64]) -> (f64, usize) {
     let n = x.len();
     let mut r = vec![0.0; n];
     model.evaluate(x, &mut r, true).unwrap();
     let (pattern, values) = (model.pattern().clone(), model.tangent().values.to_vec());
     let _ = time;
-    let h = 1e-7;
-    let (mut worst, mut largest) = (0.0f64, 0.0f64);
-    for col in 0..n {
+    let mut fd = |col: usize, h: f64| {
         let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
         xp[col] += h;
         xm[col] -= h;
         let (mut rp, mut rm) = (vec![0.0; n], vec![0.0; n]);
         model.evaluate(&xp, &mut rp, false).unwrap();
         model.evaluate(&xm, &mut rm, false).unwrap();
+        rp.iter().zip(&rm).map(|(p, m)| (p - m) / (2.0 * h)).collect::<Vec<f64>>()
+    };
+    let columns: Vec<(Vec<f64>, Vec<f64>)> = (0..n).map(|col| (fd(col, 1e-7), fd(col, 1e-6))).collect();
+    let largest = (0..n).flat_map(|col| (0..n).map(move |row| (row, col))).map(|(row, col)| pattern.get(&values, row, col).abs()).fold(0.0f64, f64::max);
+    let (mut worst, mut non_smooth) = (0.0f64, 0);
+    for (col, (fine, coarse)) in columns.iter().enumerate() {
         for row in 0..n {
-            let fd = (rp[row] - rm[row]) / (2.0 * h);
-            let an = pattern.get(&values, row, col);
-            worst = worst.max((fd - an).abs());
-            largest = largest.max(an.abs());
+            if (fine[row] - coarse[row]).abs() > 1e-6 * largest {
+                non_smooth += 1;
+                continue;
+            }
+            worst = worst.max((fine[row] - pattern.get(&values, row, col)).abs());
         }
     }
-    worst / largest
+    (worst / largest, non_smooth)
 }
 
 #[test]
@@ -94,8 +103,9 @@ fn assembled_tangent_check(discretization: ContactDiscretization) {
         let mut probe = NewtonSolver::new(NewtonSettings { max_iterations: 2, ..Default::default() });
         let _ = probe.solve(&mut model, &mut x);
         let slipping = model.contacts()[0].trial_states().iter().filter(|s| s.status == wearsim::contact::ContactStatus::Slip).count();
-        let err = tangent_error(&mut model, 1.2, &x);
-        println!("{discretization:?}, ω = {omega}: {stick} stick nodes after pressing, {slipping} slipping in the probe, tangent error {err:.2e}");
+        let (err, non_smooth) = tangent_error(&mut model, 1.2, &x);
+        println!("{discretization:?}, ω = {omega}: {stick} stick nodes after pressing, {slipping} slipping in the probe, tangent error {err:.2e} ({non_smooth} non-smooth entries left out)");
+        assert!(non_smooth * 100 < x.len(), "{non_smooth} non-smooth entries");
         assert!(slipping > 0, "the probe state must slip");
         assert!(err < 1e-6, "ω = {omega}: relative tangent error {err}");
     }
@@ -167,28 +177,37 @@ fn assembled_tangent_with_free_rigid_tool_coordinates_matches_central_difference
     // The free coordinates' rows and columns (force-controlled translation, free rotation) are
     // chained from the contact forces on the tool's nodes, with the rotation's second
     // derivative: the whole assembled tangent against central differences, 1e-6 relative to
-    // the largest entry as above, at a trial state inside the dragging increment (t = 1.03; at
-    // 1.05 the mortar case with rotation lies on a non-smooth point of the integrals: central
-    // differences disagree there in strip-strip entries that involve no free coordinate).
+    // the largest entry as above, at trial states two Newton iterations into the dragging
+    // increment to t = 1.02, 1.03 and 1.04, where at least three roller nodes touch; entries at a
+    // contact switch are left out (see `tangent_error`).
     for discretization in [ContactDiscretization::NodeToSegment, ContactDiscretization::Mortar] {
         for free_rotation in [false, true] {
-            let (mut model, tool) = roller_on_strip(free_rotation, discretization);
-            // The step cap lets the contact engage before the force-controlled roller moves far.
-            let mut solver = NewtonSolver::new(NewtonSettings { max_iterations: 40, max_step: Some(0.01), ..Default::default() });
-            let control = StepControl { initial_increment: 0.25, max_increment: 0.25, min_increment: 1e-4, ..Default::default() };
-            Stepper::new(control).advance(&mut model, &mut solver, 1.0, |_, _| {}).unwrap();
-            let q = model.tool_coordinates(tool).to_vec();
-            let mut x = Vec::new();
-            model.begin_increment(1.03, &mut x).unwrap();
-            let mut probe = NewtonSolver::new(NewtonSettings { max_iterations: 2, ..Default::default() });
-            let _ = probe.solve(&mut model, &mut x);
-            let states = model.contacts()[0].trial_states();
-            let closed = states.iter().filter(|s| s.status != wearsim::contact::ContactStatus::Open).count();
-            let err = tangent_error(&mut model, 1.03, &x);
-            println!("{discretization:?}, free rotation {free_rotation}: pressed to {q:?}, {closed} nodes in contact, tangent error {err:.2e}");
-            // Pressed 800 N/mm into the strip: the roller went down by more than the penetration.
-            assert!(q[0] < -1e-4 && closed >= 3, "q {q:?}, {closed} closed");
-            assert!(err < 1e-6, "{discretization:?}, rotation {free_rotation}: relative tangent error {err}");
+            let mut checked = 0;
+            for probe_time in [1.02, 1.03, 1.04] {
+                let (mut model, tool) = roller_on_strip(free_rotation, discretization);
+                // The step cap lets the contact engage before the force-controlled roller moves far.
+                let mut solver = NewtonSolver::new(NewtonSettings { max_iterations: 40, max_step: Some(0.01), ..Default::default() });
+                let control = StepControl { initial_increment: 0.25, max_increment: 0.25, min_increment: 1e-4, ..Default::default() };
+                Stepper::new(control).advance(&mut model, &mut solver, 1.0, |_, _| {}).unwrap();
+                let q = model.tool_coordinates(tool).to_vec();
+                // Pressed 800 N/mm into the strip: the roller went down by more than the penetration.
+                assert!(q[0] < -1e-4, "q {q:?}");
+                let mut x = Vec::new();
+                model.begin_increment(probe_time, &mut x).unwrap();
+                let mut probe = NewtonSolver::new(NewtonSettings { max_iterations: 2, ..Default::default() });
+                let _ = probe.solve(&mut model, &mut x);
+                let closed = model.contacts()[0].trial_states().iter().filter(|s| s.status != wearsim::contact::ContactStatus::Open).count();
+                if closed < 3 {
+                    continue;
+                }
+                let (err, non_smooth) = tangent_error(&mut model, probe_time, &x);
+                println!("{discretization:?}, free rotation {free_rotation}, t = {probe_time}: pressed to {q:?}, {closed} nodes in contact, tangent error {err:.2e} ({non_smooth} non-smooth entries left out)");
+                // A contact switch within h touches a few columns; all the rest is checked.
+                assert!(non_smooth < x.len(), "{non_smooth} non-smooth entries");
+                assert!(err < 1e-6, "{discretization:?}, rotation {free_rotation}, t = {probe_time}: relative tangent error {err}");
+                checked += 1;
+            }
+            assert!(checked > 0, "{discretization:?}, rotation {free_rotation}: no probe state with three nodes in contact");
         }
     }
 }

@@ -434,7 +434,7 @@ fn draw_bead(args: &[String]) {
     // each increment's length.
     let mut steady = (0.0, 0.0, 0.0);
     let debug = std::env::var_os("DBS_DEBUG").is_some();
-    let mut last_state = None;
+    let mut last_state = debug.then(|| dbs.model.state().clone());
     if let Ok(path) = std::env::var("DBS_DEBUG_LOAD") {
         let state: wearsim::model::ModelState = serde_json::from_slice(&std::fs::read(path).expect("read")).expect("state");
         debug_failed_increment(&mut dbs, state, &config);
