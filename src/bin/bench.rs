@@ -374,7 +374,7 @@ fn fmu() {
     println!("  state serialization       {:8.3} ms, {} bytes  (checksum {sum:.3})", ser * 1e3, bytes.len());
 }
 
-/// `dbs [mortar] [free] [force] [bead_force=N/mm] [roller_ratio=] [mu0=] [layers=] [h=] [cap=] [its=] [draw=]
+/// `dbs [mortar] [free] [force] [bead_force=N/mm] [bead=mm] [roller_ratio=] [mu0=] [layers=] [h=] [cap=] [its=] [draw=]
 /// [bead_steps=] [no-guides]`: the report's draw bead run (6.35 mm of bead in 20 steps, 20 mm of
 /// draw in 200), by default with fixed rollers in displacement control; drawing and clamping
 /// force (at the end and steady over the last quarter of the draw), force balance, cost.
@@ -409,6 +409,9 @@ fn draw_bead(args: &[String]) {
         }
         if a == "force" {
             config.bead_control = wearsim::scenarios::draw_bead::BeadControl::Force;
+        }
+        if let Some(v) = a.strip_prefix("bead=") {
+            config.bead_depth = v.parse().expect("bead=<mm>");
         }
         if let Some(v) = a.strip_prefix("roller_ratio=") {
             config.roller_segment_ratio = v.parse().expect("roller_ratio=<segment length / element length>");

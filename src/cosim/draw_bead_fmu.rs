@@ -223,8 +223,9 @@ tool_displacement goes to 0.02 m (20 mm of draw) over [0.1, 1.1] s with the roll
 default experiment's step of 0.005 s gives the report's 20 steps of bead and 200 steps of draw. tool_displacement may not exceed
 the 20 mm the strip is long enough for (draw_distance in the resource file), and bead_displacement must stay below 10 mm (a
 negative blank_holder_force is refused likewise): other values make the step fail with fmi2Discard, and the state stays
-unchanged. In force control, ramp blank_holder_force instead of bead_displacement: 55 N per mm of width at the end of the bead
-phase is what the report's 6.35 mm take.",
+unchanged. In force control, ramp blank_holder_force instead of bead_displacement: the report's 6.35 mm of bead take 55 N per mm
+of width in displacement control, but under a force the bead converges only up to about 40 N per mm (3.8 mm of travel) on the
+default mesh (docs/draw_bead.md); 35 N per mm, held through the draw, converges (bench -- dbs force).",
     load_program_csv: include_str!("../../examples/draw_bead_load_program.csv"),
     stations: "wear_depth[i] is the wear depth of roller wear_station_roller[i] (1 left lower, 2 upper, 3 right lower) at
 wear_station_angle[i], the angle of the station on its roller in degrees, counter-clockwise from +x about the roller's centre

@@ -186,9 +186,11 @@ impl DrawBeadConfig {
 /// The three rollers, in the order of the outputs.
 pub const ROLLERS: [&str; 3] = ["left_lower", "upper", "right_lower"];
 
-/// The default force of force control [N/mm]: F_C at the end of the report's phase 1 in
-/// displacement control (docs/draw_bead.md), so that both controls reach a like bead.
-pub const BEAD_FORCE: f64 = 55.0;
+/// The default force of force control [N/mm]. The report's 6.35 mm of bead take 55 N/mm in
+/// displacement control, but pressed by a force the bead stops converging at 40.4 N/mm (3.8 mm
+/// of travel, docs/draw_bead.md); at 35 N/mm the whole program converges (3.1 mm of bead at the
+/// end of phase 1; the draw lifts the roller to 1.5 mm, and it settles at 2.1 mm).
+pub const BEAD_FORCE: f64 = 35.0;
 
 
 /// Where the outputs are read in the model.
