@@ -217,7 +217,7 @@ impl Model {
     }
 
     /// Adds a rigid tool; returns its index for `NodeRef::Rigid`. Its free coordinates become
-    /// dofs after all the existing ones, starting at 0.
+    /// dofs after all the existing ones, with the value 0 in the committed state.
     pub fn add_rigid_tool(&mut self, tool: RigidTool) -> usize {
         let dofs = self.dofs.push_free(tool.free.len());
         self.tool_dof_start.push(dofs.start);
@@ -248,9 +248,10 @@ impl Model {
         &self.committed.displacement[self.tool_dofs(tool)]
     }
 
-    /// Committed residual of tool k's free coordinates: the applied load minus the contact's
-    /// generalized force, i.e. what equilibrium leaves unbalanced (the moment on a free
-    /// roller over its radius) [N/mm].
+    /// Committed residual of tool k's free coordinates: minus the contact's generalized force
+    /// minus the applied load, plus the holding spring's force (`FREE_COORDINATE_STIFFNESS`),
+    /// i.e. what equilibrium leaves unbalanced (for a free roller, the moment over its radius)
+    /// [N/mm].
     pub fn tool_coordinate_residuals(&self, tool: usize) -> &[f64] {
         &self.committed.residual[self.tool_dofs(tool)]
     }
@@ -272,6 +273,7 @@ impl Model {
             let at = self.blocks.len() - self.committed.coupling_blocks.len();
             // A slave tool's free coordinates couple with every window it can reach.
             let mut tools: Vec<usize> = pair.slaves.iter().filter_map(|s| if let NodeRef::Rigid { tool, .. } = s.node { Some(tool) } else { None }).collect();
+            tools.sort_unstable();
             tools.dedup();
             let tool_dofs: Vec<usize> = tools.iter().flat_map(|t| self.tool_dofs(*t)).collect();
             let reserved: Vec<Block> = windows
