@@ -497,6 +497,13 @@ fn draw_bead(args: &[String]) {
     }
     let arcs = dbs.layout.pairs.map(|p| m.contact_states(p).iter().filter(|s| s.status != wearsim::contact::ContactStatus::Open).count() as f64 * 2.0 * std::f64::consts::PI * config.roller_radius / config.roller_segments() as f64);
     println!("  largest mid-plane curvature x (R + t/2) near each roller {:?}; contact arcs {:?} mm", wrap.map(|v| (v * 1000.0).round() / 1000.0), arcs.map(|v| (v * 100.0).round() / 100.0));
+    // Each roller's largest wear and where (the angle of its node in the reference position).
+    let peaks: Vec<String> = (0..3).map(|k| {
+        let states = m.contact_states(dbs.layout.pairs[k]);
+        let (i, w) = states.iter().enumerate().fold((0, 0.0f64), |b, (i, s)| if s.wear > b.1 { (i, s.wear) } else { b });
+        format!("{:.1} at {:.2}°", w, dbs.layout.angles[k][i])
+    }).collect();
+    println!("  largest wear per roller (left lower, upper, right lower): {}", peaks.join(", "));
     let n = steady.2.max(1e-12);
     println!("  last quarter of the draw: mean F_D {:.3} N/mm, mean F_C {:.3} N/mm; bead travel {:.3} mm, roller turns {:?} rad", steady.0 / n, steady.1 / n, o.bead_displacement, o.roller_rotations);
 }

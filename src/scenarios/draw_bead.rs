@@ -13,9 +13,9 @@
 //!
 //! The rollers are rigid slave surfaces (their wear is a slave-node history), full circles; the
 //! strip's surfaces are the masters. Their segments are a quarter of the strip's element length
-//! (the slave side finer than the master, as node to segment wants it). The rollers are `fixed` (the report) or `free`:
-//! each turns about its axis under zero moment (a free coordinate of the model), so that the
-//! contact rolls and what is left of F_D is bending. The upper roller is driven by its travel
+//! (the slave side finer than the master, as node to segment wants it). The rollers are `fixed`
+//! (the report) or `free`: each turns about its axis under zero moment (a free coordinate of the
+//! model), so that the contact rolls and what is left of F_D is bending. The upper roller is driven by its travel
 //! (`bead_control` = displacement, the report) or pressed by the force `bead_force` (force
 //! control: its height is a free coordinate).
 
@@ -63,7 +63,7 @@ pub struct DrawBeadConfig {
     pub roller_radius: f64,
     /// Roller segment length over the strip's element length. The default 0.25 (256 segments
     /// per roller on 0.5 mm elements): with segments as long as the elements (1), each roller
-    /// node rocks over the strip's nodes, the wear maps zigzag from node to node (roughness 1.1
+    /// node rocks over the strip's nodes, the wear maps zigzag from node to node (roughness 0.66
     /// to 1.6 against 0.17 to 0.34) and sum to twice Σ F_N·slip, and the run takes 1074
     /// increments instead of 909 (docs/draw_bead.md).
     pub roller_segment_ratio: f64,
@@ -295,8 +295,9 @@ pub fn build(config: &DrawBeadConfig) -> Result<DrawBead, ProblemError> {
         let tributary = tool.tributary_lengths();
         angles[k] = (0..n_seg).map(|i| 360.0 * i as f64 / n_seg as f64).collect();
         let n_nodes = tool.nodes.len();
-        let edges: Vec<[NodeRef; 2]> = tool.segments.iter().map(|[a, b]| [NodeRef::Rigid { tool: model.rigid_tools.len(), node: *a }, NodeRef::Rigid { tool: model.rigid_tools.len(), node: *b }]).collect();
+        let segments = tool.segments.clone();
         let id = model.add_rigid_tool(tool);
+        let edges: Vec<[NodeRef; 2]> = segments.iter().map(|[a, b]| [NodeRef::Rigid { tool: id, node: *a }, NodeRef::Rigid { tool: id, node: *b }]).collect();
         let slaves = (0..n_nodes).map(|i| SlaveNode { node: NodeRef::Rigid { tool: id, node: i }, area: tributary[i] }).collect();
         let master = MasterSurface::new(master_edges.iter().map(|[a, b]| [NodeRef::Mesh(*a), NodeRef::Mesh(*b)]).collect());
         let pair = ContactPair::new(&format!("{name}_roller_on_strip"), slaves, master, contact.clone(), |n| model.node_position(n)).and_then(|p| p.with_slave_surface(&edges)).map_err(mesh_err)?;
