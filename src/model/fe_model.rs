@@ -54,6 +54,18 @@ pub struct ModelState {
 /// below the Newton tolerance (1e-6 of forces of 1..100 N/mm), so equilibrium is unchanged.
 const FREE_COORDINATE_STIFFNESS: f64 = 1e-9;
 
+/// Buffers of `Model::append_free_coordinates`, reused from one contribution to the next.
+#[derive(Clone, Debug, Default)]
+struct FreeCoordinateScratch {
+    /// (tool, free coordinate) of each generalized coordinate of the contribution.
+    coords: Vec<(usize, usize)>,
+    /// G = ∂x/∂q (node coordinates × generalized) and J·G.
+    g: Vec<f64>,
+    jg: Vec<f64>,
+    forces: Vec<f64>,
+    jacobian: Vec<f64>,
+}
+
 #[derive(Clone, Debug)]
 pub struct Model {
     pub mesh: Mesh,
@@ -75,6 +87,7 @@ pub struct Model {
     pattern: SparsityPattern,
     pattern_version: u64,
     contact_buffer: ContactBuffer,
+    free_scratch: FreeCoordinateScratch,
     /// Where each Jacobian entry of each contact contribution goes in `tangent_values`
     /// (`usize::MAX`: a constrained row or a rigid-tool coordinate), found once per evaluation
     /// by the same search that tells whether the pattern must grow.
@@ -189,6 +202,7 @@ impl Model {
             tool_dof_start: Vec::new(),
             contacts: Vec::new(),
             contact_buffer: ContactBuffer::default(),
+            free_scratch: FreeCoordinateScratch::default(),
             contact_positions: Vec::new(),
             contact_position_offsets: Vec::new(),
             trial_tool_forces: Vec::new(),
@@ -568,8 +582,9 @@ impl Model {
     /// forces Q_a = Σ_i (∂x_i/∂q_a)·f_i and their Jacobian by the chain rule,
     /// dQ_a/dq_b = Gᵀ J G + Σ_i f_i·∂²x_i/∂q_a∂q_b, with the couplings GᵀJ and JG to the
     /// other coordinates (G = ∂x/∂q of the tools' nodes, J = d forces / d x).
-    fn append_free_coordinates(&self, c: &mut ContactContribution) {
-        let mut coords: Vec<(usize, usize)> = Vec::new();
+    fn append_free_coordinates(&self, c: &mut ContactContribution, scratch: &mut FreeCoordinateScratch) {
+        let FreeCoordinateScratch { coords, g, jg, forces, jacobian } = scratch;
+        coords.clear();
         for n in &c.nodes {
             if let NodeRef::Rigid { tool, .. } = *n {
                 if !coords.iter().any(|(t, _)| *t == tool) {
@@ -582,7 +597,8 @@ impl Model {
         }
         let (n, m) = (2 * c.nodes.len(), coords.len());
         let q = |tool: usize| &self.trial_u[self.tool_dofs(tool)];
-        let mut g = vec![0.0; n * m];
+        g.clear();
+        g.resize(n * m, 0.0);
         for (a, (tool, k)) in coords.iter().enumerate() {
             for (i, node) in c.nodes.iter().enumerate() {
                 if let NodeRef::Rigid { tool: t, node: j } = *node {
@@ -596,14 +612,17 @@ impl Model {
         }
         let nn = n + m;
         let (f, jac) = (&c.forces, &c.jacobian);
-        let mut forces = vec![0.0; nn];
-        let mut jacobian = vec![0.0; nn * nn];
+        forces.clear();
+        forces.resize(nn, 0.0);
+        jacobian.clear();
+        jacobian.resize(nn * nn, 0.0);
         forces[..n].copy_from_slice(f);
         for a in 0..m {
             forces[n + a] = (0..n).map(|i| g[i * m + a] * f[i]).sum();
         }
         // J G (n × m) first: it gives the column block and, with Gᵀ, the corner.
-        let mut jg = vec![0.0; n * m];
+        jg.clear();
+        jg.resize(n * m, 0.0);
         for i in 0..n {
             jacobian[i * nn..i * nn + n].copy_from_slice(&jac[i * n..(i + 1) * n]);
             for b in 0..m {
@@ -631,9 +650,11 @@ impl Model {
                 jacobian[(n + a) * nn + n + b] = v;
             }
         }
-        c.forces = forces;
-        c.jacobian = jacobian;
-        c.generalized = coords.iter().map(|(t, k)| self.tool_dof_start[*t] + k).collect();
+        // Swapped, not moved: both sides keep their storage for the next contribution.
+        std::mem::swap(&mut c.forces, forces);
+        std::mem::swap(&mut c.jacobian, jacobian);
+        c.generalized.clear();
+        c.generalized.extend(coords.iter().map(|(t, k)| self.tool_dof_start[*t] + k));
     }
 
     /// Evaluates every contact pair at the trial state into `contact_buffer`, grows the pattern
@@ -657,9 +678,11 @@ impl Model {
         self.trial_max_penetration = contacts.iter().flat_map(|p| p.trial_states()).map(|s| s.penetration).fold(0.0, f64::max);
         self.contacts = contacts;
         result?;
+        let mut scratch = std::mem::take(&mut self.free_scratch);
         for c in buffer.iter_mut() {
-            self.append_free_coordinates(c);
+            self.append_free_coordinates(c, &mut scratch);
         }
+        self.free_scratch = scratch;
 
         for f in self.trial_tool_forces.iter_mut() {
             *f = Vector2::zeros();
