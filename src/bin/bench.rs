@@ -508,8 +508,10 @@ fn draw_bead(args: &[String]) {
     println!("  last quarter of the draw: mean F_D {:.3} N/mm, mean F_C {:.3} N/mm; bead travel {:.3} mm, roller turns {:?} rad", steady.0 / n, steady.1 / n, o.bead_displacement, o.roller_rotations);
 }
 
-/// DBS_DEBUG: Newton one iteration at a time from the last committed state over a tiny
-/// increment, with the largest residual's dof and the contact statuses after each.
+/// DBS_DEBUG: Newton one iteration at a time from the last committed state over tiny
+/// increments (DBS_DEBUG_DT=a,b,..; default 1e-4, 1e-6, 2e-7), with the largest residual's dof
+/// and the contact statuses after each. DBS_DEBUG_SAVE=path writes that state as JSON;
+/// DBS_DEBUG_LOAD=path starts from such a file instead of running the program.
 fn debug_failed_increment(dbs: &mut wearsim::scenarios::draw_bead::DrawBead, state: wearsim::model::ModelState, config: &wearsim::scenarios::draw_bead::DrawBeadConfig) {
     use wearsim::contact::ContactStatus;
     use wearsim::solver::{IncrementalProblem, NonlinearProblem};
@@ -518,30 +520,30 @@ fn debug_failed_increment(dbs: &mut wearsim::scenarios::draw_bead::DrawBead, sta
     }
     let dts: Vec<f64> = std::env::var("DBS_DEBUG_DT").ok().map(|v| v.split(',').map(|x| x.parse().expect("dt")).collect()).unwrap_or(vec![1e-4, 1e-6, 2e-7]);
     for dt in dts {
-    println!("increment {dt:e} from t = {}", state.time);
-    let m = &mut dbs.model;
-    let t = state.time + dt;
-    m.restore(state.clone()).expect("restore");
-    let mut x = Vec::new();
-    m.begin_increment(t, &mut x).expect("begin");
-    let mut solver = NewtonSolver::new(wearsim::solver::NewtonSettings { max_iterations: 1, ..config.newton.clone() });
-    let n_mesh = 2 * m.mesh.nodes.len();
-    for it in 0..25 {
-        let report = solver.solve(m, &mut x);
-        let mut r = vec![0.0; x.len()];
-        let ev = m.evaluate(&x, &mut r, false).expect("evaluate");
-        let (worst, value) = r.iter().enumerate().fold((0, 0.0f64), |b, (i, v)| if v.abs() > b.1.abs() { (i, *v) } else { b });
-        let statuses: Vec<String> = dbs.layout.pairs.iter().map(|p| {
-            let st = m.contacts()[*p].trial_states();
-            let count = |s: ContactStatus| st.iter().filter(|x| x.status == s).count();
-            format!("{}st/{}sl", count(ContactStatus::Stick), count(ContactStatus::Slip))
-        }).collect();
-        let where_ = if worst < n_mesh { format!("node {} {}", worst / 2, ["x", "y"][worst % 2]) } else { format!("tool dof {}", worst - n_mesh) };
-        println!("  it {it}: relative {:.2e} (scale {:.1}), largest residual {value:.3e} at {where_}, contacts {statuses:?}, tool dofs {:?}, {}", r.iter().map(|v| v * v).sum::<f64>().sqrt() / ev.force_scale, ev.force_scale, &x[n_mesh..].iter().map(|v| format!("{v:.6}")).collect::<Vec<_>>(), if report.is_ok() { "converged" } else { "" });
-        if report.is_ok() {
-            break;
+        println!("increment {dt:e} from t = {}", state.time);
+        let m = &mut dbs.model;
+        let t = state.time + dt;
+        m.restore(state.clone()).expect("restore");
+        let mut x = Vec::new();
+        m.begin_increment(t, &mut x).expect("begin");
+        let mut solver = NewtonSolver::new(wearsim::solver::NewtonSettings { max_iterations: 1, ..config.newton.clone() });
+        let n_mesh = 2 * m.mesh.nodes.len();
+        for it in 0..25 {
+            let report = solver.solve(m, &mut x);
+            let mut r = vec![0.0; x.len()];
+            let ev = m.evaluate(&x, &mut r, false).expect("evaluate");
+            let (worst, value) = r.iter().enumerate().fold((0, 0.0f64), |b, (i, v)| if v.abs() > b.1.abs() { (i, *v) } else { b });
+            let statuses: Vec<String> = dbs.layout.pairs.iter().map(|p| {
+                let st = m.contacts()[*p].trial_states();
+                let count = |s: ContactStatus| st.iter().filter(|x| x.status == s).count();
+                format!("{}st/{}sl", count(ContactStatus::Stick), count(ContactStatus::Slip))
+            }).collect();
+            let where_ = if worst < n_mesh { format!("node {} {}", worst / 2, ["x", "y"][worst % 2]) } else { format!("tool dof {}", worst - n_mesh) };
+            println!("  it {it}: relative {:.2e} (scale {:.1}), largest residual {value:.3e} at {where_}, contacts {statuses:?}, tool dofs {:?}, {}", r.iter().map(|v| v * v).sum::<f64>().sqrt() / ev.force_scale, ev.force_scale, &x[n_mesh..].iter().map(|v| format!("{v:.6}")).collect::<Vec<_>>(), if report.is_ok() { "converged" } else { "" });
+            if report.is_ok() {
+                break;
+            }
         }
-    }
     }
 }
 

@@ -188,8 +188,8 @@ impl FmuScenario for DrawBeadScenario {
             Output::MuAvg => l.outputs(m).mu_avg,
             Output::MaxWearDepth => (0..3).flat_map(wear).fold(0.0, f64::max) * 1e-3,
             Output::MaxPenetration => m.state().max_penetration * 1e-3,
-            Output::BeadTravel => l.outputs(m).bead_displacement * 1e-3,
-            Output::RollerRotation(k) => l.outputs(m).roller_rotations[k],
+            Output::BeadTravel => l.bead_travel(m) * 1e-3,
+            Output::RollerRotation(k) => l.roller_rotation(m, k),
             Output::WearDepth(k, angle) => interpolate(&l.angles[k], &wear(k), angle) * 1e-3,
             Output::Station => 0.0,
         }

@@ -308,6 +308,17 @@ pub fn build(config: &DrawBeadConfig) -> Result<DrawBead, ProblemError> {
 }
 
 impl DrawBeadLayout {
+    /// The upper roller's travel downward, prescribed or (force control) solved for [mm].
+    pub fn bead_travel(&self, m: &Model) -> f64 {
+        let upper = self.tools[1];
+        -m.rigid_tools[upper].displacement(m.state().time).y - self.upper_height.map_or(0.0, |k| m.tool_coordinates(upper)[k])
+    }
+
+    /// Roller k's turn, counter-clockwise [rad] (0 when fixed).
+    pub fn roller_rotation(&self, m: &Model, k: usize) -> f64 {
+        self.rotation[k].map_or(0.0, |i| m.tool_coordinates(self.tools[k])[i] / self.config.roller_radius)
+    }
+
     pub fn outputs(&self, m: &Model) -> DrawBeadOutputs {
         let (mut num, mut den) = (0.0, 0.0);
         for k in self.pairs {
@@ -321,14 +332,11 @@ impl DrawBeadLayout {
         }
         let time = m.state().time;
         let c = &self.config;
-        let upper = self.tools[1];
-        let bead_displacement = -m.rigid_tools[upper].displacement(time).y - self.upper_height.map_or(0.0, |k| m.tool_coordinates(upper)[k]);
-        let rotation = |k: usize| self.rotation[k].map_or(0.0, |i| m.tool_coordinates(self.tools[k])[i] / c.roller_radius);
         DrawBeadOutputs {
             time,
             draw_displacement: c.draw_distance * (time - 1.0).clamp(0.0, 1.0),
-            bead_displacement,
-            roller_rotations: [0, 1, 2].map(rotation),
+            bead_displacement: self.bead_travel(m),
+            roller_rotations: [0, 1, 2].map(|k| self.roller_rotation(m, k)),
             pulling_reaction: m.reaction(&self.grip, 0),
             roller_forces: self.tools.map(|k| m.state().tool_forces[k]),
             // The reaction on a held end is the force of the guide on the strip.
