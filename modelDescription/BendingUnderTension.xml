@@ -9,7 +9,7 @@
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
     <Unit name="N/m">
-      <BaseUnit/>
+      <BaseUnit kg="1" s="-2"/>
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>

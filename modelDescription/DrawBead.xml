@@ -9,7 +9,7 @@
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
     <Unit name="N/m">
-      <BaseUnit/>
+      <BaseUnit kg="1" s="-2"/>
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
@@ -26,7 +26,7 @@
       <DisplayUnit name="mm" factor="1000"/>
     </Unit>
     <Unit name="rad">
-      <BaseUnit/>
+      <BaseUnit rad="1"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>

@@ -10,3 +10,4 @@ pub mod scenarios;
 pub mod contact;
 pub mod dual;
 pub mod cosim;
+pub mod press_line;

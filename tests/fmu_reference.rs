@@ -71,6 +71,9 @@ fn page_rows(html: &str) -> HashMap<String, Vec<String>> {
     rows
 }
 
+/// The FE rigs; the other FMUs are the press line's system models.
+const RIGS: [&str; 3] = ["SlidingBlock", "BendingUnderTension", "DrawBead"];
+
 #[test]
 fn checked_in_fmu_references_are_not_stale() {
     for kind in FMUS {
@@ -89,15 +92,18 @@ fn every_variable_of_the_model_description_is_in_the_reference_with_its_causalit
         let vars = model_variables(&model_description(kind, &json).unwrap());
         let html = fmu_reference(kind, &json).unwrap();
         let rows = page_rows(&html);
-        assert!(vars.len() > 30, "{}: {} variables", kind.model_identifier, vars.len());
+        let rig = RIGS.contains(&kind.model_identifier);
+        assert!(vars.len() > if rig { 30 } else { 5 }, "{}: {} variables", kind.model_identifier, vars.len());
         assert_eq!(rows.len(), vars.len(), "{}: one row per variable", kind.model_identifier);
         for (name, [causality, variability, unit, start]) in &vars {
             let cells = rows.get(&format!("var-{name}")).unwrap_or_else(|| panic!("{}: no row for {name}", kind.model_identifier));
             // Columns: name, valueReference, causality, variability, initial, type, unit, displayUnit, start, ...
             assert_eq!((&cells[0], &cells[2], &cells[3], &cells[6], &cells[8]), (name, causality, variability, unit, start), "{}", kind.model_identifier);
         }
-        // The page shows the rig, its load program and the stations.
-        for needle in ["<svg", "id=\"load-program\"", "id=\"stations\"", "wear_depth[1]"] {
+        // A rig's page shows the rig, its load program and the stations; a system model's page
+        // says what the model is.
+        let needles: &[&str] = if rig { &["<svg", "id=\"load-program\"", "id=\"stations\"", "wear_depth[1]"] } else { &["id=\"model\""] };
+        for needle in needles {
             assert!(html.contains(needle), "{}: {needle}", kind.model_identifier);
         }
     }

@@ -58,6 +58,7 @@ impl FmuScenario for BendingUnderTensionScenario {
     type Output = Output;
     const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
     const RESOURCE_FILE: &'static str = RESOURCE_FILE;
+    const NOTES: &'static RigNotes = &REFERENCE_NOTES;
     const STROKES: bool = true;
     const INPUTS: &'static [InputDecl] = &[
         InputDecl { name: "tool_displacement", kind: InputKind::Displacement, description: "displacement of the strip's pulled end (down over the die corner; along the strip for the straight variant)" },

@@ -61,6 +61,7 @@ impl FmuScenario for DrawBeadScenario {
     type Output = Output;
     const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
     const RESOURCE_FILE: &'static str = RESOURCE_FILE;
+    const NOTES: &'static RigNotes = &REFERENCE_NOTES;
     /// A step of the report's phase 1 (0.32 mm of roller travel) takes 20 to 40 internal
     /// increments of about 10 iterations (docs/draw_bead.md): 400 iterations, the bound of the
     /// other rigs, stops it (measured: steps 10 to 25 discarded).

@@ -38,12 +38,7 @@ pub struct RigNotes {
 
 /// Everything the page says besides the variables and the picture.
 pub struct ReferenceInfo<'a> {
-    pub model_identifier: &'a str,
-    pub model_name: &'a str,
-    pub description: &'a str,
-    pub guid: &'a str,
-    pub resource_file: &'a str,
-    pub default_experiment: (f64, f64, f64),
+    pub page: PageInfo<'a>,
     pub notes: &'a RigNotes,
     /// The rig's bound on a step's work (`FmuScenario::WORK_PER_INCREMENT`).
     pub work_per_increment: usize,
@@ -200,11 +195,19 @@ fn vectors<B: Clone>(vars: &VariableTable<B>) -> Vec<(String, usize)> {
     out
 }
 
-/// The reference page of one FMU.
-pub fn fmu_reference_html<B: Clone>(info: &ReferenceInfo<'_>, vars: &VariableTable<B>, model: &Model) -> Result<String> {
-    let notes = info.notes;
+/// What the head of every reference page says: the FMU, its GUID and its default experiment.
+pub struct PageInfo<'a> {
+    pub model_identifier: &'a str,
+    pub model_name: &'a str,
+    pub description: &'a str,
+    pub guid: &'a str,
+    pub resource_file: &'a str,
+    pub default_experiment: (f64, f64, f64),
+}
+
+/// Opens the page: head, title, what the FMU is and the table of contents.
+fn page_start(h: &mut Html, info: &PageInfo<'_>, contents: &[(&str, &str)]) -> Result<()> {
     let id = info.model_identifier;
-    let mut h = Html { w: Writer::new_with_indent(Vec::new(), b' ', 1) };
     h.w.write_event(Event::DocType(BytesText::from_escaped("html")))?;
     h.start("html", &[("lang", "en")])?;
     h.start("head", &[])?;
@@ -230,12 +233,70 @@ pub fn fmu_reference_html<B: Clone>(info: &ReferenceInfo<'_>, vars: &VariableTab
         ),
     )?;
     h.start("ul", &[])?;
-    for (anchor, title) in [("rig", "The rig"), ("load-program", "Load program"), ("stations", "Wear stations"), ("stepping", "What a step does"), ("variables", "Variables")] {
+    for (anchor, title) in contents.iter().chain(&[("variables", "Variables")]) {
         h.start("li", &[])?;
         h.el("a", &[("href", &format!("#{anchor}"))], title)?;
         h.end("li")?;
     }
-    h.end("ul")?;
+    h.end("ul")
+}
+
+/// Closes the page with the table of every variable, by causality.
+fn page_end<B: Clone>(mut h: Html, vars: &VariableTable<B>) -> Result<String> {
+    h.el("h2", &[("id", "variables")], "Variables")?;
+    h.el("p", &[], "Every variable of modelDescription.xml, in its order (value reference = row). Values are SI; start is the text modelDescription.xml gives (outputs that are calculated have none).")?;
+    for (causality, title) in [(Causality::Input, "Inputs"), (Causality::Output, "Outputs"), (Causality::Parameter, "Parameters")] {
+        if !vars.iter().any(|v| v.causality == causality) {
+            continue;
+        }
+        h.el("h3", &[], title)?;
+        h.start("table", &[("class", "variables")])?;
+        h.start("tr", &[])?;
+        for c in ["name", "valueReference", "causality", "variability", "initial", "type", "unit", "displayUnit", "start", "min", "max", "description"] {
+            h.el("th", &[], c)?;
+        }
+        h.end("tr")?;
+        for v in vars.iter().filter(|v| v.causality == causality) {
+            let t = variable_texts(v);
+            h.start("tr", &[("id", &format!("var-{}", v.name))])?;
+            h.el("td", &[("class", "name")], &v.name)?;
+            h.el("td", &[("class", "num")], &v.value_reference.to_string())?;
+            h.el("td", &[], t.causality)?;
+            h.el("td", &[], t.variability)?;
+            h.el("td", &[], t.initial.unwrap_or(""))?;
+            h.el("td", &[], t.ty)?;
+            h.el("td", &[], v.unit.unwrap_or(""))?;
+            h.el("td", &[], v.display_unit.unwrap_or(""))?;
+            h.el("td", &[("class", "num")], t.start.as_deref().unwrap_or(""))?;
+            h.el("td", &[("class", "num")], t.min.as_deref().unwrap_or(""))?;
+            h.el("td", &[("class", "num")], t.max.as_deref().unwrap_or(""))?;
+            h.el("td", &[], &v.description)?;
+            h.end("tr")?;
+        }
+        h.end("table")?;
+    }
+    h.end("body")?;
+    h.end("html")?;
+    let mut text = String::from_utf8(h.w.into_inner()).expect("UTF-8 HTML");
+    text.push('\n');
+    Ok(text)
+}
+
+/// The reference page of a system-model FMU (press, tool life): what the model is and does in
+/// a step (`notes`, paragraphs separated by blank lines), then its variables.
+pub fn block_reference_html<B: Clone>(info: &PageInfo<'_>, notes: &str, vars: &VariableTable<B>) -> Result<String> {
+    let mut h = Html { w: Writer::new_with_indent(Vec::new(), b' ', 1) };
+    page_start(&mut h, info, &[("model", "The model")])?;
+    h.el("h2", &[("id", "model")], "The model")?;
+    h.paragraphs(notes)?;
+    page_end(h, vars)
+}
+
+/// The reference page of one rig FMU.
+pub fn fmu_reference_html<B: Clone>(info: &ReferenceInfo<'_>, vars: &VariableTable<B>, model: &Model) -> Result<String> {
+    let notes = info.notes;
+    let mut h = Html { w: Writer::new_with_indent(Vec::new(), b' ', 1) };
+    page_start(&mut h, &info.page, &[("rig", "The rig"), ("load-program", "Load program"), ("stations", "Wear stations"), ("stepping", "What a step does")])?;
 
     h.el("h2", &[("id", "rig")], "The rig")?;
     h.start("figure", &[])?;
@@ -301,40 +362,7 @@ pub fn fmu_reference_html<B: Clone>(info: &ReferenceInfo<'_>, vars: &VariableTab
     h.el("h2", &[("id", "stepping")], "What a step does")?;
     h.paragraphs(&common(info.work_per_increment))?;
 
-    h.el("h2", &[("id", "variables")], "Variables")?;
-    h.el("p", &[], "Every variable of modelDescription.xml, in its order (value reference = row). Values are SI; start is the text modelDescription.xml gives (outputs that are calculated have none).")?;
-    for (causality, title) in [(Causality::Input, "Inputs"), (Causality::Output, "Outputs"), (Causality::Parameter, "Parameters")] {
-        h.el("h3", &[], title)?;
-        h.start("table", &[("class", "variables")])?;
-        h.start("tr", &[])?;
-        for c in ["name", "valueReference", "causality", "variability", "initial", "type", "unit", "displayUnit", "start", "min", "max", "description"] {
-            h.el("th", &[], c)?;
-        }
-        h.end("tr")?;
-        for v in vars.iter().filter(|v| v.causality == causality) {
-            let t = variable_texts(v);
-            h.start("tr", &[("id", &format!("var-{}", v.name))])?;
-            h.el("td", &[("class", "name")], &v.name)?;
-            h.el("td", &[("class", "num")], &v.value_reference.to_string())?;
-            h.el("td", &[], t.causality)?;
-            h.el("td", &[], t.variability)?;
-            h.el("td", &[], t.initial.unwrap_or(""))?;
-            h.el("td", &[], t.ty)?;
-            h.el("td", &[], v.unit.unwrap_or(""))?;
-            h.el("td", &[], v.display_unit.unwrap_or(""))?;
-            h.el("td", &[("class", "num")], t.start.as_deref().unwrap_or(""))?;
-            h.el("td", &[("class", "num")], t.min.as_deref().unwrap_or(""))?;
-            h.el("td", &[("class", "num")], t.max.as_deref().unwrap_or(""))?;
-            h.el("td", &[], &v.description)?;
-            h.end("tr")?;
-        }
-        h.end("table")?;
-    }
-    h.end("body")?;
-    h.end("html")?;
-    let mut text = String::from_utf8(h.w.into_inner()).expect("UTF-8 HTML");
-    text.push('\n');
-    Ok(text)
+    page_end(h, vars)
 }
 
 /// What the wear outputs are and where the default K/H comes from (docs/conventions.md).

@@ -4,6 +4,8 @@
 //! calls into calls on `Instance`.
 
 pub mod bending_under_tension_fmu;
+pub mod block_fmu;
+pub mod crank_press_fmu;
 pub mod draw_bead_fmu;
 pub mod fmu_reference;
 pub mod instance;
@@ -13,6 +15,7 @@ pub mod serialization;
 pub mod scenario_fmu;
 pub mod sliding_block_fmu;
 pub mod state_machine;
+pub mod tool_life_fmu;
 pub mod variables;
 
 pub use instance::{Instance, Logger, SavedState, Slave};
@@ -29,7 +32,8 @@ pub enum Status {
     Pending = 5,
 }
 
-/// The FMUs this library implements: model identifier, resource file, constructor.
+/// The FMUs this library implements: model identifier, resource file, constructor, and the
+/// generators of its modelDescription.xml and reference page.
 pub struct FmuKind {
     pub model_identifier: &'static str,
     pub model_name: &'static str,
@@ -38,88 +42,130 @@ pub struct FmuKind {
     pub create: fn(&str) -> Result<Box<dyn Slave>, String>,
     /// (start, stop, step) of the DefaultExperiment.
     pub default_experiment: (f64, f64, f64),
-    /// The rig, its load program and its wear stations, for the FMU reference.
-    pub notes: &'static fmu_reference::RigNotes,
+    /// modelDescription.xml from the defaults in the resource file (JSON text).
+    pub model_description: fn(&FmuKind, &str) -> Result<String, String>,
+    /// The FMU reference page (documentation/index.html, docs/fmus/<Id>.html).
+    pub reference: fn(&FmuKind, &str) -> Result<String, String>,
+}
+
+/// A rig FMU: an FE scenario behind `ScenarioFmu`.
+const fn rig<S: scenario_fmu::FmuScenario>(model_name: &'static str, description: &'static str, default_experiment: (f64, f64, f64)) -> FmuKind {
+    FmuKind {
+        model_identifier: S::MODEL_IDENTIFIER,
+        model_name,
+        description,
+        resource_file: S::RESOURCE_FILE,
+        create: |json| scenario_fmu::ScenarioFmu::<S>::new(json).map(|s| Box::new(s) as Box<dyn Slave>),
+        default_experiment,
+        model_description: scenario_description::<S>,
+        reference: scenario_reference::<S>,
+    }
+}
+
+/// A system-model FMU (press, tool life) behind `BlockFmu`.
+const fn block<M: block_fmu::BlockModel>(model_name: &'static str, description: &'static str, default_experiment: (f64, f64, f64)) -> FmuKind {
+    FmuKind {
+        model_identifier: M::MODEL_IDENTIFIER,
+        model_name,
+        description,
+        resource_file: M::RESOURCE_FILE,
+        create: |json| block_fmu::BlockFmu::<M>::new(json).map(|s| Box::new(s) as Box<dyn Slave>),
+        default_experiment,
+        model_description: block_description::<M>,
+        reference: block_reference::<M>,
+    }
 }
 
 pub const FMUS: &[FmuKind] = &[
-    FmuKind {
-        model_identifier: sliding_block_fmu::MODEL_IDENTIFIER,
-        model_name: "wearsim sliding block",
-        description: "Report 3.1: a deformable block pressed on a rigid plane and pulled along it, with mu(alpha) friction and Archard wear",
-        resource_file: sliding_block_fmu::RESOURCE_FILE,
-        create: |json| sliding_block_fmu::SlidingBlockFmu::new(json).map(|s| Box::new(s) as Box<dyn Slave>),
-        default_experiment: (0.0, 2.0, 0.1),
-        notes: &sliding_block_fmu::REFERENCE_NOTES,
-    },
-    FmuKind {
-        model_identifier: bending_under_tension_fmu::MODEL_IDENTIFIER,
-        model_name: "wearsim bending under tension",
-        description: "Report 3.2: a strip pressed by a deformable blank holder on a rigid die and pulled over its corner radius, with mu(alpha) friction and Archard wear on die and blank holder",
-        resource_file: bending_under_tension_fmu::RESOURCE_FILE,
-        create: |json| bending_under_tension_fmu::BendingUnderTensionFmu::new(json).map(|s| Box::new(s) as Box<dyn Slave>),
-        // The report's load program: blank holder force on [0, 0.05] s, 30 mm pull on
-        // [0.05, 1.05] s in 300 steps.
-        default_experiment: (0.0, 1.05, 1.0 / 300.0),
-        notes: &bending_under_tension_fmu::REFERENCE_NOTES,
-    },
-    FmuKind {
-        model_identifier: draw_bead_fmu::MODEL_IDENTIFIER,
-        model_name: "wearsim draw bead simulator",
-        description: "Report 3.3: a strip bent by three fixed rigid rollers and drawn through them, with mu(alpha) friction and Archard wear on the rollers",
-        resource_file: draw_bead_fmu::RESOURCE_FILE,
-        create: |json| draw_bead_fmu::DrawBeadFmu::new(json).map(|s| Box::new(s) as Box<dyn Slave>),
-        // The report's load program: 6.35 mm of bead on [0, 0.1] s in 20 steps, 20 mm of draw
-        // on [0.1, 1.1] s in 200.
-        default_experiment: (0.0, 1.1, 0.005),
-        notes: &draw_bead_fmu::REFERENCE_NOTES,
-    },
+    rig::<sliding_block_fmu::SlidingBlockScenario>(
+        "wearsim sliding block",
+        "Report 3.1: a deformable block pressed on a rigid plane and pulled along it, with mu(alpha) friction and Archard wear",
+        (0.0, 2.0, 0.1),
+    ),
+    // The report's load program: blank holder force on [0, 0.05] s, 30 mm pull on
+    // [0.05, 1.05] s in 300 steps.
+    rig::<bending_under_tension_fmu::BendingUnderTensionScenario>(
+        "wearsim bending under tension",
+        "Report 3.2: a strip pressed by a deformable blank holder on a rigid die and pulled over its corner radius, with mu(alpha) friction and Archard wear on die and blank holder",
+        (0.0, 1.05, 1.0 / 300.0),
+    ),
+    // The report's load program: 6.35 mm of bead on [0, 0.1] s in 20 steps, 20 mm of draw
+    // on [0.1, 1.1] s in 200.
+    rig::<draw_bead_fmu::DrawBeadScenario>(
+        "wearsim draw bead simulator",
+        "Report 3.3: a strip bent by three fixed rigid rollers and drawn through them, with mu(alpha) friction and Archard wear on the rollers",
+        (0.0, 1.1, 0.005),
+    ),
+    // Six revolutions at 60 strokes per minute, 100 communication steps each.
+    block::<crate::press_line::CrankPress>(
+        "wearsim crank press",
+        "A crank press for the press line: the ram follows the slider-crank motion, the frame springs under the process force, and each revolution is one stroke of the forming tool",
+        (0.0, 6.0, 0.01),
+    ),
+    block::<crate::press_line::ToolLife>(
+        "wearsim tool life",
+        "A tool-life model for the press line: the wear of each finished stroke, the strokes left to a wear limit and when to regrind",
+        (0.0, 6.0, 0.01),
+    ),
 ];
 
 /// modelDescription.xml of an FMU, from the defaults in its resource file.
 pub fn model_description(kind: &FmuKind, resource_json: &str) -> Result<String, String> {
-    fn xml<S: scenario_fmu::FmuScenario>(kind: &FmuKind, resource_json: &str) -> Result<String, String> {
-        let fmu = scenario_fmu::ScenarioFmu::<S>::new(resource_json)?;
-        let guid = fmu.table().guid(kind.model_identifier);
-        let (start_time, stop_time, step_size) = kind.default_experiment;
-        let info = model_description::DescriptionInfo { model_identifier: kind.model_identifier, model_name: kind.model_name, description: kind.description, guid: &guid, start_time, stop_time, step_size };
-        model_description::model_description_xml(&info, fmu.table()).map_err(|e| e.to_string())
-    }
-    match kind.model_identifier {
-        sliding_block_fmu::MODEL_IDENTIFIER => xml::<sliding_block_fmu::SlidingBlockScenario>(kind, resource_json),
-        bending_under_tension_fmu::MODEL_IDENTIFIER => xml::<bending_under_tension_fmu::BendingUnderTensionScenario>(kind, resource_json),
-        draw_bead_fmu::MODEL_IDENTIFIER => xml::<draw_bead_fmu::DrawBeadScenario>(kind, resource_json),
-        other => Err(format!("unknown FMU {other}")),
-    }
+    (kind.model_description)(kind, resource_json)
 }
 
 /// The FMU reference page (documentation/index.html, docs/fmus/<Id>.html) of an FMU, from the
-/// same variable table as its modelDescription.xml and the model its resource file builds.
+/// same variable table as its modelDescription.xml.
 pub fn fmu_reference(kind: &FmuKind, resource_json: &str) -> Result<String, String> {
-    fn html<S: scenario_fmu::FmuScenario>(kind: &FmuKind, resource_json: &str) -> Result<String, String> {
-        let fmu = scenario_fmu::ScenarioFmu::<S>::new(resource_json)?;
-        let guid = fmu.table().guid(kind.model_identifier);
-        let sim = S::build(&S::parse(resource_json)?)?;
-        let info = fmu_reference::ReferenceInfo {
-            model_identifier: kind.model_identifier,
-            model_name: kind.model_name,
-            description: kind.description,
-            guid: &guid,
-            resource_file: kind.resource_file,
-            default_experiment: kind.default_experiment,
-            notes: kind.notes,
-            work_per_increment: S::WORK_PER_INCREMENT,
-            k_over_h: scenario_fmu::Parameters::from_config::<S>(&S::parse(resource_json)?).k_over_h,
-            strokes: S::STROKES,
-        };
-        fmu_reference::fmu_reference_html(&info, fmu.table(), S::model(&sim)).map_err(|e| e.to_string())
+    (kind.reference)(kind, resource_json)
+}
+
+fn description_xml<B: Clone>(kind: &FmuKind, table: &variables::VariableTable<B>) -> Result<String, String> {
+    let guid = table.guid(kind.model_identifier);
+    let (start_time, stop_time, step_size) = kind.default_experiment;
+    let info = model_description::DescriptionInfo { model_identifier: kind.model_identifier, model_name: kind.model_name, description: kind.description, guid: &guid, start_time, stop_time, step_size };
+    model_description::model_description_xml(&info, table).map_err(|e| e.to_string())
+}
+
+fn page_info<'a>(kind: &'a FmuKind, guid: &'a str) -> fmu_reference::PageInfo<'a> {
+    fmu_reference::PageInfo {
+        model_identifier: kind.model_identifier,
+        model_name: kind.model_name,
+        description: kind.description,
+        guid,
+        resource_file: kind.resource_file,
+        default_experiment: kind.default_experiment,
     }
-    match kind.model_identifier {
-        sliding_block_fmu::MODEL_IDENTIFIER => html::<sliding_block_fmu::SlidingBlockScenario>(kind, resource_json),
-        bending_under_tension_fmu::MODEL_IDENTIFIER => html::<bending_under_tension_fmu::BendingUnderTensionScenario>(kind, resource_json),
-        draw_bead_fmu::MODEL_IDENTIFIER => html::<draw_bead_fmu::DrawBeadScenario>(kind, resource_json),
-        other => Err(format!("unknown FMU {other}")),
-    }
+}
+
+fn scenario_description<S: scenario_fmu::FmuScenario>(kind: &FmuKind, resource_json: &str) -> Result<String, String> {
+    description_xml(kind, scenario_fmu::ScenarioFmu::<S>::new(resource_json)?.table())
+}
+
+/// The rig's page also shows the rig drawn from the model its resource file builds.
+fn scenario_reference<S: scenario_fmu::FmuScenario>(kind: &FmuKind, resource_json: &str) -> Result<String, String> {
+    let fmu = scenario_fmu::ScenarioFmu::<S>::new(resource_json)?;
+    let guid = fmu.table().guid(kind.model_identifier);
+    let config = S::parse(resource_json)?;
+    let sim = S::build(&config)?;
+    let info = fmu_reference::ReferenceInfo {
+        page: page_info(kind, &guid),
+        notes: S::NOTES,
+        work_per_increment: S::WORK_PER_INCREMENT,
+        k_over_h: scenario_fmu::Parameters::from_config::<S>(&config).k_over_h,
+        strokes: S::STROKES,
+    };
+    fmu_reference::fmu_reference_html(&info, fmu.table(), S::model(&sim)).map_err(|e| e.to_string())
+}
+
+fn block_description<M: block_fmu::BlockModel>(kind: &FmuKind, resource_json: &str) -> Result<String, String> {
+    description_xml(kind, block_fmu::BlockFmu::<M>::new(resource_json)?.table())
+}
+
+fn block_reference<M: block_fmu::BlockModel>(kind: &FmuKind, resource_json: &str) -> Result<String, String> {
+    let fmu = block_fmu::BlockFmu::<M>::new(resource_json)?;
+    let guid = fmu.table().guid(kind.model_identifier);
+    fmu_reference::block_reference_html(&page_info(kind, &guid), M::NOTES, fmu.table()).map_err(|e| e.to_string())
 }
 
 /// Creates the slave whose GUID is `guid` from its resource folder.

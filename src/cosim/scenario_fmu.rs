@@ -79,6 +79,8 @@ pub trait FmuScenario: 'static {
     type Output: Copy + PartialEq + std::fmt::Debug + Send;
     const MODEL_IDENTIFIER: &'static str;
     const RESOURCE_FILE: &'static str;
+    /// What the FMU reference says about the rig besides its variables.
+    const NOTES: &'static super::fmu_reference::RigNotes;
     /// The rig's inputs, in value-reference order.
     const INPUTS: &'static [InputDecl];
     /// Newton iterations a step may spend per increment of max_increment it spans, in units of

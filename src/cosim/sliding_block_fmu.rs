@@ -53,6 +53,7 @@ impl FmuScenario for SlidingBlockScenario {
     type Output = Output;
     const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
     const RESOURCE_FILE: &'static str = RESOURCE_FILE;
+    const NOTES: &'static RigNotes = &REFERENCE_NOTES;
     const INPUTS: &'static [InputDecl] = &[
         InputDecl { name: "tool_displacement", kind: InputKind::Displacement, description: "horizontal displacement of the block's pulled top edge" },
         InputDecl { name: "blank_holder_force", kind: InputKind::Force, description: "vertical load pressing the block on the surface" },

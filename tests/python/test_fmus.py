@@ -22,7 +22,11 @@ CLI_RUNS = {
     "SlidingBlock.fmu": ("sliding_block_load_program.csv", "2", "0.1"),
     "BendingUnderTension.fmu": ("bending_under_tension_load_program.csv", "0.1", "0.0033333333333333335"),
     "DrawBead.fmu": ("draw_bead_load_program.csv", "0.03", "0.001"),
+    # The press line's system models run on their default inputs; their first output is named.
+    "CrankPress.fmu": (None, "2", "0.01"),
+    "ToolLife.fmu": (None, "1", "0.01"),
 }
+FIRST_OUTPUT = {"CrankPress.fmu": "tool_displacement", "ToolLife.fmu": "wear_per_stroke"}
 sys.path.insert(0, os.path.join(ROOT, "examples"))
 
 
@@ -65,12 +69,13 @@ def test_fmpy_command_line_simulates(fmu, tmp_path):
     out = tmp_path / "out.csv"
     fmpy_cli = os.path.join(os.path.dirname(sys.executable), "fmpy")
     program, stop, interval = CLI_RUNS[os.path.basename(fmu)]
-    cmd = [fmpy_cli, "simulate", fmu, "--input-file", os.path.join(ROOT, "examples", program),
+    inputs = ["--input-file", os.path.join(ROOT, "examples", program)] if program else []
+    cmd = [fmpy_cli, "simulate", fmu, *inputs,
            "--output-interval", interval, "--stop-time", stop, "--output-file", str(out)]
     done = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr
     lines = out.read_text().strip().splitlines()
-    assert len(lines) > 20 and "pulling_reaction" in lines[0]
+    assert len(lines) > 20 and FIRST_OUTPUT.get(os.path.basename(fmu), "pulling_reaction") in lines[0]
 
 
 def test_bending_under_tension_pull_over_the_corner_against_capstan_and_f3():
