@@ -16,7 +16,7 @@
       <BaseUnit rad="1"/>
     </Unit>
   </UnitDefinitions>
-  <DefaultExperiment startTime="0.0" stopTime="6.0" stepSize="0.01"/>
+  <DefaultExperiment startTime="0.0" stopTime="6.0" stepSize="0.0078125"/>
   <ModelVariables>
     <ScalarVariable name="process_force" valueReference="0" description="process force on the tool (the wear FMU&apos;s pulling reaction): the frame springs under it" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>

@@ -7,7 +7,7 @@
       <DisplayUnit name="mm" factor="1000"/>
     </Unit>
   </UnitDefinitions>
-  <DefaultExperiment startTime="0.0" stopTime="6.0" stepSize="0.01"/>
+  <DefaultExperiment startTime="0.0" stopTime="6.0" stepSize="0.0078125"/>
   <ModelVariables>
     <ScalarVariable name="wear_depth" valueReference="0" description="the tool&apos;s largest wear depth (a wear FMU&apos;s max_wear_depth)" causality="input" variability="continuous">
       <Real unit="m" displayUnit="mm" start="0.0"/>

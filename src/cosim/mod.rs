@@ -96,16 +96,17 @@ pub const FMUS: &[FmuKind] = &[
         "Report 3.3: a strip bent by three fixed rigid rollers and drawn through them, with mu(alpha) friction and Archard wear on the rollers",
         (0.0, 1.1, 0.005),
     ),
-    // Six revolutions at 60 strokes per minute, 100 communication steps each.
+    // Six revolutions at 60 strokes per minute, 128 communication steps each (the press line's
+    // step: a power of two, exact in every master's clock).
     block::<crate::press_line::CrankPress>(
         "wearsim crank press",
         "A crank press for the press line: the ram follows the slider-crank motion, the frame springs under the process force, and each revolution is one stroke of the forming tool",
-        (0.0, 6.0, 0.01),
+        (0.0, 6.0, 0.0078125),
     ),
     block::<crate::press_line::ToolLife>(
         "wearsim tool life",
         "A tool-life model for the press line: the wear of each finished stroke, the strokes left to a wear limit and when to regrind",
-        (0.0, 6.0, 0.01),
+        (0.0, 6.0, 0.0078125),
     ),
 ];
 
