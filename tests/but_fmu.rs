@@ -144,3 +144,33 @@ fn a_blank_holder_force_of_1e7_n_is_discarded_after_bounded_work() {
     println!("{e}");
     assert!(gave_up_on_the_budget(&e), "{e}");
 }
+
+/// Every output's value, in value-reference order.
+fn all_outputs(fmu: &BendingUnderTensionFmu) -> Vec<u64> {
+    use wearsim::cosim::variables::Causality;
+    fmu.table().iter().filter(|v| v.causality == Causality::Output).map(|v| fmu.get(v.value_reference).to_bits()).collect()
+}
+
+#[test]
+fn outputs_are_those_of_the_current_model_after_a_step_a_restored_state_and_a_failed_step() {
+    // The outputs are computed once per model change (ScenarioFmu's cache): each call that
+    // changes the model must show in them.
+    let mut fmu = loaded();
+    let u = vr(&fmu, "tool_displacement");
+    let before = all_outputs(&fmu);
+    assert_eq!(before, all_outputs(&fmu), "two reads of the same model");
+    let saved = fmu.serialize();
+    fmu.set(u, 8e-4).unwrap();
+    fmu.do_step(fmu.time(), 0.01).unwrap();
+    let after = all_outputs(&fmu);
+    assert_ne!(before, after, "the step moved the outputs");
+    // A step that fails leaves the outputs of the committed model.
+    fmu.set(u, 0.05).unwrap();
+    assert!(fmu.do_step(fmu.time(), 0.01).is_err());
+    assert_eq!(after, all_outputs(&fmu));
+    fmu.deserialize(&saved).unwrap();
+    assert_eq!(before, all_outputs(&fmu), "the restored state's outputs");
+    fmu.reset().unwrap();
+    let fresh = BendingUnderTensionFmu::new(&resource()).unwrap();
+    assert_eq!(all_outputs(&fresh), all_outputs(&fmu), "reset: the outputs of a fresh instance");
+}

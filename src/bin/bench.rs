@@ -372,6 +372,37 @@ fn fmu() {
     println!("  doStep with no change     {:8.3} ms (overhead: drives, rollback snapshot, one residual)", idle * 1e3);
     println!("  30 outputs read           {:8.3} us", get * 1e6);
     println!("  state serialization       {:8.3} ms, {} bytes  (checksum {sum:.3})", ser * 1e3, bytes.len());
+    output_sweep();
+}
+
+/// Reading every output of the DrawBead FMU (99 wear stations and their measures, forces,
+/// constants) once per step, as libcosim's observers and fmpy's result recorder do: the cost of
+/// the sweep over that of a step with no input change.
+fn output_sweep() {
+    use wearsim::cosim::variables::Causality;
+    use wearsim::cosim::FMUS;
+    let kind = FMUS.iter().find(|k| k.model_identifier == "DrawBead").expect("DrawBead");
+    let json = std::fs::read_to_string(format!("{}/resources/{}", env!("CARGO_MANIFEST_DIR"), kind.resource_file)).expect("resource");
+    let fmu = wearsim::cosim::draw_bead_fmu::DrawBeadFmu::new(&json).expect("slave");
+    let outputs: Vec<u32> = fmu.table().iter().filter(|v| v.causality == Causality::Output).map(|v| v.value_reference).collect();
+    let mut slave: Box<dyn wearsim::cosim::Slave> = Box::new(fmu);
+    slave.initialize(0.0).expect("init");
+    let (h, n) = (0.005, 40);
+    let mut t = 0.0;
+    let mut sum = 0.0;
+    let mut run = |read: bool, t: &mut f64| {
+        let t0 = Instant::now();
+        for _ in 0..n {
+            slave.do_step(*t, h).expect("step");
+            *t += h;
+            if read {
+                sum += outputs.iter().map(|vr| slave.get(*vr)).sum::<f64>();
+            }
+        }
+        t0.elapsed().as_secs_f64() / n as f64
+    };
+    let (idle, with_reads) = (run(false, &mut t), run(true, &mut t));
+    println!("  DrawBead, {} outputs read after each step: {:8.3} ms per sweep (step with no change {:.3} ms; checksum {sum:.3})", outputs.len(), (with_reads - idle) * 1e3, idle * 1e3);
 }
 
 /// `dbs [mortar] [free] [force] [bead_force=N/mm] [bead=mm] [roller_ratio=] [mu0=] [layers=] [h=] [cap=] [its=] [draw=]

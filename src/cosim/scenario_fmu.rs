@@ -8,6 +8,8 @@
 //! the new ones across the step (fmpy sets them at the start of a step; the FMU takes them as the
 //! end-of-step targets).
 
+use std::cell::OnceCell;
+
 use serde::{Deserialize, Serialize};
 
 use super::serialization::{read_envelope, write_envelope};
@@ -473,6 +475,10 @@ pub struct ScenarioFmu<S: FmuScenario> {
     /// `FmuScenario::wear_stations` of the base config (found once: a rig may build its model
     /// to find them).
     wear_stations: Vec<S::Output>,
+    /// The outputs computed from the model, by value reference, at the first get after the
+    /// model changed: a master that reads every station pays one sweep per step, not one per
+    /// variable. Emptied by every call that changes the model (`invalidate`).
+    computed: OnceCell<Vec<f64>>,
 }
 
 impl<S: FmuScenario> ScenarioFmu<S> {
@@ -481,7 +487,31 @@ impl<S: FmuScenario> ScenarioFmu<S> {
         let defaults = Parameters::from_config::<S>(&base);
         let wear_stations = S::wear_stations(&base);
         let table = variables::<S>(&base, &defaults, wear_stations.len());
-        Ok(ScenarioFmu { p: Persistent::fresh(defaults.clone(), S::INPUTS.len(), wear_stations.len()), base, defaults, table, sim: None, solver: NewtonSolver::default(), lines: None, warning: None, wear_stations })
+        Ok(ScenarioFmu { p: Persistent::fresh(defaults.clone(), S::INPUTS.len(), wear_stations.len()), base, defaults, table, sim: None, solver: NewtonSolver::default(), lines: None, warning: None, wear_stations, computed: OnceCell::new() })
+    }
+
+    /// The model changed: the computed outputs are recomputed at the next get.
+    fn invalidate(&mut self) {
+        self.computed = OnceCell::new();
+    }
+
+    /// Every output that is a function of the model, by value reference (0 for the others).
+    fn compute_outputs(&self) -> Vec<f64> {
+        let w = self.p.params.width * 1e3;
+        self.table
+            .iter()
+            .map(|v| match v.binding {
+                Binding::Output(_) if v.variability == Variability::Constant => 0.0,
+                Binding::Output(o) => S::output(self.sim.as_ref(), o, w),
+                Binding::MaxThinning => self.max_thinning(),
+                Binding::MaxPlasticStrain => self.sim.as_ref().map_or(0.0, |sim| max_plastic_strain(S::model(sim), S::workpiece_elements(sim))),
+                _ => 0.0,
+            })
+            .collect()
+    }
+
+    fn computed(&self, vr: u32) -> f64 {
+        self.computed.get_or_init(|| self.compute_outputs())[vr as usize]
     }
 
     pub fn table(&self) -> &VariableTable<Binding<S::Output>> {
@@ -539,7 +569,7 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
         match v.binding {
             Binding::Input(k) => self.p.inputs[k],
             Binding::Output(_) if v.variability == Variability::Constant => v.start.unwrap_or(0.0),
-            Binding::Output(o) => S::output(self.sim.as_ref(), o, self.p.params.width * 1e3),
+            Binding::Output(_) | Binding::MaxThinning | Binding::MaxPlasticStrain => self.computed(vr),
             Binding::NewtonIterations => self.p.stats.newton_iterations as f64,
             Binding::Increments => self.p.stats.increments as f64,
             Binding::Converged => self.p.stats.converged as i32 as f64,
@@ -547,12 +577,12 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
             Binding::Stroke => self.p.strokes.input as f64,
             Binding::StrokesDone => self.p.strokes.done as f64,
             Binding::LastStrokeWear(k) => self.p.strokes.last_wear[k],
-            Binding::MaxThinning => self.max_thinning(),
-            Binding::MaxPlasticStrain => self.sim.as_ref().map_or(0.0, |sim| max_plastic_strain(S::model(sim), S::workpiece_elements(sim))),
         }
     }
 
     fn set(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        // Outputs depend on the model, which a parameter such as width scales.
+        self.invalidate();
         let Some(v) = self.table.get(vr) else { return Err("unknown value reference".into()) };
         match v.binding {
             Binding::Input(k) => {
@@ -576,6 +606,7 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+        self.invalidate();
         self.build()?;
         let model = S::model_mut(self.sim.as_mut().expect("built"));
         let mut st = model.state().clone();
@@ -591,6 +622,8 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        // A failed step restores the model exactly, so the outputs would come out the same.
+        self.invalidate();
         let w = self.p.params.width * 1e3;
         let max_increment = self.p.params.max_increment;
         let last = self.p.last_increment;
@@ -703,6 +736,7 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
         if p.strokes.start_wear.len() != stations || p.strokes.last_wear.len() != stations || p.strokes.input < p.strokes.running {
             return Err(format!("corrupt FMU state: stroke record {:?} for {stations} wear stations", p.strokes));
         }
+        self.invalidate();
         let previous = std::mem::replace(&mut self.p, p);
         let previous_sim = self.sim.take();
         let restored = match self.p.model.take() {
@@ -727,6 +761,7 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
     fn reset(&mut self) -> Result<(), String> {
         self.p = Persistent::fresh(self.defaults.clone(), S::INPUTS.len(), self.wear_stations.len());
         self.sim = None;
+        self.invalidate();
         Ok(())
     }
 }
