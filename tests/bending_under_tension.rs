@@ -82,3 +82,46 @@ fn die_corner_nodes_start_on_the_sheet_nodes_with_zero_gap() {
         assert!(((x - nalgebra::Vector2::new(0.0, -c.die_radius)).norm() - c.die_radius).abs() < 1e-12);
     }
 }
+
+#[test]
+fn newton_converges_superlinearly_on_plastic_contact_increments_over_the_corner() {
+    // Issue "a forming stroke in under two seconds" asks for a terminal rate >= 1.8 on a plastic
+    // contact increment. The report's BUT set-up (node to segment, the report's mu(alpha)) with
+    // 2 mm of pull: the strip yields over the corner while it slides on the die and under the
+    // blank holder. The rate is read on the Newton corrections |dx| [mm]: log|dx_{k+1}| /
+    // log|dx_k| on the last pair with |dx_k| < 1e-3 mm whose successor is still above 1e-12 mm
+    // (100 times the coordinates' round-off on a 100 mm strip). The tolerance is tightened to
+    // 1e-11 so that the last iterations are seen; the 0.01 mm step cap acts only on the first.
+    //
+    // Measured: 2.08, 1.85, 1.96, 1.95, 1.92 on the first five increments, then 1.45 to 1.65 on
+    // the other fifteen, and the same without friction (mu = 0: 1.3 to 2.1). The assembled
+    // tangent matches central differences at such a state (docs/verification.md), so the loss is
+    // the residual's non-smoothness (Gauss points switching between elastic and plastic as the
+    // strip bends and unbends, die nodes crossing the strip's segment ends), not a wrong
+    // tangent: the issue's 1.8 is not met after the first millimetre. What this test guards is
+    // superlinear convergence, > 1.3 on every increment: a Newton step 3 % off (checked by
+    // scaling every correction by 0.97) converges linearly and fails it in the first increment.
+    let mut c = BendingUnderTensionConfig { pull_distance: 2.0, pull_steps: 20, ..Default::default() };
+    c.newton.residual_tolerance = 1e-11;
+    let mut but = build(&c).expect("builds");
+    let mut rates = Vec::new();
+    let mut plastic_sliding = 0;
+    but.run(|m, o, rec| {
+        if o.time <= 1.0 {
+            return;
+        }
+        let yielding = m.points().iter().flatten().any(|p| p.eps_p > 0.0);
+        let sliding = m.contact_states(0).iter().any(|s| s.status == ContactStatus::Slip);
+        plastic_sliding += (yielding && sliding) as usize;
+        let d = &rec.newton.corrections;
+        if let Some(k) = (0..d.len().saturating_sub(1)).rev().find(|&k| d[k] < 1e-3 && d[k + 1] > 1e-12) {
+            let rate = d[k + 1].ln() / d[k].ln();
+            assert!(rate > 1.3, "increment at t = {}: corrections {d:?}, residuals {:?}, rate {rate}", o.time, rec.newton.relative_residuals);
+            rates.push(rate);
+        }
+    })
+    .expect("every increment converges");
+    println!("{} increments with an asymptotic pair, rates {rates:.2?}", rates.len());
+    assert!(plastic_sliding >= 10, "the strip must yield while it slides ({plastic_sliding} increments)");
+    assert!(rates.len() >= 10, "too few increments showed an asymptotic pair: {}", rates.len());
+}

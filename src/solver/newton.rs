@@ -100,6 +100,10 @@ pub struct NewtonReport {
     pub residual_norms: Vec<f64>,
     /// |r| / force scale at each iterate: the quantity the tolerance applies to.
     pub relative_residuals: Vec<f64>,
+    /// Largest change of any unknown in each iteration, as applied (after the cap and the line
+    /// search) [mm]: the Newton correction, whose terminal rate shows the tangent's quality
+    /// without the scale of the residual.
+    pub corrections: Vec<f64>,
     pub line_search_steps: usize,
 }
 
@@ -237,6 +241,7 @@ impl NewtonSolver {
                 }
             }
             eval = full?;
+            report.corrections.push(step * self.dx.iter().fold(0.0f64, |m, d| m.max(d.abs())));
             x.clone_from(&self.x_trial);
             std::mem::swap(&mut self.r, &mut self.r_trial);
             let rnorm = norm(&self.r);
