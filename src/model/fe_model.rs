@@ -816,5 +816,43 @@ impl IncrementalProblem for Model {
         }
         self.committed.tool_forces.clone_from(&self.trial_tool_forces);
         self.committed.max_penetration = self.trial_max_penetration;
+        self.prune_stale_couplings();
+    }
+}
+
+impl Model {
+    /// Drops the contact coupling blocks that no contribution of the converged state uses, once
+    /// they are more than half of them. The pattern grows as the sheet slides under a
+    /// deformable tool (a blank holder node meets segment after segment), and the couplings it
+    /// has passed stay as zeros that the LU fills and factors (BUT, refinement 1 at 25 mm of
+    /// pull: 8992 of the 10800 entries added after clamping are zero, measured). Done at commit,
+    /// so that the pruned list is part of the committed state and a restored state rebuilds the
+    /// same pattern.
+    fn prune_stale_couplings(&mut self) {
+        if self.committed.coupling_blocks.is_empty() {
+            return;
+        }
+        let used: std::collections::HashSet<Vec<usize>> = self
+            .contact_buffer
+            .iter()
+            .map(|c| {
+                let mut cols: Vec<usize> = (0..c.coordinates()).filter_map(|k| c.dof(k)).collect();
+                cols.sort_unstable();
+                cols.dedup();
+                cols
+            })
+            .collect();
+        let kept = self.committed.coupling_blocks.iter().filter(|b| used.contains(*b)).count();
+        if 2 * kept >= self.committed.coupling_blocks.len() {
+            return;
+        }
+        let base = self.blocks.len() - self.committed.coupling_blocks.len();
+        self.committed.coupling_blocks.retain(|b| used.contains(b));
+        self.blocks.truncate(base);
+        for cols in &self.committed.coupling_blocks {
+            let rows = cols.iter().map(|d| self.dofs.row(*d)).collect();
+            self.blocks.push(crate::fe::assembly::Block { rows, cols: cols.clone() });
+        }
+        self.rebuild_pattern();
     }
 }
