@@ -94,7 +94,8 @@ fn newton_converges_superlinearly_on_plastic_contact_increments_over_the_corner(
     // 1e-11 so that the last iterations are seen; the 0.01 mm step cap acts only on the first.
     //
     // Measured: 2.08, 1.85, 1.96, 1.95, 1.92 on the first five increments, then 1.45 to 1.65 on
-    // the other fifteen, and the same without friction (mu = 0: 1.3 to 2.1). The assembled
+    // the other fifteen, the same without friction (mu = 0: 1.3 to 2.1), and 1.57 to 2.10 with a strip
+    // that stays elastic (k x 1000). The assembled
     // tangent matches central differences at such a state (docs/verification.md), so the loss is
     // the residual's non-smoothness (Gauss points switching between elastic and plastic as the
     // strip bends and unbends, die nodes crossing the strip's segment ends), not a wrong

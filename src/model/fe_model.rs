@@ -402,13 +402,7 @@ impl Model {
             pair.set_states(states.clone(), lengths.clone()).map_err(ProblemError::Other)?;
         }
         if state.coupling_blocks != self.committed.coupling_blocks {
-            let base = self.blocks.len() - self.committed.coupling_blocks.len();
-            self.blocks.truncate(base);
-            for cols in &state.coupling_blocks {
-                let rows = cols.iter().map(|d| self.dofs.row(*d)).collect();
-                self.blocks.push(crate::fe::assembly::Block { rows, cols: cols.clone() });
-            }
-            self.rebuild_pattern();
+            self.replace_coupling_blocks(self.committed.coupling_blocks.len(), &state.coupling_blocks);
         }
         // Last, after everything that can refuse the state.
         for (tool, nodes) in self.rigid_tools.iter_mut().zip(&state.tool_nodes) {
@@ -846,10 +840,18 @@ impl Model {
         if 2 * kept >= self.committed.coupling_blocks.len() {
             return;
         }
-        let base = self.blocks.len() - self.committed.coupling_blocks.len();
-        self.committed.coupling_blocks.retain(|b| used.contains(b));
-        self.blocks.truncate(base);
-        for cols in &self.committed.coupling_blocks {
+        let current = self.committed.coupling_blocks.len();
+        let mut kept = std::mem::take(&mut self.committed.coupling_blocks);
+        kept.retain(|b| used.contains(b));
+        self.replace_coupling_blocks(current, &kept);
+        self.committed.coupling_blocks = kept;
+    }
+
+    /// Replaces the last `current` blocks (the contact couplings) by `couplings` and rebuilds the
+    /// pattern.
+    fn replace_coupling_blocks(&mut self, current: usize, couplings: &[Vec<usize>]) {
+        self.blocks.truncate(self.blocks.len() - current);
+        for cols in couplings {
             let rows = cols.iter().map(|d| self.dofs.row(*d)).collect();
             self.blocks.push(crate::fe::assembly::Block { rows, cols: cols.clone() });
         }
