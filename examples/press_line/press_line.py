@@ -49,11 +49,15 @@ def steps_for(strokes):
     return round(strokes * STROKE_PERIOD / STEP) + 2
 
 
-def pack_ssp(outdir):
-    dist = os.path.join(ROOT, "dist")
-    missing = [f for f in FMUS if not os.path.exists(os.path.join(dist, f))]
+def check_fmus():
+    missing = [f for f in FMUS if not os.path.exists(os.path.join(ROOT, "dist", f))]
     if missing:
         sys.exit(f"press_line: {', '.join(missing)} not in dist/: run ./build_fmu.sh first")
+
+
+def pack_ssp(outdir):
+    dist = os.path.join(ROOT, "dist")
+    check_fmus()
     path = os.path.join(outdir, "press_line.ssp")
     with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
         z.write(os.path.join(HERE, "SystemStructure.ssd"), "SystemStructure.ssd")
@@ -88,9 +92,7 @@ def run_libcosim(n_steps):
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy._internal import get_last_error_message
 
-    for f in FMUS:
-        if not os.path.exists(os.path.join(ROOT, "dist", f)):
-            sys.exit(f"press_line: {f} not in dist/: run ./build_fmu.sh first")
+    check_fmus()
     log_output_level(CosimLogLevel.WARNING)
     ex = CosimExecution.from_osp_config_file(os.path.join(HERE, "OspSystemStructure.xml"))
     # Slave indices are libcosim's, not the file's order: look them up by name.

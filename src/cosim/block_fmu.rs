@@ -33,6 +33,12 @@ pub trait BlockModel: Clone + PartialEq + std::fmt::Debug + Serialize + Deserial
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String>;
 }
 
+/// A system model's variable: lengths in m display in mm, as in the rigs; no range.
+#[allow(clippy::too_many_arguments)]
+pub fn decl<B>(name: &str, ty: VarType, causality: Causality, variability: Variability, start: Option<f64>, unit: Option<&'static str>, description: &str, binding: B) -> Decl<B> {
+    Decl { name: name.into(), ty, causality, variability, start, unit, display_unit: if unit == Some("m") { Some("mm") } else { None }, min: None, max: None, description: description.into(), binding }
+}
+
 pub struct BlockFmu<M: BlockModel> {
     defaults: M,
     model: M,

@@ -1,7 +1,7 @@
 //! The crank press (`press_line::crank_press`) as the FMU `CrankPress`: the variable table and
 //! its bindings.
 
-use super::block_fmu::BlockModel;
+use super::block_fmu::{decl, BlockModel};
 use super::variables::{Causality, Decl, VarType, Variability};
 use crate::press_line::{CrankPress, PressParameters};
 
@@ -57,22 +57,21 @@ At t = 0 every output is zero (top dead centre). Parameters are fixed. A step ha
         use VarType::*;
         use Variability::*;
         let p = &self.parameters;
-        let d = |name: &str, ty, causality, variability, start: Option<f64>, unit, description: &str, binding| Decl { name: name.into(), ty, causality, variability, start, unit, display_unit: if unit == Some("m") { Some("mm") } else { None }, min: None, max: None, description: description.into(), binding };
-        let positive = |decl: Decl<Var>| Decl { min: Some(0.0), ..decl };
+        let positive = |v: Decl<Var>| Decl { min: Some(0.0), ..v };
         vec![
-            d("process_force", Real, Input, Continuous, Some(0.0), Some("N"), "process force on the tool (the wear FMU's pulling reaction): the frame springs under it", Var::ProcessForce),
-            d("tool_displacement", Real, Output, Continuous, None, Some("m"), "displacement that reaches the tool: ram travel past contact less the frame deflection; held at its bottom value on the return stroke", Var::ToolDisplacement),
-            d("blank_holder_force", Real, Output, Continuous, None, Some("N"), "die-cushion force: builds up while the ram closes, full from contact on", Var::BlankHolderForce),
-            d("stroke", Integer, Output, Discrete, None, None, "revolutions completed: the number of the running stroke, from 0", Var::Stroke),
-            d("ram_position", Real, Output, Continuous, None, Some("m"), "ram position below top dead centre", Var::RamPosition),
-            d("crank_angle", Real, Output, Continuous, None, Some("rad"), "crank angle in the running revolution, 0 at top dead centre", Var::CrankAngle),
-            d("frame_deflection", Real, Output, Continuous, None, Some("m"), "frame deflection process_force / frame_stiffness while the tool is on the part", Var::FrameDeflection),
-            positive(d("strokes_per_minute", Real, Parameter, Fixed, Some(p.strokes_per_minute), None, "crank speed [1/min]: one stroke per revolution", Var::StrokesPerMinute)),
-            positive(d("crank_radius", Real, Parameter, Fixed, Some(p.crank_radius), Some("m"), "crank radius: the ram's stroke is twice it", Var::CrankRadius)),
-            positive(d("rod_length", Real, Parameter, Fixed, Some(p.rod_length), Some("m"), "connecting rod length, longer than the crank radius", Var::RodLength)),
-            positive(d("draw_depth", Real, Parameter, Fixed, Some(p.draw_depth), Some("m"), "ram travel from where the tool meets the part to bottom dead centre: the tool displacement of a stroke with a rigid frame", Var::DrawDepth)),
-            positive(d("frame_stiffness", Real, Parameter, Fixed, Some(p.frame_stiffness), Some("N/m"), "stiffness of the frame between drive and tool", Var::FrameStiffness)),
-            positive(d("cushion_force", Real, Parameter, Fixed, Some(p.cushion_force), Some("N"), "die-cushion (blank holder) force", Var::CushionForce)),
+            decl("process_force", Real, Input, Continuous, Some(0.0), Some("N"), "process force on the tool (the wear FMU's pulling reaction): the frame springs under it", Var::ProcessForce),
+            decl("tool_displacement", Real, Output, Continuous, None, Some("m"), "displacement that reaches the tool: ram travel past contact less the frame deflection; held at its bottom value on the return stroke", Var::ToolDisplacement),
+            decl("blank_holder_force", Real, Output, Continuous, None, Some("N"), "die-cushion force: builds up while the ram closes, full from contact on", Var::BlankHolderForce),
+            decl("stroke", Integer, Output, Discrete, None, None, "revolutions completed: the number of the running stroke, from 0", Var::Stroke),
+            decl("ram_position", Real, Output, Continuous, None, Some("m"), "ram position below top dead centre", Var::RamPosition),
+            decl("crank_angle", Real, Output, Continuous, None, Some("rad"), "crank angle in the running revolution, 0 at top dead centre", Var::CrankAngle),
+            decl("frame_deflection", Real, Output, Continuous, None, Some("m"), "frame deflection process_force / frame_stiffness while the tool is on the part", Var::FrameDeflection),
+            positive(decl("strokes_per_minute", Real, Parameter, Fixed, Some(p.strokes_per_minute), None, "crank speed [1/min]: one stroke per revolution", Var::StrokesPerMinute)),
+            positive(decl("crank_radius", Real, Parameter, Fixed, Some(p.crank_radius), Some("m"), "crank radius: the ram's stroke is twice it", Var::CrankRadius)),
+            positive(decl("rod_length", Real, Parameter, Fixed, Some(p.rod_length), Some("m"), "connecting rod length, longer than the crank radius", Var::RodLength)),
+            positive(decl("draw_depth", Real, Parameter, Fixed, Some(p.draw_depth), Some("m"), "ram travel from where the tool meets the part to bottom dead centre: the tool displacement of a stroke with a rigid frame", Var::DrawDepth)),
+            positive(decl("frame_stiffness", Real, Parameter, Fixed, Some(p.frame_stiffness), Some("N/m"), "stiffness of the frame between drive and tool", Var::FrameStiffness)),
+            positive(decl("cushion_force", Real, Parameter, Fixed, Some(p.cushion_force), Some("N"), "die-cushion (blank holder) force", Var::CushionForce)),
         ]
     }
 

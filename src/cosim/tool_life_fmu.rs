@@ -3,7 +3,7 @@
 
 use serde::Deserialize;
 
-use super::block_fmu::BlockModel;
+use super::block_fmu::{decl, BlockModel};
 use super::variables::{Causality, Decl, VarType, Variability};
 use crate::press_line::ToolLife;
 
@@ -55,15 +55,14 @@ fail; the state can be got, set and serialized.";
         use Causality::*;
         use VarType::*;
         use Variability::*;
-        let d = |name: &str, ty, causality, variability, start: Option<f64>, unit, description: &str, binding| Decl { name: name.into(), ty, causality, variability, start, unit, display_unit: if unit == Some("m") { Some("mm") } else { None }, min: None, max: None, description: description.into(), binding };
         vec![
-            d("wear_depth", Real, Input, Continuous, Some(0.0), Some("m"), "the tool's largest wear depth (a wear FMU's max_wear_depth)", Var::WearDepth),
-            Decl { min: Some(0.0), ..d("strokes_done", Integer, Input, Discrete, Some(0.0), None, "strokes finished on the tool (a wear FMU's strokes_done)", Var::StrokesDone) },
-            d("wear_per_stroke", Real, Output, Continuous, None, Some("m"), "wear per stroke of the strokes finished last; 0 until a stroke has finished", Var::WearPerStroke),
-            d("remaining_strokes", Real, Output, Continuous, None, None, "strokes left until the wear reaches wear_limit at that rate; 0 until a stroke has finished", Var::RemainingStrokes),
-            d("predicted_tool_life", Real, Output, Continuous, None, None, "the stroke at which the wear reaches wear_limit (when to regrind); 0 until a stroke has finished", Var::PredictedToolLife),
-            d("regrind_due", Boolean, Output, Discrete, None, None, "the wear has reached wear_limit", Var::RegrindDue),
-            Decl { min: Some(0.0), ..d("wear_limit", Real, Parameter, Fixed, Some(self.wear_limit), Some("m"), "wear depth at which the tool is reground", Var::WearLimit) },
+            decl("wear_depth", Real, Input, Continuous, Some(0.0), Some("m"), "the tool's largest wear depth (a wear FMU's max_wear_depth)", Var::WearDepth),
+            Decl { min: Some(0.0), ..decl("strokes_done", Integer, Input, Discrete, Some(0.0), None, "strokes finished on the tool (a wear FMU's strokes_done)", Var::StrokesDone) },
+            decl("wear_per_stroke", Real, Output, Continuous, None, Some("m"), "wear per stroke of the strokes finished last; 0 until a stroke has finished", Var::WearPerStroke),
+            decl("remaining_strokes", Real, Output, Continuous, None, None, "strokes left until the wear reaches wear_limit at that rate; 0 until a stroke has finished", Var::RemainingStrokes),
+            decl("predicted_tool_life", Real, Output, Continuous, None, None, "the stroke at which the wear reaches wear_limit (when to regrind); 0 until a stroke has finished", Var::PredictedToolLife),
+            decl("regrind_due", Boolean, Output, Discrete, None, None, "the wear has reached wear_limit", Var::RegrindDue),
+            Decl { min: Some(0.0), ..decl("wear_limit", Real, Parameter, Fixed, Some(self.wear_limit), Some("m"), "wear depth at which the tool is reground", Var::WearLimit) },
         ]
     }
 
