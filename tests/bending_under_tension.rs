@@ -94,8 +94,9 @@ fn newton_converges_superlinearly_on_plastic_contact_increments_over_the_corner(
     // 1e-11 so that the last iterations are seen; the 0.01 mm step cap acts only on the first.
     //
     // Measured: 2.08, 1.85, 1.96, 1.95, 1.92 on the first five increments, then 1.45 to 1.65 on
-    // the other fifteen, the same without friction (mu = 0: 1.3 to 2.1), and 1.57 to 2.10 with a strip
-    // that stays elastic (k x 1000). The assembled
+    // the other fifteen, the same without friction (mu = 0: 1.3 to 2.1), and 1.57 to 2.10 with a
+    // strip that stays elastic (k x 1000). With the steps along the die's profile and a 0.02 mm
+    // cap (`sliding_frame`): 2.08, then 1.49 to 1.68. The assembled
     // tangent matches central differences at such a state (docs/verification.md), so the loss is
     // the residual's non-smoothness (Gauss points switching between elastic and plastic as the
     // strip bends and unbends, die nodes crossing the strip's segment ends), not a wrong
@@ -125,4 +126,31 @@ fn newton_converges_superlinearly_on_plastic_contact_increments_over_the_corner(
     println!("{} increments with an asymptotic pair, rates {rates:.2?}", rates.len());
     assert!(plastic_sliding >= 10, "the strip must yield while it slides ({plastic_sliding} increments)");
     assert!(rates.len() >= 10, "too few increments showed an asymptotic pair: {}", rates.len());
+}
+
+#[test]
+fn steps_along_the_die_profile_save_newton_iterations_and_keep_the_answers() {
+    // Independent computation: the same 3 mm of pull with Newton's linear steps under the 0.01 mm
+    // cap (the default). Both solve the same discrete equations to the
+    // Newton tolerance (1e-6 of the force scale), along a path that depends on the increments'
+    // iterates only through the stick/slip and plastic switching: F2 within 1e-4 and the die
+    // wear within 0.5 % (L1) of the old method. Measured over 30 mm (docs/verification.md):
+    // F2 the same to 5 digits, the peak die wear within 0.03 %; 10.7 against 14.1 iterations
+    // per increment. The test asks for 15 % fewer iterations over the 3 mm.
+    let run = |frame: bool, cap: f64| {
+        let mut c = BendingUnderTensionConfig { pull_distance: 3.0, pull_steps: 30, sliding_frame: frame, ..Default::default() };
+        c.newton.max_step = Some(cap);
+        let mut but = build(&c).expect("builds");
+        let mut iterations = 0;
+        but.run(|_, o, rec| iterations += if o.time > 1.0 { rec.newton.iterations } else { 0 }).expect("every increment converges");
+        let o = but.outputs();
+        (o.pulling_reaction, o.die.iter().map(|s| s.wear_measure).collect::<Vec<_>>(), iterations)
+    };
+    let (f_new, w_new, it_new) = run(true, 0.02);
+    let (f_old, w_old, it_old) = run(false, 0.01);
+    let l1 = w_new.iter().zip(&w_old).map(|(a, b)| (a - b).abs()).sum::<f64>() / w_old.iter().map(|w| w.abs()).sum::<f64>();
+    println!("F2 {f_new} against {f_old}, die wear L1 {l1:e}, Newton iterations {it_new} against {it_old}");
+    assert!((f_new - f_old).abs() <= 1e-4 * f_old, "F2 {f_new} against {f_old}");
+    assert!(l1 <= 5e-3, "die wear L1 distance {l1}");
+    assert!((it_new as f64) <= 0.85 * it_old as f64, "{it_new} Newton iterations against {it_old}");
 }

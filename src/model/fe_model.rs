@@ -7,6 +7,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::loads::{edge_pressure_forces, Dirichlet, EdgePressure, NodalLoad};
+use super::sliding_frame::SlidingFrame;
 use crate::fe::assembly::Block;
 use crate::fe::{solid_q4, DofMap, Formulation, Mesh, Q4Geometry, SparsityPattern};
 use crate::contact::{ContactBuffer, ContactContribution, ContactPair, ContactPointState, FreeCoordinate, NodeKinematics, NodeRef, RigidTool};
@@ -121,6 +122,8 @@ pub struct Model {
     /// Wall time spent in contact evaluation (search, return mapping, AD tangents), accumulated
     /// over the model's life: read by the benchmark.
     pub contact_time: std::time::Duration,
+    /// Nodes whose Newton steps follow a fixed rigid tool's profile, if set.
+    sliding_frame: Option<SlidingFrame>,
 }
 
 impl Model {
@@ -214,7 +217,20 @@ impl Model {
             trial_tool_forces: Vec::new(),
             trial_max_penetration: 0.0,
             contact_time: std::time::Duration::ZERO,
+            sliding_frame: None,
         })
+    }
+
+    /// Makes the Newton steps of `nodes` follow the profile of a fixed rigid tool (see
+    /// `SlidingFrame`): a strip sliding over a curved die corner then stays on it.
+    pub fn set_sliding_frame(&mut self, profile: &[crate::contact::ProfilePiece], nodes: Vec<usize>) -> Result<(), ProblemError> {
+        if nodes.iter().any(|n| *n >= self.mesh.nodes.len()) {
+            return Err(ProblemError::Other("sliding frame: node out of range".into()));
+        }
+        // A node with a prescribed component keeps the linear step, which meets its constraint.
+        let nodes = nodes.into_iter().filter(|n| !self.dofs.is_constrained(2 * n) && !self.dofs.is_constrained(2 * n + 1)).collect();
+        self.sliding_frame = Some(SlidingFrame::new(profile, nodes).map_err(|e| ProblemError::Other(format!("sliding frame: {e}")))?);
+        Ok(())
     }
 
     /// Replaces the value and time function of prescribed displacement `i` (e.g. the inputs of a
@@ -492,6 +508,17 @@ impl Model {
 impl NonlinearProblem for Model {
     fn size(&self) -> usize {
         self.dofs.n_dofs()
+    }
+
+    fn step_to(&self, x: &[f64], dx: &[f64], step: f64, out: &mut [f64]) {
+        crate::solver::problem::linear_step(x, dx, step, out);
+        if let Some(frame) = &self.sliding_frame {
+            for &n in &frame.nodes {
+                let at = self.mesh.nodes[n] + Vector2::new(x[2 * n], x[2 * n + 1]);
+                let d = frame.step(at, Vector2::new(dx[2 * n], dx[2 * n + 1]) * step);
+                (out[2 * n], out[2 * n + 1]) = (x[2 * n] + d.x, x[2 * n + 1] + d.y);
+            }
+        }
     }
 
     fn evaluate(&mut self, x: &[f64], residual: &mut [f64], with_tangent: bool) -> Result<Evaluation, ProblemError> {

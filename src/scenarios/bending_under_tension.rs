@@ -72,6 +72,10 @@ pub struct BendingUnderTensionConfig {
     /// the corner otherwise sags 6 µm between its nodes, 300 times the penalty penetration).
     pub die_master_smoothing: bool,
     pub newton: NewtonSettings,
+    /// Newton steps of the strip's nodes follow the die's profile (`model::sliding_frame`). Off
+    /// by default: with it a 0.02 mm cap saves a quarter of the iterations of the report's run,
+    /// but a strip that necks (2000 N on the blank holder) then stops converging after necking.
+    pub sliding_frame: bool,
     /// Increments of phase 1 and phase 2 (the solver may cut back below them).
     pub load_steps: usize,
     pub pull_steps: usize,
@@ -114,28 +118,33 @@ impl Default for BendingUnderTensionConfig {
             // Contact residuals stall near 1e-7 of the force scale (stick/slip and segment flips
             // of single nodes); 1e-6 of 1.2 kN is a force error of about 1 mN.
             // Steps are capped at 0.01 mm (1 % of the thickness): a linearization taken across
-            // stick/slip and open/closed changes of the blank holder otherwise throws it and
-            // crushes sheet elements (3 mm of pull: 2.2 s instead of 16 s, measured). The cap
-            // costs about 10 iterations per 0.1 mm increment, but an uncapped first step slides
-            // the strip along the die's tangents and lifts it off the corner by δ²/2R ≈ 1 µm,
-            // 20 times the penetration: the whole arc opens and the next step is millimetres
-            // (measured with mortar). Capping only where the contact status changed, a held
-            // active set and a quadratic predictor were tried: 88, 36 and 32 increments for 3 mm
-            // instead of 30, or 13 % fewer iterations at best. Reusing the LU while the cap
-            // binds (a chord method) walks to the old linearization's point, off the arc: 6 mm
-            // took 4327 iterations instead of 882. Caps of 0.015, 0.02, 0.03 mm: 926, 1391,
-            // 5758. A lower penalty lets a larger cap through (1e5 N/mm³ and 0.04 mm: 531; 1e3
-            // and 0.3 mm: 520), but about 8 iterations per increment remain from stick/slip and
-            // plastic flips, and the answers would then need an augmented Lagrangian. Why the cap
-            // is what it is: Newton's basin on the corner is about sqrt(2R·p/eps_N) = 0.014 mm
-            // (a step δ off the arc by δ²/2R meets the penalty's p/eps_N). Also tried (2026-12-17,
-            // 6 mm of pull unless said): an initial guess extrapolated from the last increment
-            // (30 mm: 50 s against 30 s, its guess is off the arc by δ²/R = 2 µm, 2000 MPa of
-            // penalty), a second-order correction of the full step with the same LU (cutbacks,
-            // slower), and an augmented Lagrangian with one multiplier update per increment
-            // (keeps the answers at 1e5 N/mm³, peak wear 906.6 against 905.1, but 1e5 with a
-            // 0.04 mm cap takes 895 iterations in 87 increments against 882 in 65).
+            // stick/slip and open/closed changes (where the strip enters and leaves the wrap, and
+            // under the blank holder) otherwise throws it and crushes sheet elements, and a linear
+            // step slides the strip along the corner's tangents, off it by δ²/2R (20 times the
+            // penetration for δ = 0.02 mm). The cap costs about 10 iterations per 0.1 mm
+            // increment. With `sliding_frame` (the strip's steps along the die's profile) a
+            // 0.02 mm cap converges the report's run in 10.7 iterations per increment instead of
+            // 14.1, with the same F2 and die wear (`bench -- but-mesh nts|mortar frame cap=0.02
+            // 1`); it is not the default because a strip that necks (2000 N on the blank holder,
+            // tests/process_window.rs) then stops converging three steps after necking, also
+            // with the cap halved at each cutback or after each step that raised the residual.
+            // With the frame, 0.03 mm and no cap take more increments (cutbacks where the strip
+            // leaves the wrap, s ≈ 1.5 mm: 474 for 30 mm at 0.03), and without it 0.02 mm takes
+            // 375. Tried before the frame (6 mm of pull unless said): capping only where the
+            // contact status changed, a held active set and a quadratic predictor (88, 36 and 32
+            // increments for 3 mm instead of 30, or 13 % fewer iterations at best); reusing the
+            // LU while the cap binds (6 mm: 4327 iterations instead of 882); caps of 0.015,
+            // 0.02, 0.03 mm (926, 1391, 5758); an initial guess extrapolated from the last
+            // increment (30 mm: 50 s against 30 s, off the arc by δ²/R); a second-order
+            // correction of the full step with the same LU (cutbacks, slower); an augmented
+            // Lagrangian with one multiplier update per increment (keeps the answers at 1e5
+            // N/mm³, but 1e5 with a 0.04 mm cap takes 895 iterations in 87 increments against
+            // 882 in 65). With the frame (2026-12-17, 3 mm): a guess that slides the strip's
+            // material along its own shape by its last increment's advance (that shape is off the
+            // die by up to 4e-3 mm at the tangent points: 145 increments instead of 35), and no
+            // line search (node to segment, 0.02 mm: 10.2 iterations against 10.7).
             newton: NewtonSettings { residual_tolerance: 1e-6, max_step: Some(0.01), ..Default::default() },
+            sliding_frame: false,
             load_steps: 5,
             pull_steps: 300,
         }
@@ -340,6 +349,9 @@ pub fn build(config: &BendingUnderTensionConfig) -> Result<BendingUnderTension, 
     let n_tail = ((l_fine + x_bh_left).abs() / (l_coarse / n_coarse as f64)).round().max(1.0) as usize;
     pieces.push(ProfilePiece::Line { from: [-l_fine, 0.0], to: [x_bh_left, 0.0], segments: n_tail });
     let die = RigidTool::from_profile("die", &pieces, RigidMotion::default()).map_err(mesh_err)?;
+    if c.sliding_frame {
+        model.set_sliding_frame(&pieces, (0..n_sheet_nodes).collect())?;
+    }
     let die_tributary = die.tributary_lengths();
     let mut die_s = vec![0.0];
     for w in die.nodes.windows(2) {

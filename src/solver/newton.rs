@@ -195,7 +195,7 @@ impl NewtonSolver {
 
             // Full step, then line search on G(s) if it does not reduce |G| enough.
             let mut step = 1.0;
-            self.set_trial(x, step);
+            self.set_trial(p, x, step);
             let mut full = self.evaluate(p, true, true);
             let g1 = full.as_ref().ok().map(|_| dot(&self.dx, &self.r_trial));
             // A capped step is already a damped one: search only if the model failed there (the
@@ -217,7 +217,7 @@ impl NewtonSolver {
                         next = 0.5 * s_cur;
                     }
                     next = next.clamp(0.1, 1.0);
-                    self.set_trial(x, next);
+                    self.set_trial(p, x, next);
                     report.line_search_steps += 1;
                     let g_next = match self.evaluate(p, true, false) {
                         Ok(_) => dot(&self.dx, &self.r_trial),
@@ -236,7 +236,7 @@ impl NewtonSolver {
                 }
                 step = best.map_or(0.5, |(sb, _)| sb);
                 if step != 1.0 || full.is_err() {
-                    self.set_trial(x, step);
+                    self.set_trial(p, x, step);
                     full = self.evaluate(p, true, true);
                 }
             }
@@ -270,9 +270,7 @@ impl NewtonSolver {
         })
     }
 
-    fn set_trial(&mut self, x: &[f64], step: f64) {
-        for ((t, xi), d) in self.x_trial.iter_mut().zip(x).zip(&self.dx) {
-            *t = xi + step * d;
-        }
+    fn set_trial<P: NonlinearProblem + ?Sized>(&mut self, p: &P, x: &[f64], step: f64) {
+        p.step_to(x, &self.dx, step, &mut self.x_trial);
     }
 }

@@ -37,6 +37,19 @@ pub trait NonlinearProblem {
     fn evaluate(&mut self, x: &[f64], residual: &mut [f64], with_tangent: bool) -> Result<Evaluation, ProblemError>;
     /// The tangent of the last evaluation with `with_tangent`.
     fn tangent(&self) -> TangentRef<'_>;
+    /// The iterate reached from `x` by `step` times the Newton correction `dx`, into `out`:
+    /// x + step·dx, unless the problem follows a curved path that agrees with it to first order
+    /// (which keeps Newton's rate), such as a node sliding along a curved rigid tool.
+    fn step_to(&self, x: &[f64], dx: &[f64], step: f64, out: &mut [f64]) {
+        linear_step(x, dx, step, out);
+    }
+}
+
+/// out = x + step·dx, the default of `NonlinearProblem::step_to`.
+pub fn linear_step(x: &[f64], dx: &[f64], step: f64, out: &mut [f64]) {
+    for ((o, xi), d) in out.iter_mut().zip(x).zip(dx) {
+        *o = xi + step * d;
+    }
 }
 
 /// A problem advanced in increments of a load parameter ("time"). History is committed only by
