@@ -702,6 +702,36 @@ fn main() {
     if all || which.iter().any(|w| w == "mortar-kernel") {
         mortar_kernel();
     }
+    if all || which.iter().any(|w| w == "element") {
+        element_kernel();
+    }
+}
+
+/// Cost of one mixed Q1/P0 element (4 Gauss points, finite-strain J2), elastic and plastic, with
+/// and without the tangent.
+fn element_kernel() {
+    use nalgebra::Vector2;
+    use wearsim::fe::quadrature::Q4Geometry;
+    use wearsim::fe::solid::{solid_q4, Formulation, Vector8};
+    use wearsim::material::{J2Plasticity, PlasticState};
+    let geo = Q4Geometry::new(&[Vector2::new(0.0, 0.0), Vector2::new(0.49, 0.0), Vector2::new(0.49, 0.33), Vector2::new(0.0, 0.33)]).expect("element");
+    let material = J2Plasticity::default();
+    let history = [PlasticState::default(); 4];
+    let reps = 200_000;
+    println!("mixed Q1/P0 element, finite-strain J2 (4 Gauss points):");
+    for (label, stretch) in [("elastic", 1e-4), ("plastic", 2e-2)] {
+        let u = Vector8::from_fn(|i, _| if i % 2 == 0 { stretch * [0.0, 0.49, 0.49, 0.0][i / 2] } else { -0.3 * stretch * [0.0, 0.0, 0.33, 0.33][i / 2] });
+        for with_tangent in [false, true] {
+            let t0 = Instant::now();
+            let mut sum = 0.0;
+            for _ in 0..reps {
+                let out = solid_q4(Formulation::MixedQ1P0, &material, &geo, &u, &history, with_tangent).expect("element");
+                sum += out.residual[2] + out.tangent[(2, 2)];
+            }
+            let plastic = solid_q4(Formulation::MixedQ1P0, &material, &geo, &u, &history, false).expect("element").points[0].plastic;
+            println!("  {label:8} (yields: {plastic:5}), tangent {with_tangent:5}: {:7.3} us  (checksum {sum:.6e})", t0.elapsed().as_secs_f64() * 1e6 / reps as f64);
+        }
+    }
 }
 
 /// Cost of one mortar segment's kinematics: plain values, first derivatives over its 16

@@ -96,19 +96,24 @@ pub fn solid_q4(
     let mixed = formulation == Formulation::MixedQ1P0;
     let vol0 = geo.volume();
     let (mut theta, mut dtheta, mut d2theta) = (1.0, Vector8::zeros(), Matrix8::zeros());
+    // d²J/du² at each Gauss point: needed twice (θ's Hessian and F̄'s), computed once.
+    let d2j: [Matrix8; 4] = if mixed && with_tangent { std::array::from_fn(|g| jacobian_hessian(geo, g)) } else { [Matrix8::zeros(); 4] };
     if mixed {
         theta = (0..4).map(|g| jac[g] * geo.dvol[g]).sum::<f64>() / vol0;
         for g in 0..4 {
             dtheta += dj[g] * (geo.dvol[g] / vol0);
             if with_tangent {
-                d2theta += jacobian_hessian(geo, g) * (geo.dvol[g] / vol0);
+                d2theta += d2j[g] * (geo.dvol[g] / vol0);
             }
         }
     }
 
     let mut residual = Vector8::zeros();
     let mut tangent = Matrix8::zeros();
-    let mut points = Vec::with_capacity(4);
+    // θ's part of d²s/du² (the same at every Gauss point): its weight is summed over the points
+    // and the matrix added once.
+    let mut theta_weight = 0.0;
+    let mut points: [Option<StressUpdate>; 4] = [None; 4];
     for g in 0..4 {
         // F̄ = s·F with s = (θ/J)^{1/2}; ds/du = ½ s (dθ/θ − dJ/J).
         let (s, w) = if mixed {
@@ -119,7 +124,7 @@ pub fn solid_q4(
         };
         let ds = w * (0.5 * s);
         let fbar = f[g] * s;
-        let update = material.update(&fbar, &history[g])?;
+        let update = material.update_with(&fbar, &history[g], with_tangent)?;
         let p = update.first_piola;
         let dvol = geo.dvol[g];
 
@@ -149,20 +154,24 @@ pub fn solid_q4(
         if with_tangent {
             tangent += b.transpose() * update.tangent * b * dvol;
             if mixed {
-                // P̄ : d²F̄ = ds_n P̄:F_m + ds_m P̄:F_n + d²s_mn P̄:F.
-                let d2j = jacobian_hessian(geo, g);
-                let j = jac[g];
-                let d2s = (ds * w.transpose()
-                    + (d2theta / theta - dtheta * dtheta.transpose() / (theta * theta) - d2j / j
-                        + dj[g] * dj[g].transpose() / (j * j))
-                        * s)
-                    * 0.5;
-                tangent += (p_df * ds.transpose() + ds * p_df.transpose() + d2s * p_f) * dvol;
+                // P̄ : d²F̄ = ds_n P̄:F_m + ds_m P̄:F_n + d²s_mn P̄:F, with
+                // d²s = ½ (ds ⊗ w + s (d²θ/θ − dθ ⊗ dθ/θ² − d²J/J + dJ ⊗ dJ/J²)).
+                let (j, djg, d2jg) = (jac[g], &dj[g], &d2j[g]);
+                let (c, cs) = (p_f * dvol * 0.5, p_f * dvol * 0.5 * s);
+                theta_weight += cs;
+                for n in 0..8 {
+                    for m in 0..8 {
+                        tangent[(m, n)] += dvol * (p_df[m] * ds[n] + ds[m] * p_df[n]) + c * ds[m] * w[n] + cs * (djg[m] * djg[n] / (j * j) - d2jg[(m, n)] / j);
+                    }
+                }
             }
         }
-        points.push(update);
+        points[g] = Some(update);
     }
-    Ok(SolidElementOutput { residual, tangent, points: points.try_into().expect("four Gauss points") })
+    if mixed && with_tangent {
+        tangent += (d2theta / theta - dtheta * dtheta.transpose() / (theta * theta)) * theta_weight;
+    }
+    Ok(SolidElementOutput { residual, tangent, points: points.map(|p| p.expect("every Gauss point updated")) })
 }
 
 #[cfg(test)]

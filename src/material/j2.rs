@@ -107,6 +107,12 @@ impl J2Plasticity {
 
     /// Stress update at the in-plane deformation gradient `f` from the committed `state`.
     pub fn update(&self, f: &Matrix2<f64>, state: &PlasticState) -> Result<StressUpdate, MaterialError> {
+        self.update_with(f, state, true)
+    }
+
+    /// `update`, with the tangent only if `with_tangent` (zero otherwise): residual-only
+    /// evaluations (the line search) skip its four directional derivatives.
+    pub fn update_with(&self, f: &Matrix2<f64>, state: &PlasticState, with_tangent: bool) -> Result<StressUpdate, MaterialError> {
         let jac = f.determinant();
         if !(jac.is_finite() && jac > 0.0) {
             return Err(MaterialError::NonPositiveJacobian(jac));
@@ -177,7 +183,7 @@ impl J2Plasticity {
         let ci_ft = cp_inv * f.transpose();
 
         let mut tangent = Matrix4::zeros();
-        for col in 0..4 {
+        for col in (0..4).filter(|_| with_tangent) {
             let mut df = Matrix2::zeros();
             df[(col / 2, col % 2)] = 1.0;
             let db_full = df * ci_ft;
