@@ -146,7 +146,7 @@ fn bending_under_tension(quick: bool) {
     }
 }
 
-/// `but-mesh [nts|mortar] [chords] [frame] [penalty=X] [layers=N] [cap=MM] [pull=MM] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
+/// `but-mesh [nts|mortar] [chords] [noframe] [penalty=X] [layers=N] [cap=MM] [pull=MM] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
 /// refinement; F2, the die wear profile's peak, place, total and roughness, the L1 distance
 /// between refinements, the cost. Writes docs/figures/but_die_wear_<contact>_r<refinement>.csv
 /// and the plots of every refinement on file, but_die_wear_<contact>{,_corner}.png.
@@ -159,7 +159,7 @@ fn but_mesh(args: &[String]) {
     let mut discretization = ContactDiscretization::Mortar;
     let mut factors = vec![1usize, 2, 4];
     let mut chords = false;
-    let mut frame = false;
+    let mut noframe = false;
     let mut penalty: Option<f64> = None;
     let mut layers: Option<usize> = None;
     let mut pull: Option<f64> = None;
@@ -186,9 +186,9 @@ fn but_mesh(args: &[String]) {
             "mortar" => discretization = ContactDiscretization::Mortar,
             // Mortar with the sheet's die side as chords (no Hermite smoothing).
             "chords" => chords = true,
-            // Newton's steps of the strip along the die's profile (with cap=0.02: 10.7
-            // iterations per increment instead of 14.1).
-            "frame" => frame = true,
+            // Newton's steps of the strip linear, not along the die's profile (with cap=0.01:
+            // the method before the frame).
+            "noframe" => noframe = true,
             list => factors = list.split(',').filter_map(|f| f.parse().ok()).collect(),
         }
     }
@@ -200,8 +200,8 @@ fn but_mesh(args: &[String]) {
     let mut base = BendingUnderTensionConfig::default();
     base.contact.discretization = discretization;
     base.die_master_smoothing = !chords;
-    base.sliding_frame = frame;
-    let name = if frame { format!("{name}_frame") } else { name.to_string() };
+    base.sliding_frame = !noframe;
+    let name = if noframe { format!("{name}_noframe") } else { name.to_string() };
     // Another normal penalty, the tangential one in the default ratio; its own files.
     let name = match penalty {
         Some(p) => {

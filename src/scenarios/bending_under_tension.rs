@@ -72,9 +72,8 @@ pub struct BendingUnderTensionConfig {
     /// the corner otherwise sags 6 µm between its nodes, 300 times the penalty penetration).
     pub die_master_smoothing: bool,
     pub newton: NewtonSettings,
-    /// Newton steps of the strip's nodes follow the die's profile (`model::sliding_frame`). Off
-    /// by default: with it a 0.02 mm cap saves a quarter of the iterations of the report's run,
-    /// but a strip that necks (2000 N on the blank holder) then stops converging after necking.
+    /// Newton steps of the strip's nodes follow the die's profile (`model::sliding_frame`): with
+    /// it a 0.02 mm cap converges, which saves a quarter of the iterations of the report's run.
     pub sliding_frame: bool,
     /// Increments of phase 1 and phase 2 (the solver may cut back below them).
     pub load_steps: usize,
@@ -117,17 +116,16 @@ impl Default for BendingUnderTensionConfig {
             die_master_smoothing: true,
             // Contact residuals stall near 1e-7 of the force scale (stick/slip and segment flips
             // of single nodes); 1e-6 of 1.2 kN is a force error of about 1 mN.
-            // Steps are capped at 0.01 mm (1 % of the thickness): a linearization taken across
+            // Steps are capped at 0.02 mm (2 % of the thickness): a linearization taken across
             // stick/slip and open/closed changes (where the strip enters and leaves the wrap, and
-            // under the blank holder) otherwise throws it and crushes sheet elements, and a linear
-            // step slides the strip along the corner's tangents, off it by δ²/2R (20 times the
-            // penetration for δ = 0.02 mm). The cap costs about 10 iterations per 0.1 mm
-            // increment. With `sliding_frame` (the strip's steps along the die's profile) a
-            // 0.02 mm cap converges the report's run in 10.7 iterations per increment instead of
-            // 14.1, with the same F2 and die wear (`bench -- but-mesh nts|mortar frame cap=0.02
-            // 1`); it is not the default because a strip that necks (2000 N on the blank holder,
-            // tests/process_window.rs) then stops converging three steps after necking, also
-            // with the cap halved at each cutback or after each step that raised the residual.
+            // under the blank holder) otherwise throws it and crushes sheet elements. The strip's
+            // steps follow the die's profile (`sliding_frame`): a linear step slides the strip
+            // along the corner's tangents, off it by δ²/2R (20 times the penetration for
+            // δ = 0.02 mm), which held the cap at 0.01 mm before: 14.1 Newton iterations per
+            // increment then, 10.7 now, with the same F2 and die wear (`bench -- but-mesh
+            // nts|mortar 1`; docs/verification.md). A capped step that raises the residual is
+            // halved (NewtonSolver): without that a strip that necks (2000 N on the blank holder,
+            // tests/process_window.rs) stops converging after necking under the 0.02 mm cap.
             // With the frame, 0.03 mm and no cap take more increments (cutbacks where the strip
             // leaves the wrap, s ≈ 1.5 mm: 474 for 30 mm at 0.03), and without it 0.02 mm takes
             // 375. Tried before the frame (6 mm of pull unless said): capping only where the
@@ -143,8 +141,8 @@ impl Default for BendingUnderTensionConfig {
             // material along its own shape by its last increment's advance (that shape is off the
             // die by up to 4e-3 mm at the tangent points: 145 increments instead of 35), and no
             // line search (node to segment, 0.02 mm: 10.2 iterations against 10.7).
-            newton: NewtonSettings { residual_tolerance: 1e-6, max_step: Some(0.01), ..Default::default() },
-            sliding_frame: false,
+            newton: NewtonSettings { residual_tolerance: 1e-6, max_step: Some(0.02), ..Default::default() },
+            sliding_frame: true,
             load_steps: 5,
             pull_steps: 300,
         }

@@ -240,6 +240,25 @@ impl NewtonSolver {
                     full = self.evaluate(p, true, true);
                 }
             }
+            // A capped step that raises the residual went too far along a direction the
+            // linearization does not hold on: halve it, up to three times, while it does. (A
+            // necking BUT strip under a 0.02 mm cap otherwise walks in circles: capped
+            // corrections alternating between 0.08 and 0.35 mm, the residual stuck at 0.5 of the
+            // force scale, measured; on the steady report run no capped step raises it.)
+            if capped && full.is_ok() {
+                let current = norm(&self.r);
+                let mut halvings = 0;
+                while halvings < 3 && norm(&self.r_trial) > current {
+                    step *= 0.5;
+                    halvings += 1;
+                    report.line_search_steps += 1;
+                    self.set_trial(p, x, step);
+                    full = self.evaluate(p, true, true);
+                    if full.is_err() {
+                        break;
+                    }
+                }
+            }
             eval = full?;
             report.corrections.push(step * self.dx.iter().fold(0.0f64, |m, d| m.max(d.abs())));
             x.clone_from(&self.x_trial);
