@@ -131,8 +131,9 @@ impl SlidingFrame {
         self.starts.last().unwrap() + self.pieces.last().unwrap().length()
     }
 
-    /// Piece and local arc length of the profile coordinate `s`; beyond the ends the end pieces'
-    /// tangent lines continue (a line piece there, an arc's end tangent otherwise).
+    /// The point at profile coordinate `s` and distance `d`, the unit tangent there and the
+    /// factor R/(R + d) from offset to profile arc length; beyond the ends the end tangents
+    /// continue as straight lines.
     fn at(&self, s: f64, d: f64) -> (Vector2<f64>, Vector2<f64>, f64) {
         let total = self.total();
         let (first, last) = (&self.pieces[0], self.pieces.last().unwrap());

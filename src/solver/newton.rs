@@ -255,6 +255,10 @@ impl NewtonSolver {
                     self.set_trial(p, x, step);
                     full = self.evaluate(p, true, true);
                     if full.is_err() {
+                        // The model failed at the shorter step: back to the last one it took.
+                        step *= 2.0;
+                        self.set_trial(p, x, step);
+                        full = self.evaluate(p, true, true);
                         break;
                     }
                 }
