@@ -137,7 +137,9 @@ impl Default for BendingUnderTensionConfig {
             // correction of the full step with the same LU (cutbacks, slower); an augmented
             // Lagrangian with one multiplier update per increment (keeps the answers at 1e5
             // N/mm³, but 1e5 with a 0.04 mm cap takes 895 iterations in 87 increments against
-            // 882 in 65). With the frame (2026-12-17, 3 mm): a guess that slides the strip's
+            // 882 in 65). A lower penalty lets a larger cap through (linear steps, 1e5 N/mm³ and
+            // 0.04 mm: 531 iterations; 1e3 and 0.3 mm: 520), but about 8 iterations per increment
+            // remain from stick/slip and plastic flips. With the frame (2026-12-17, 3 mm): a guess that slides the strip's
             // material along its own shape by its last increment's advance (that shape is off the
             // die by up to 4e-3 mm at the tangent points: 145 increments instead of 35), and no
             // line search (node to segment, 0.02 mm: 10.2 iterations against 10.7).
