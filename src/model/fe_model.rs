@@ -779,12 +779,9 @@ impl Model {
                 // Only the element's own couplings: blocks widened to the master nodes a few
                 // segments either way re-analyse the pattern less often but fill the LU more
                 // (BUT, 30 mm: 19.0 s as is; 2 segments 20.0 s, 4 23.4 s, 8 31.8 s, measured).
-                let mut cols: Vec<usize> = (0..c.coordinates()).filter_map(|k| c.dof(k)).collect();
-                cols.sort_unstable();
-                cols.dedup();
-                let rows = cols.iter().map(|d| self.dofs.row(*d)).collect();
-                self.committed.coupling_blocks.push(cols.clone());
-                self.blocks.push(crate::fe::assembly::Block { rows, cols });
+                let cols = coupling_dofs(c);
+                self.blocks.push(self.coupling_block(&cols));
+                self.committed.coupling_blocks.push(cols);
                 grow = true;
             }
         }
@@ -853,16 +850,7 @@ impl Model {
         if self.committed.coupling_blocks.is_empty() {
             return;
         }
-        let used: std::collections::HashSet<Vec<usize>> = self
-            .contact_buffer
-            .iter()
-            .map(|c| {
-                let mut cols: Vec<usize> = (0..c.coordinates()).filter_map(|k| c.dof(k)).collect();
-                cols.sort_unstable();
-                cols.dedup();
-                cols
-            })
-            .collect();
+        let used: std::collections::HashSet<Vec<usize>> = self.contact_buffer.iter().map(coupling_dofs).collect();
         let kept = self.committed.coupling_blocks.iter().filter(|b| used.contains(*b)).count();
         if 2 * kept >= self.committed.coupling_blocks.len() {
             return;
@@ -879,9 +867,22 @@ impl Model {
     fn replace_coupling_blocks(&mut self, current: usize, couplings: &[Vec<usize>]) {
         self.blocks.truncate(self.blocks.len() - current);
         for cols in couplings {
-            let rows = cols.iter().map(|d| self.dofs.row(*d)).collect();
-            self.blocks.push(crate::fe::assembly::Block { rows, cols: cols.clone() });
+            self.blocks.push(self.coupling_block(cols));
         }
         self.rebuild_pattern();
     }
+
+    /// The assembly block of a contact coupling over the dofs `cols`.
+    fn coupling_block(&self, cols: &[usize]) -> Block {
+        Block { rows: cols.iter().map(|d| self.dofs.row(*d)).collect(), cols: cols.to_vec() }
+    }
+}
+
+/// The dofs a contact contribution couples, sorted and without repeats: its coupling block's
+/// columns.
+fn coupling_dofs(c: &ContactContribution) -> Vec<usize> {
+    let mut cols: Vec<usize> = (0..c.coordinates()).filter_map(|k| c.dof(k)).collect();
+    cols.sort_unstable();
+    cols.dedup();
+    cols
 }

@@ -245,6 +245,8 @@ impl NewtonSolver {
             // necking BUT strip under a 0.02 mm cap otherwise walks in circles: capped
             // corrections alternating between 0.08 and 0.35 mm, the residual stuck at 0.5 of the
             // force scale, measured; on the steady report run no capped step raises it.)
+            // The shorter steps are tried on the residual alone; the tangent is assembled once,
+            // at the step taken.
             if capped && full.is_ok() {
                 let current = norm(&self.r);
                 let mut halvings = 0;
@@ -253,14 +255,15 @@ impl NewtonSolver {
                     halvings += 1;
                     report.line_search_steps += 1;
                     self.set_trial(p, x, step);
-                    full = self.evaluate(p, true, true);
-                    if full.is_err() {
+                    if self.evaluate(p, true, false).is_err() {
                         // The model failed at the shorter step: back to the last one it took.
                         step *= 2.0;
-                        self.set_trial(p, x, step);
-                        full = self.evaluate(p, true, true);
                         break;
                     }
+                }
+                if halvings > 0 {
+                    self.set_trial(p, x, step);
+                    full = self.evaluate(p, true, true);
                 }
             }
             eval = full?;
