@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wearsim bending under tension" guid="{dc6fb485-3214-55e5-c04b-419cff176e10}" description="Report 3.2: a strip pressed by a deformable blank holder on a rigid die and pulled over its corner radius, with mu(alpha) friction and Archard wear on die and blank holder" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wearsim bending under tension" guid="{215e7654-03f0-f2b5-50d6-e1df21da3072}" description="Report 3.2: a strip pressed by a deformable blank holder on a rigid die and pulled over its corner radius, with mu(alpha) friction and Archard wear on die and blank holder" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BendingUnderTension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/Pa">
@@ -1795,451 +1795,454 @@
     <ScalarVariable name="max_increment" valueReference="588" description="largest internal increment of the load parameter (time)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="max_increments_per_step" valueReference="589" description="a step needing more internal increments returns fmi2Discard (bounded work per doStep)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_travel_increment" valueReference="589" description="largest change of a displacement input per internal increment, 0 for none: the increments, and so the answers, do not depend on the communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_increments_per_step" valueReference="590" description="a step needing more internal increments returns fmi2Discard (bounded work per doStep)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" start="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="newton_tolerance" valueReference="590" description="relative residual tolerance of Newton&apos;s method" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="newton_tolerance" valueReference="591" description="relative residual tolerance of Newton&apos;s method" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="contact_discretization" valueReference="591" description="0: node-to-segment (the report&apos;s method), 1: segment-to-segment mortar" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact_discretization" valueReference="592" description="0: node-to-segment (the report&apos;s method), 1: segment-to-segment mortar" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="stroke" valueReference="592" description="stroke number: raising it starts a new workpiece in its initial state on the worn tools (their wear and alpha carried over); the other inputs then start again from zero" causality="input" variability="discrete">
+    <ScalarVariable name="stroke" valueReference="593" description="stroke number: raising it starts a new workpiece in its initial state on the worn tools (their wear and alpha carried over); the other inputs then start again from zero" causality="input" variability="discrete">
       <Integer min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="strokes_per_simulated_stroke" valueReference="593" description="strokes each simulated stroke stands for: its wear is multiplied by this (alpha, and so mu, is not)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="strokes_per_simulated_stroke" valueReference="594" description="strokes each simulated stroke stands for: its wear is multiplied by this (alpha, and so mu, is not)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="update_tool_geometry" valueReference="594" description="between strokes the rigid tools&apos; surfaces move inward by their wear depth along their normals, so that the pressure and the wear redistribute" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="update_tool_geometry" valueReference="595" description="between strokes the rigid tools&apos; surfaces move inward by their wear depth along their normals, so that the pressure and the wear redistribute" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="strokes_done" valueReference="595" description="strokes finished on the tools: simulated strokes finished (by raising stroke) times strokes_per_simulated_stroke" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="strokes_done" valueReference="596" description="strokes finished on the tools: simulated strokes finished (by raising stroke) times strokes_per_simulated_stroke" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="max_thinning" valueReference="596" description="largest thinning of the workpiece, 1 - current/initial length of its through-thickness material lines; past 1 - exp(-hardening_n) (plane-strain necking) a step logs a warning" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_thinning" valueReference="597" description="largest thinning of the workpiece, 1 - current/initial length of its through-thickness material lines; past 1 - exp(-hardening_n) (plane-strain necking) a step logs a warning" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="max_plastic_strain" valueReference="597" description="largest equivalent plastic strain in the workpiece" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_plastic_strain" valueReference="598" description="largest equivalent plastic strain in the workpiece" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[1]" valueReference="598" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[1]" valueReference="599" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[2]" valueReference="599" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[2]" valueReference="600" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[3]" valueReference="600" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[3]" valueReference="601" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[4]" valueReference="601" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[4]" valueReference="602" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[5]" valueReference="602" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[5]" valueReference="603" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[6]" valueReference="603" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[6]" valueReference="604" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[7]" valueReference="604" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[7]" valueReference="605" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[8]" valueReference="605" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[8]" valueReference="606" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[9]" valueReference="606" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[9]" valueReference="607" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[10]" valueReference="607" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[10]" valueReference="608" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[11]" valueReference="608" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[11]" valueReference="609" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[12]" valueReference="609" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[12]" valueReference="610" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[13]" valueReference="610" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[13]" valueReference="611" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[14]" valueReference="611" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[14]" valueReference="612" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[15]" valueReference="612" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[15]" valueReference="613" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[16]" valueReference="613" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[16]" valueReference="614" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[17]" valueReference="614" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[17]" valueReference="615" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[18]" valueReference="615" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[18]" valueReference="616" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[19]" valueReference="616" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[19]" valueReference="617" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[20]" valueReference="617" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[20]" valueReference="618" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[21]" valueReference="618" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[21]" valueReference="619" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[22]" valueReference="619" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[22]" valueReference="620" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[23]" valueReference="620" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[23]" valueReference="621" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[24]" valueReference="621" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[24]" valueReference="622" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[25]" valueReference="622" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[25]" valueReference="623" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[26]" valueReference="623" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[26]" valueReference="624" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[27]" valueReference="624" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[27]" valueReference="625" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[28]" valueReference="625" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[28]" valueReference="626" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[29]" valueReference="626" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[29]" valueReference="627" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[30]" valueReference="627" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[30]" valueReference="628" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[31]" valueReference="628" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[31]" valueReference="629" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[32]" valueReference="629" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[32]" valueReference="630" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[33]" valueReference="630" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[33]" valueReference="631" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[34]" valueReference="631" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[34]" valueReference="632" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[35]" valueReference="632" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[35]" valueReference="633" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[36]" valueReference="633" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[36]" valueReference="634" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[37]" valueReference="634" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[37]" valueReference="635" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[38]" valueReference="635" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[38]" valueReference="636" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[39]" valueReference="636" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[39]" valueReference="637" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[40]" valueReference="637" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[40]" valueReference="638" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[41]" valueReference="638" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[41]" valueReference="639" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[42]" valueReference="639" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[42]" valueReference="640" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[43]" valueReference="640" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[43]" valueReference="641" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[44]" valueReference="641" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[44]" valueReference="642" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[45]" valueReference="642" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[45]" valueReference="643" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[46]" valueReference="643" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[46]" valueReference="644" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[47]" valueReference="644" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[47]" valueReference="645" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[48]" valueReference="645" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[48]" valueReference="646" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[49]" valueReference="646" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[49]" valueReference="647" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[50]" valueReference="647" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[50]" valueReference="648" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[51]" valueReference="648" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[51]" valueReference="649" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[52]" valueReference="649" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[52]" valueReference="650" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[53]" valueReference="650" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[53]" valueReference="651" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[54]" valueReference="651" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[54]" valueReference="652" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[55]" valueReference="652" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[55]" valueReference="653" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[56]" valueReference="653" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[56]" valueReference="654" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[57]" valueReference="654" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[57]" valueReference="655" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[58]" valueReference="655" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[58]" valueReference="656" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[59]" valueReference="656" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[59]" valueReference="657" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[60]" valueReference="657" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[60]" valueReference="658" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[61]" valueReference="658" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[61]" valueReference="659" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[62]" valueReference="659" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[62]" valueReference="660" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[63]" valueReference="660" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[63]" valueReference="661" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[64]" valueReference="661" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[64]" valueReference="662" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[65]" valueReference="662" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[65]" valueReference="663" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[66]" valueReference="663" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[66]" valueReference="664" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[67]" valueReference="664" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[67]" valueReference="665" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[68]" valueReference="665" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[68]" valueReference="666" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[69]" valueReference="666" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[69]" valueReference="667" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[70]" valueReference="667" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[70]" valueReference="668" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[71]" valueReference="668" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[71]" valueReference="669" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[72]" valueReference="669" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[72]" valueReference="670" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[73]" valueReference="670" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[73]" valueReference="671" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[74]" valueReference="671" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[74]" valueReference="672" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[75]" valueReference="672" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[75]" valueReference="673" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[76]" valueReference="673" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[76]" valueReference="674" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[77]" valueReference="674" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[77]" valueReference="675" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[78]" valueReference="675" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[78]" valueReference="676" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[79]" valueReference="676" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[79]" valueReference="677" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[80]" valueReference="677" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[80]" valueReference="678" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[81]" valueReference="678" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[81]" valueReference="679" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[82]" valueReference="679" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[82]" valueReference="680" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[83]" valueReference="680" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[83]" valueReference="681" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[84]" valueReference="681" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[84]" valueReference="682" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[85]" valueReference="682" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[85]" valueReference="683" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[86]" valueReference="683" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[86]" valueReference="684" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[87]" valueReference="684" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[87]" valueReference="685" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[88]" valueReference="685" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[88]" valueReference="686" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[89]" valueReference="686" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[89]" valueReference="687" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[90]" valueReference="687" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[90]" valueReference="688" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[91]" valueReference="688" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[91]" valueReference="689" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[92]" valueReference="689" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[92]" valueReference="690" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[93]" valueReference="690" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[93]" valueReference="691" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[94]" valueReference="691" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[94]" valueReference="692" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[95]" valueReference="692" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[95]" valueReference="693" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[96]" valueReference="693" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[96]" valueReference="694" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[97]" valueReference="694" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[97]" valueReference="695" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[98]" valueReference="695" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[98]" valueReference="696" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[99]" valueReference="696" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[99]" valueReference="697" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[100]" valueReference="697" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[100]" valueReference="698" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[101]" valueReference="698" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[101]" valueReference="699" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[102]" valueReference="699" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[102]" valueReference="700" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[103]" valueReference="700" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[103]" valueReference="701" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[104]" valueReference="701" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[104]" valueReference="702" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[105]" valueReference="702" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[105]" valueReference="703" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[106]" valueReference="703" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[106]" valueReference="704" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[107]" valueReference="704" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[107]" valueReference="705" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[108]" valueReference="705" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[108]" valueReference="706" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[109]" valueReference="706" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[109]" valueReference="707" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[110]" valueReference="707" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[110]" valueReference="708" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[111]" valueReference="708" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[111]" valueReference="709" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[112]" valueReference="709" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[112]" valueReference="710" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[113]" valueReference="710" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[113]" valueReference="711" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[114]" valueReference="711" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[114]" valueReference="712" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[115]" valueReference="712" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[115]" valueReference="713" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[116]" valueReference="713" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[116]" valueReference="714" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[117]" valueReference="714" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[117]" valueReference="715" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[118]" valueReference="715" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[118]" valueReference="716" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[119]" valueReference="716" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[119]" valueReference="717" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[120]" valueReference="717" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[120]" valueReference="718" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[121]" valueReference="718" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[121]" valueReference="719" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[122]" valueReference="719" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[122]" valueReference="720" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[123]" valueReference="720" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[123]" valueReference="721" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[124]" valueReference="721" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[124]" valueReference="722" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[125]" valueReference="722" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[125]" valueReference="723" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[126]" valueReference="723" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[126]" valueReference="724" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[127]" valueReference="724" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[127]" valueReference="725" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[128]" valueReference="725" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[128]" valueReference="726" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[129]" valueReference="726" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[129]" valueReference="727" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[130]" valueReference="727" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[130]" valueReference="728" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[131]" valueReference="728" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[131]" valueReference="729" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[132]" valueReference="729" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[132]" valueReference="730" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[133]" valueReference="730" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[133]" valueReference="731" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[134]" valueReference="731" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[134]" valueReference="732" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[135]" valueReference="732" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[135]" valueReference="733" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[136]" valueReference="733" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[136]" valueReference="734" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[137]" valueReference="734" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[137]" valueReference="735" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[138]" valueReference="735" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[138]" valueReference="736" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[139]" valueReference="736" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[139]" valueReference="737" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth_last_stroke[140]" valueReference="737" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wear_depth_last_stroke[140]" valueReference="738" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
   </ModelVariables>
@@ -2814,7 +2817,6 @@
       <Unknown index="569"/>
       <Unknown index="570"/>
       <Unknown index="571"/>
-      <Unknown index="596"/>
       <Unknown index="597"/>
       <Unknown index="598"/>
       <Unknown index="599"/>
@@ -2957,6 +2959,7 @@
       <Unknown index="736"/>
       <Unknown index="737"/>
       <Unknown index="738"/>
+      <Unknown index="739"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -3318,7 +3321,6 @@
       <Unknown index="569"/>
       <Unknown index="570"/>
       <Unknown index="571"/>
-      <Unknown index="596"/>
       <Unknown index="597"/>
       <Unknown index="598"/>
       <Unknown index="599"/>
@@ -3461,6 +3463,7 @@
       <Unknown index="736"/>
       <Unknown index="737"/>
       <Unknown index="738"/>
+      <Unknown index="739"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wearsim sliding block" guid="{369e5a1a-6a1f-2f8c-9f87-d14535fc7e57}" description="Report 3.1: a deformable block pressed on a rigid plane and pulled along it, with mu(alpha) friction and Archard wear" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wearsim sliding block" guid="{5bba81f4-4368-72ea-848f-4718685aaa93}" description="Report 3.1: a deformable block pressed on a rigid plane and pulled along it, with mu(alpha) friction and Archard wear" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SlidingBlock" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/Pa">
@@ -217,13 +217,16 @@
     <ScalarVariable name="max_increment" valueReference="61" description="largest internal increment of the load parameter (time)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="max_increments_per_step" valueReference="62" description="a step needing more internal increments returns fmi2Discard (bounded work per doStep)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_travel_increment" valueReference="62" description="largest change of a displacement input per internal increment, 0 for none: the increments, and so the answers, do not depend on the communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_increments_per_step" valueReference="63" description="a step needing more internal increments returns fmi2Discard (bounded work per doStep)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" start="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="newton_tolerance" valueReference="63" description="relative residual tolerance of Newton&apos;s method" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="newton_tolerance" valueReference="64" description="relative residual tolerance of Newton&apos;s method" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-8"/>
     </ScalarVariable>
-    <ScalarVariable name="contact_discretization" valueReference="64" description="0: node-to-segment (the report&apos;s method), 1: segment-to-segment mortar" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact_discretization" valueReference="65" description="0: node-to-segment (the report&apos;s method), 1: segment-to-segment mortar" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -60,6 +60,9 @@ impl FmuScenario for BendingUnderTensionScenario {
     const RESOURCE_FILE: &'static str = RESOURCE_FILE;
     const NOTES: &'static RigNotes = &REFERENCE_NOTES;
     const STROKES: bool = true;
+    /// The report's increment, 0.1 mm of pull: 30 steps of 1 mm then give the answers of 300
+    /// of 0.1 mm (F2 0.05 %, largest die wear 3.1 % apart without the bound, measured).
+    const MAX_TRAVEL_INCREMENT: f64 = 1e-4;
     const INPUTS: &'static [InputDecl] = &[
         InputDecl { name: "tool_displacement", kind: InputKind::Displacement, description: "displacement of the strip's pulled end (down over the die corner; along the strip for the straight variant)" },
         InputDecl { name: "blank_holder_force", kind: InputKind::Force, description: "blank holder force pressing the strip on the die's flat" },

@@ -88,6 +88,11 @@ pub trait FmuScenario: 'static {
     /// Newton iterations a step may spend per increment of max_increment it spans, in units of
     /// the Newton iteration limit (see `WORK_PER_INCREMENT`, the default).
     const WORK_PER_INCREMENT: usize = WORK_PER_INCREMENT;
+    /// Default of the parameter `max_travel_increment` [m]: the largest change of a displacement
+    /// input per internal increment (0: none). Friction, wear and plasticity are path
+    /// dependent, so a bound in the tool's travel keeps the answers independent of the master's
+    /// communication step.
+    const MAX_TRAVEL_INCREMENT: f64 = 0.0;
     /// The rig's own switches (e.g. fixed or free rollers), in value-reference order.
     const SWITCHES: &'static [SwitchDecl] = &[];
     /// A forming rig whose tools are the slave sides: it runs strokes on worn tools (the
@@ -164,6 +169,7 @@ pub enum Param {
     Width,
     MeshRefinement,
     MaxIncrement,
+    MaxTravelIncrement,
     MaxIncrementsPerStep,
     NewtonTolerance,
     ContactDiscretization,
@@ -209,6 +215,10 @@ pub struct Parameters {
     pub width: f64,
     pub mesh_refinement: i32,
     pub max_increment: f64,
+    /// Largest change of a displacement input per internal increment [m], 0 for none
+    /// (`FmuScenario::MAX_TRAVEL_INCREMENT`). States of older versions have none.
+    #[serde(default)]
+    pub max_travel_increment: f64,
     pub max_increments_per_step: i32,
     pub newton_tolerance: f64,
     /// 0 node-to-segment, 1 mortar (`ContactDiscretization::code`).
@@ -258,6 +268,7 @@ impl Parameters {
             width: 1e-3,
             mesh_refinement: 1,
             max_increment: 0.1,
+            max_travel_increment: S::MAX_TRAVEL_INCREMENT,
             max_increments_per_step: 10_000,
             newton_tolerance,
             contact_discretization: contact.discretization.code(),
@@ -309,6 +320,9 @@ impl Parameters {
             Param::Width => self.width = positive(v)?,
             Param::MeshRefinement => self.mesh_refinement = if v.fract() == 0.0 && (1.0..=8.0).contains(&v) { v as i32 } else { return Err(format!("mesh_refinement must be 1..8 (got {v})")) },
             Param::MaxIncrement => self.max_increment = positive(v).map_err(|e| format!("max_increment {e}"))?,
+            Param::MaxTravelIncrement => {
+                self.max_travel_increment = if v.is_finite() && v >= 0.0 { v } else { return Err(format!("max_travel_increment must be >= 0 (got {v})")) }
+            }
             Param::MaxIncrementsPerStep => self.max_increments_per_step = if v.fract() == 0.0 && v >= 1.0 && v <= i32::MAX as f64 { v as i32 } else { return Err(format!("max_increments_per_step must be an integer >= 1 (got {v})")) },
             Param::NewtonTolerance => self.newton_tolerance = if v.is_finite() && v > 0.0 && v < 0.1 { v } else { return Err(format!("newton_tolerance must lie in (0, 0.1) (got {v})")) },
             Param::ContactDiscretization => self.contact_discretization = if v == 0.0 || v == 1.0 { v as i32 } else { return Err(format!("contact_discretization must be 0 (node-to-segment) or 1 (mortar) (got {v})")) },
@@ -343,6 +357,7 @@ impl Parameters {
             Param::Width => self.width,
             Param::MeshRefinement => self.mesh_refinement as f64,
             Param::MaxIncrement => self.max_increment,
+            Param::MaxTravelIncrement => self.max_travel_increment,
             Param::MaxIncrementsPerStep => self.max_increments_per_step as f64,
             Param::NewtonTolerance => self.newton_tolerance,
             Param::ContactDiscretization => self.contact_discretization as f64,
@@ -395,6 +410,7 @@ pub fn variables<S: FmuScenario>(base: &S::Config, defaults: &Parameters, wear_s
     t.push(real("width", p.width, Some("m"), "out-of-plane width that turns forces per unit thickness into newtons", Param::Width));
     t.push(integer("mesh_refinement", p.mesh_refinement as f64, 1.0, Some(8.0), "element subdivision factor of the meshes", Param::MeshRefinement));
     t.push(real("max_increment", p.max_increment, Some("s"), "largest internal increment of the load parameter (time)", Param::MaxIncrement));
+    t.push(real("max_travel_increment", p.max_travel_increment, Some("m"), "largest change of a displacement input per internal increment, 0 for none: the increments, and so the answers, do not depend on the communication step", Param::MaxTravelIncrement));
     t.push(integer("max_increments_per_step", p.max_increments_per_step as f64, 1.0, None, "a step needing more internal increments returns fmi2Discard (bounded work per doStep)", Param::MaxIncrementsPerStep));
     t.push(real("newton_tolerance", p.newton_tolerance, None, "relative residual tolerance of Newton's method", Param::NewtonTolerance));
     t.push(integer("contact_discretization", p.contact_discretization as f64, 0.0, Some(1.0), "0: node-to-segment (the report's method), 1: segment-to-segment mortar", Param::ContactDiscretization));
@@ -652,7 +668,11 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
             }
             return Err(e);
         }
-        let max = max_increment.min(h);
+        // Equal increments, each within the travel bound of every displacement input.
+        let travel = S::INPUTS.iter().zip(from.iter().zip(&to)).filter(|(i, _)| i.kind == InputKind::Displacement).fold(0.0f64, |m, (_, (a, b))| m.max((b - a).abs()));
+        let bound = self.p.params.max_travel_increment * 1e3;
+        let pieces = if bound > 0.0 && travel > bound { (travel / bound * (1.0 - 1e-12)).ceil().min(1e9) } else { 1.0 };
+        let max = max_increment.min(h / pieces);
         let max_increments = self.p.params.max_increments_per_step as usize;
         // Contact increments take up to about 10 iterations: grow the increment back after
         // those too, not only after the default 4.
