@@ -62,18 +62,19 @@ fn jacobian_gradient(f: &Matrix2<f64>, geo: &Q4Geometry, g: usize) -> Vector8 {
     dj
 }
 
-/// d²J/du_m du_n: J is bilinear in F, so this is constant: ±(∇N_a × ∇N_b) for (k, l) = (x, y) / (y, x).
-fn jacobian_hessian(geo: &Q4Geometry, g: usize) -> Matrix8 {
-    let mut h = Matrix8::zeros();
+/// Adds Σ_g c_g · d²J_g/du² to `tangent`. J is bilinear in F, so d²J_g/du_m du_n is constant:
+/// ±(∇N_a × ∇N_b) at the Gauss point g for (k, l) = (x, y) / (y, x), m = 2a + k, n = 2b + l.
+fn add_jacobian_hessians(geo: &Q4Geometry, c: &[f64; 4], tangent: &mut Matrix8) {
     for a in 0..4 {
         for b in 0..4 {
-            let (ga, gb) = (geo.grad_n[g][a], geo.grad_n[g][b]);
-            let cross = ga.x * gb.y - ga.y * gb.x;
-            h[(2 * a, 2 * b + 1)] = cross;
-            h[(2 * a + 1, 2 * b)] = -cross;
+            let cross: f64 = (0..4).map(|g| {
+                let (ga, gb) = (geo.grad_n[g][a], geo.grad_n[g][b]);
+                c[g] * (ga.x * gb.y - ga.y * gb.x)
+            }).sum();
+            tangent[(2 * a, 2 * b + 1)] += cross;
+            tangent[(2 * a + 1, 2 * b)] -= cross;
         }
     }
-    h
 }
 
 /// Residual (and tangent if `with_tangent`) of one element from the committed `history`.
@@ -92,26 +93,22 @@ pub fn solid_q4(
     }
     let dj: [Vector8; 4] = std::array::from_fn(|g| jacobian_gradient(&f[g], geo, g));
 
-    // Element dilatation θ = v/V and its derivatives (mixed only).
+    // Element dilatation θ = v/V and its gradient (mixed only).
     let mixed = formulation == Formulation::MixedQ1P0;
     let vol0 = geo.volume();
-    let (mut theta, mut dtheta, mut d2theta) = (1.0, Vector8::zeros(), Matrix8::zeros());
-    // d²J/du² at each Gauss point: needed twice (θ's Hessian and F̄'s), computed once.
-    let d2j: [Matrix8; 4] = if mixed && with_tangent { std::array::from_fn(|g| jacobian_hessian(geo, g)) } else { [Matrix8::zeros(); 4] };
+    let (mut theta, mut dtheta) = (1.0, Vector8::zeros());
     if mixed {
         theta = (0..4).map(|g| jac[g] * geo.dvol[g]).sum::<f64>() / vol0;
         for g in 0..4 {
             dtheta += dj[g] * (geo.dvol[g] / vol0);
-            if with_tangent {
-                d2theta += d2j[g] * (geo.dvol[g] / vol0);
-            }
         }
     }
 
     let mut residual = Vector8::zeros();
     let mut tangent = Matrix8::zeros();
-    // θ's part of d²s/du² (the same at every Gauss point): its weight is summed over the points
-    // and the matrix added once.
+    // Weights of d²J_g/du² in the tangent, and θ's part of d²s/du² (the same at every Gauss
+    // point: its weight is summed over the points and its terms added once).
+    let mut hessian_weight = [0.0; 4];
     let mut theta_weight = 0.0;
     let mut points: [Option<StressUpdate>; 4] = [None; 4];
     for g in 0..4 {
@@ -152,24 +149,30 @@ pub fn solid_q4(
         residual += (p_df * s + ds * p_f) * dvol;
 
         if with_tangent {
-            tangent += b.transpose() * update.tangent * b * dvol;
+            let db = update.tangent * b * dvol;
+            tangent += b.transpose() * db;
             if mixed {
                 // P̄ : d²F̄ = ds_n P̄:F_m + ds_m P̄:F_n + d²s_mn P̄:F, with
-                // d²s = ½ (ds ⊗ w + s (d²θ/θ − dθ ⊗ dθ/θ² − d²J/J + dJ ⊗ dJ/J²)).
-                let (j, djg, d2jg) = (jac[g], &dj[g], &d2j[g]);
+                // d²s = ½ (ds ⊗ w + s (d²θ/θ − dθ ⊗ dθ/θ² − d²J/J + dJ ⊗ dJ/J²)), as rank-one
+                // updates and the constant d²J (d²θ = Σ d²J_g dV_g / V) added after the loop.
+                let (j, djg) = (jac[g], &dj[g]);
                 let (c, cs) = (p_f * dvol * 0.5, p_f * dvol * 0.5 * s);
                 theta_weight += cs;
-                for n in 0..8 {
-                    for m in 0..8 {
-                        tangent[(m, n)] += dvol * (p_df[m] * ds[n] + ds[m] * p_df[n]) + c * ds[m] * w[n] + cs * (djg[m] * djg[n] / (j * j) - d2jg[(m, n)] / j);
-                    }
-                }
+                hessian_weight[g] -= cs / j;
+                let pd = p_df * dvol;
+                tangent.ger(1.0, &pd, &ds, 1.0);
+                tangent.ger(1.0, &ds, &(pd + w * c), 1.0);
+                tangent.ger(cs / (j * j), djg, djg, 1.0);
             }
         }
         points[g] = Some(update);
     }
     if mixed && with_tangent {
-        tangent += (d2theta / theta - dtheta * dtheta.transpose() / (theta * theta)) * theta_weight;
+        tangent.ger(-theta_weight / (theta * theta), &dtheta, &dtheta, 1.0);
+        for g in 0..4 {
+            hessian_weight[g] += theta_weight * geo.dvol[g] / (vol0 * theta);
+        }
+        add_jacobian_hessians(geo, &hessian_weight, &mut tangent);
     }
     Ok(SolidElementOutput { residual, tangent, points: points.map(|p| p.expect("every Gauss point updated")) })
 }

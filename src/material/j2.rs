@@ -183,23 +183,25 @@ impl J2Plasticity {
         let ci_ft = cp_inv * f.transpose();
 
         let mut tangent = Matrix4::zeros();
+        let q = &eig.vectors;
         for col in (0..4).filter(|_| with_tangent) {
-            let mut df = Matrix2::zeros();
-            df[(col / 2, col % 2)] = 1.0;
-            let db_full = df * ci_ft;
-            let db = db_full + db_full.transpose();
-            // dε = ½ d(ln be_trial)[db] in the eigenbasis; its 33 component is zero.
-            let d = eig.to_eigenbasis(&db);
-            let de11 = 0.5 * d[(0, 0)] / l1;
-            let de22 = 0.5 * d[(1, 1)] / l2;
-            let de12 = 0.25 * dd * (d[(0, 1)] + d[(1, 0)]);
+            let (i, jj) = (col / 2, col % 2);
+            // dF = e_i ⊗ e_J: d be_trial = e_i ⊗ r + r ⊗ e_i with r = row J of Cp⁻¹·Fᵀ, which in
+            // the eigenbasis is a ⊗ c + c ⊗ a with a = Qᵀ·e_i, c = Qᵀ·r.
+            let a = q.row(i).transpose();
+            let c = q.tr_mul(&ci_ft.row(jj).transpose());
+            // dε = ½ d(ln be_trial) in the eigenbasis; its 33 component is zero.
+            let de11 = a[0] * c[0] / l1;
+            let de22 = a[1] * c[1] / l2;
+            let de12 = 0.5 * dd * (a[0] * c[1] + c[0] * a[1]);
             let tr = de11 + de22;
             let nd = n[0] * de11 + n[1] * de22;
             let dt11 = k * tr + 2.0 * g * c1 * (de11 - tr / 3.0) + c2 * nd * n[0];
             let dt22 = k * tr + 2.0 * g * c1 * (de22 - tr / 3.0) + c2 * nd * n[1];
             let dt12 = 2.0 * g * c1 * de12;
             let dtau = eig.from_eigenbasis(&Matrix2::new(dt11, dt12, dt12, dt22));
-            let dp = dtau * f_inv_t - tau * f_inv_t * df.transpose() * f_inv_t;
+            // dP = dτ·F⁻ᵀ − τ·F⁻ᵀ·dFᵀ·F⁻ᵀ, and τ·F⁻ᵀ·dFᵀ·F⁻ᵀ = (P·e_J) ⊗ (row i of F⁻ᵀ).
+            let dp = dtau * f_inv_t - first_piola.column(jj) * f_inv_t.row(i);
             for row in 0..4 {
                 tangent[(row, col)] = dp[(row / 2, row % 2)];
             }
