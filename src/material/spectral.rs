@@ -16,9 +16,14 @@ impl SymEigen2 {
         let (a11, a22, a12) = (a[(0, 0)], a[(1, 1)], 0.5 * (a[(0, 1)] + a[(1, 0)]));
         let mean = 0.5 * (a11 + a22);
         let half_diff = 0.5 * (a11 - a22);
-        let radius = half_diff.hypot(a12);
-        let angle = 0.5 * a12.atan2(half_diff);
-        let (s, c) = angle.sin_cos();
+        let radius = (half_diff * half_diff + a12 * a12).sqrt();
+        // The first eigenvector from the better conditioned row of A − λ1·1, without
+        // trigonometry (this runs at every Gauss point of every evaluation; atan2, sin_cos and
+        // hypot were 4.6 % of the BUT run, measured). The rotation may differ from the angle's by
+        // a half turn, which leaves Q·diag·Qᵀ and every use here unchanged.
+        let (vx, vy) = if half_diff >= 0.0 { (half_diff + radius, a12) } else { (a12, radius - half_diff) };
+        let length = (vx * vx + vy * vy).sqrt();
+        let (c, s) = if length > 0.0 { (vx / length, vy / length) } else { (1.0, 0.0) };
         SymEigen2 { values: Vector2::new(mean + radius, mean - radius), vectors: Matrix2::new(c, -s, s, c) }
     }
 
@@ -73,9 +78,20 @@ mod tests {
 
     #[test]
     fn eigen_reconstructs_matrix() {
-        for a in [Matrix2::new(2.0, 0.3, 0.3, 1.0), Matrix2::new(1.0, 0.0, 0.0, 1.0), Matrix2::new(0.5, -0.7, -0.7, 3.0)] {
+        // Both signs of a11 − a22 and of a12, the diagonal and the isotropic cases.
+        let cases = [
+            Matrix2::new(2.0, 0.3, 0.3, 1.0),
+            Matrix2::new(1.0, 0.0, 0.0, 1.0),
+            Matrix2::new(0.5, -0.7, -0.7, 3.0),
+            Matrix2::new(0.5, 0.7, 0.7, 3.0),
+            Matrix2::new(1.0, 0.0, 0.0, 2.0),
+            Matrix2::new(1.2, -1e-9, -1e-9, 1.2),
+        ];
+        for a in cases {
             let e = SymEigen2::new(&a);
-            assert!((e.compose(e.values[0], e.values[1]) - a).norm() < 1e-14);
+            assert!((e.compose(e.values[0], e.values[1]) - a).norm() < 1e-14, "{a}");
+            assert!((e.vectors.transpose() * e.vectors - Matrix2::identity()).norm() < 1e-15, "{a}: Q orthogonal");
+            assert!(e.values[0] >= e.values[1]);
         }
     }
 

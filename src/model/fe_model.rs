@@ -99,6 +99,9 @@ pub struct Model {
     /// by the same search that tells whether the pattern must grow.
     contact_positions: Vec<usize>,
     contact_position_offsets: Vec<usize>,
+    /// The last tangent evaluation's positions, by contribution (most contributions keep their
+    /// dofs from one Newton iteration to the next; the searches were 6 % of the BUT run).
+    position_cache: PositionCache,
     /// Element blocks first, then one block per pressure edge, then one per constrained dof.
     pressure_block_start: usize,
     constraint_block_start: usize,
@@ -214,6 +217,7 @@ impl Model {
             free_scratch: FreeCoordinateScratch::default(),
             contact_positions: Vec::new(),
             contact_position_offsets: Vec::new(),
+            position_cache: PositionCache::default(),
             trial_tool_forces: Vec::new(),
             trial_max_penetration: 0.0,
             contact_time: std::time::Duration::ZERO,
@@ -331,12 +335,19 @@ impl Model {
 
     /// Appends the value positions of contribution `c`'s Jacobian entries to
     /// `contact_positions`; false if one of them is not in the pattern yet.
-    fn find_contact_positions(&mut self, c: &ContactContribution) -> bool {
+    /// Contribution `index` of the evaluation takes the cached positions if the last one at that
+    /// index had the same dofs in the same pattern.
+    fn find_contact_positions(&mut self, c: &ContactContribution, index: usize) -> bool {
         if self.contact_position_offsets.is_empty() {
             self.contact_position_offsets.push(0);
         }
         let n = c.coordinates();
         let start = self.contact_positions.len();
+        if let Some(cached) = self.position_cache.get(self.pattern_version, index, c) {
+            self.contact_positions.extend_from_slice(cached);
+            self.contact_position_offsets.push(self.contact_positions.len());
+            return true;
+        }
         self.contact_positions.resize(start + n * n, usize::MAX);
         let mut complete = true;
         // A node's two rows, one column: a block adds both rows of a node, so the second row
@@ -769,13 +780,13 @@ impl Model {
         let mut grow = false;
         self.contact_positions.clear();
         self.contact_position_offsets.clear();
-        for c in buffer.iter() {
+        for (index, c) in buffer.iter().enumerate() {
             for (k, n) in c.nodes.iter().enumerate() {
                 if let NodeRef::Rigid { tool, .. } = n {
                     self.trial_tool_forces[*tool] += Vector2::new(c.forces[2 * k], c.forces[2 * k + 1]);
                 }
             }
-            if with_tangent && !self.find_contact_positions(c) {
+            if with_tangent && !self.find_contact_positions(c, index) {
                 // Only the element's own couplings: blocks widened to the master nodes a few
                 // segments either way re-analyse the pattern less often but fill the LU more
                 // (BUT, 30 mm: 19.0 s as is; 2 segments 20.0 s, 4 23.4 s, 8 31.8 s, measured).
@@ -790,10 +801,13 @@ impl Model {
             // Every position moved: find them again in the new pattern (all there now).
             self.contact_positions.clear();
             self.contact_position_offsets.clear();
-            for c in buffer.iter() {
-                let complete = self.find_contact_positions(c);
+            for (index, c) in buffer.iter().enumerate() {
+                let complete = self.find_contact_positions(c, index);
                 debug_assert!(complete);
             }
+        }
+        if with_tangent {
+            self.position_cache.store(self.pattern_version, buffer.iter(), &self.contact_positions, &self.contact_position_offsets);
         }
         self.contact_buffer = buffer;
         Ok(noise_sq.sqrt())
@@ -875,6 +889,43 @@ impl Model {
     /// The assembly block of a contact coupling over the dofs `cols`.
     fn coupling_block(&self, cols: &[usize]) -> Block {
         Block { rows: cols.iter().map(|d| self.dofs.row(*d)).collect(), cols: cols.to_vec() }
+    }
+}
+
+/// Positions of the contact contributions of the last tangent evaluation (`Model::
+/// find_contact_positions`), with the dofs they were found for.
+#[derive(Clone, Debug, Default)]
+struct PositionCache {
+    version: u64,
+    dofs: Vec<Option<usize>>,
+    dof_offsets: Vec<usize>,
+    positions: Vec<usize>,
+    offsets: Vec<usize>,
+}
+
+impl PositionCache {
+    fn get(&self, version: u64, index: usize, c: &ContactContribution) -> Option<&[usize]> {
+        if version != self.version || index + 1 >= self.offsets.len() || index + 1 >= self.dof_offsets.len() {
+            return None;
+        }
+        let dofs = &self.dofs[self.dof_offsets[index]..self.dof_offsets[index + 1]];
+        let same = dofs.len() == c.coordinates() && dofs.iter().enumerate().all(|(k, d)| *d == c.dof(k));
+        same.then(|| &self.positions[self.offsets[index]..self.offsets[index + 1]])
+    }
+
+    fn store<'a>(&mut self, version: u64, contributions: impl Iterator<Item = &'a ContactContribution>, positions: &[usize], offsets: &[usize]) {
+        self.version = version;
+        self.positions.clear();
+        self.positions.extend_from_slice(positions);
+        self.offsets.clear();
+        self.offsets.extend_from_slice(offsets);
+        self.dofs.clear();
+        self.dof_offsets.clear();
+        self.dof_offsets.push(0);
+        for c in contributions {
+            self.dofs.extend((0..c.coordinates()).map(|k| c.dof(k)));
+            self.dof_offsets.push(self.dofs.len());
+        }
     }
 }
 
