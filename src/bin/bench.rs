@@ -97,7 +97,7 @@ fn bending_under_tension(quick: bool) {
         println!("  reached pull {d:.3} mm: pulling force {f:.2} N/mm, back tension {t:.2} N/mm");
         println!("  wall time                 {:8.3} s  ({} iterations in all, failed attempts included)", wall.as_secs_f64(), timings.iterations);
         println!("  assembly                  {:8.3} s  ({:.2} ms per iteration; contact alone {:.3} s)", timings.assembly.as_secs_f64(), timings.assembly.as_secs_f64() * 1e3 / all, but.model.contact_time.as_secs_f64());
-        println!("  factorize + solve         {:8.3} s  ({:.2} ms per iteration; symbolic analyses {})", timings.linear.as_secs_f64(), timings.linear.as_secs_f64() * 1e3 / all, solver.lu.symbolic_count);
+        println!("  factorize + solve         {:8.3} s  ({:.2} ms per iteration; symbolic analyses {}, {:.3} s of it)", timings.linear.as_secs_f64(), timings.linear.as_secs_f64() * 1e3 / all, solver.lu.symbolic_count, solver.lu.symbolic_time.as_secs_f64());
         let cost = Cost {
             label: label.to_string(),
             dofs: n_dofs,
@@ -261,7 +261,7 @@ fn but_mesh(args: &[String]) {
         match &result {
             Ok(records) => {
                 let iterations: usize = records.iter().map(|r| r.newton.iterations).sum();
-                println!("BUT {name}, refinement {f} ({n_dofs} dofs): {} increments, {:.2} Newton iterations per increment, wall {wall:.2} s (assembly {:.2} s, contact {:.2} s, linear {:.2} s, {} symbolic analyses)", records.len(), iterations as f64 / records.len() as f64, timings.assembly.as_secs_f64(), but.model.contact_time.as_secs_f64(), timings.linear.as_secs_f64(), solver.lu.symbolic_count);
+                println!("BUT {name}, refinement {f} ({n_dofs} dofs): {} increments, {:.2} Newton iterations per increment, wall {wall:.2} s (assembly {:.2} s, contact {:.2} s, linear {:.2} s, {} symbolic analyses taking {:.2} s)", records.len(), iterations as f64 / records.len() as f64, timings.assembly.as_secs_f64(), but.model.contact_time.as_secs_f64(), timings.linear.as_secs_f64(), solver.lu.symbolic_count, solver.lu.symbolic_time.as_secs_f64());
             }
             Err(e) => println!("BUT {name}, refinement {f}: stopped at pull {:.3} mm: {e}", o.pull_displacement),
         }

@@ -22,13 +22,14 @@ pub struct SparseLu {
     numeric: NumericLu<usize, f64>,
     scratch: MemBuffer,
     factored: bool,
-    /// Number of symbolic analyses done (one per pattern version).
+    /// Number of symbolic analyses done (one per pattern version), and the time they took.
     pub symbolic_count: usize,
+    pub symbolic_time: std::time::Duration,
 }
 
 impl Default for SparseLu {
     fn default() -> Self {
-        SparseLu { symbolic: None, numeric: NumericLu::new(), scratch: MemBuffer::new(StackReq::EMPTY), factored: false, symbolic_count: 0 }
+        SparseLu { symbolic: None, numeric: NumericLu::new(), scratch: MemBuffer::new(StackReq::EMPTY), factored: false, symbolic_count: 0, symbolic_time: std::time::Duration::ZERO }
     }
 }
 
@@ -37,6 +38,7 @@ impl SparseLu {
     pub fn factorize(&mut self, version: u64, symbolic: SymbolicSparseColMatRef<'_, usize>, values: &[f64]) -> Result<(), LinearSolverError> {
         self.factored = false;
         if self.symbolic.as_ref().map(|(v, _)| *v) != Some(version) {
+            let t0 = std::time::Instant::now();
             // faer's automatic choice picks the simplicial variant for the contact-coupled
             // tangents of bending under tension, 4x slower there than the supernodal one
             // (3 mm of pull: 3.3 s against 0.83 s of LU, measured); the strip benchmark gains too
@@ -49,6 +51,7 @@ impl SparseLu {
             self.scratch = MemBuffer::new(req);
             self.symbolic = Some((version, lu));
             self.symbolic_count += 1;
+            self.symbolic_time += t0.elapsed();
         }
         let (_, lu) = self.symbolic.as_ref().expect("symbolic factorization");
         let mat = SparseColMatRef::new(symbolic, values);
