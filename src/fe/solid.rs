@@ -13,7 +13,7 @@ use nalgebra::{Matrix2, SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use super::quadrature::Q4Geometry;
-use crate::material::{J2Plasticity, MaterialError, PlasticState, StressUpdate};
+use crate::material::{J2Plasticity, MaterialError, PlasticState};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
@@ -34,7 +34,18 @@ pub struct SolidElementOutput {
     pub residual: Vector8,
     /// d residual / d u (zero when not requested).
     pub tangent: Matrix8,
-    pub points: [StressUpdate; 4],
+    pub points: [GaussPointOutput; 4],
+}
+
+/// What the model keeps of a Gauss point's stress update (not its tangent, which the element
+/// has used: returning the four full updates was a 1 KB copy per element and evaluation).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct GaussPointOutput {
+    /// The trial history, committed if the increment converges.
+    pub state: PlasticState,
+    pub plastic: bool,
+    /// Cauchy stress [σxx, σyy, σzz, σxy].
+    pub cauchy: [f64; 4],
 }
 
 fn deformation_gradient(geo: &Q4Geometry, g: usize, u: &Vector8) -> Matrix2<f64> {
@@ -110,7 +121,7 @@ pub fn solid_q4(
     // point: its weight is summed over the points and its terms added once).
     let mut hessian_weight = [0.0; 4];
     let mut theta_weight = 0.0;
-    let mut points: [Option<StressUpdate>; 4] = [None; 4];
+    let mut points = [GaussPointOutput::default(); 4];
     for g in 0..4 {
         // F̄ = s·F with s = (θ/J)^{1/2}; ds/du = ½ s (dθ/θ − dJ/J).
         let (s, w) = if mixed {
@@ -165,7 +176,7 @@ pub fn solid_q4(
                 tangent.ger(cs / (j * j), djg, djg, 1.0);
             }
         }
-        points[g] = Some(update);
+        points[g] = GaussPointOutput { state: update.state, plastic: update.plastic, cauchy: update.cauchy() };
     }
     if mixed && with_tangent {
         tangent.ger(-theta_weight / (theta * theta), &dtheta, &dtheta, 1.0);
@@ -174,7 +185,7 @@ pub fn solid_q4(
         }
         add_jacobian_hessians(geo, &hessian_weight, &mut tangent);
     }
-    Ok(SolidElementOutput { residual, tangent, points: points.map(|p| p.expect("every Gauss point updated")) })
+    Ok(SolidElementOutput { residual, tangent, points })
 }
 
 #[cfg(test)]

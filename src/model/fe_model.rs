@@ -558,7 +558,7 @@ impl NonlinearProblem for Model {
                 self.pattern.add_block(e, out.tangent.transpose().as_slice(), &mut self.tangent_values);
             }
             self.trial_history[e] = out.points.map(|p| p.state);
-            self.trial_points[e] = out.points.map(|p| PointResult { cauchy: p.cauchy(), von_mises: p.von_mises(), eps_p: p.state.eps_p });
+            self.trial_points[e] = out.points.map(|p| PointResult { cauchy: p.cauchy, von_mises: crate::material::j2::von_mises(&p.cauchy), eps_p: p.state.eps_p });
         }
 
         let t = self.trial_time;
