@@ -1,16 +1,11 @@
 //! The BendingUnderTension slave (the FMU's safe layer below the C ABI): bad inputs leave the
 //! state exactly as it was, and a serialized state continues bit for bit in a fresh instance.
 
-use wearsim::cosim::bending_under_tension_fmu::BendingUnderTensionFmu;
+use wearsim::cosim::bending_under_tension_fmu::{BendingUnderTensionFmu, RESOURCE_FILE};
 use wearsim::cosim::Slave;
 
-fn resource() -> String {
-    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/bending_under_tension.json")).unwrap()
-}
-
-fn vr(fmu: &BendingUnderTensionFmu, name: &str) -> u32 {
-    fmu.table().iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
-}
+mod common;
+use common::{resource, vr};
 
 /// Blank holder force in 2 steps, then 5 steps of 0.1 mm of pull.
 fn loaded() -> BendingUnderTensionFmu {
@@ -19,7 +14,7 @@ fn loaded() -> BendingUnderTensionFmu {
 
 /// `loaded`, with parameters set before initialization.
 fn loaded_with(params: &[(&str, f64)]) -> BendingUnderTensionFmu {
-    let mut fmu = BendingUnderTensionFmu::new(&resource()).unwrap();
+    let mut fmu = BendingUnderTensionFmu::new(&resource(RESOURCE_FILE)).unwrap();
     for (name, v) in params {
         fmu.set(vr(&fmu, name), *v).unwrap();
     }
@@ -61,7 +56,7 @@ fn bad_inputs_are_refused_and_leave_the_state_unchanged() {
 fn serialized_state_continues_bit_for_bit_in_a_fresh_instance() {
     let mut a = loaded();
     let bytes = a.serialize();
-    let mut b = BendingUnderTensionFmu::new(&resource()).unwrap();
+    let mut b = BendingUnderTensionFmu::new(&resource(RESOURCE_FILE)).unwrap();
     b.deserialize(&bytes).unwrap();
     let u = vr(&a, "tool_displacement");
     for fmu in [&mut a, &mut b] {
@@ -90,7 +85,7 @@ fn contact_discretization_parameter_selects_mortar_and_refuses_other_codes() {
     let (fm, fn_) = (get(&mortar, "pulling_reaction"), get(&nts, "pulling_reaction"));
     println!("after 0.5 mm: F2 mortar {fm:.3} N, node to segment {fn_:.3} N");
     assert!((fm - fn_).abs() < 0.02 * fn_ && fm != fn_, "{fm} vs {fn_}");
-    let mut fresh = BendingUnderTensionFmu::new(&resource()).unwrap();
+    let mut fresh = BendingUnderTensionFmu::new(&resource(RESOURCE_FILE)).unwrap();
     let k = vr(&fresh, "contact_discretization");
     assert!(fresh.set(k, 2.0).is_err() && fresh.set(k, 0.5).is_err());
 }
@@ -98,7 +93,7 @@ fn contact_discretization_parameter_selects_mortar_and_refuses_other_codes() {
 /// Runs the first steps of `loaded_with` (blank holder force `bhf`, then the pull) until one
 /// fails; returns the failing step's message, after checking that it left the state unchanged.
 fn first_failure(params: &[(&str, f64)], bhf: f64) -> String {
-    let mut fmu = BendingUnderTensionFmu::new(&resource()).unwrap();
+    let mut fmu = BendingUnderTensionFmu::new(&resource(RESOURCE_FILE)).unwrap();
     for (name, v) in params {
         fmu.set(vr(&fmu, name), *v).unwrap();
     }
@@ -171,6 +166,6 @@ fn outputs_are_those_of_the_current_model_after_a_step_a_restored_state_and_a_fa
     fmu.deserialize(&saved).unwrap();
     assert_eq!(before, all_outputs(&fmu), "the restored state's outputs");
     fmu.reset().unwrap();
-    let fresh = BendingUnderTensionFmu::new(&resource()).unwrap();
+    let fresh = BendingUnderTensionFmu::new(&resource(RESOURCE_FILE)).unwrap();
     assert_eq!(all_outputs(&fresh), all_outputs(&fmu), "reset: the outputs of a fresh instance");
 }

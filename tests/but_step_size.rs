@@ -1,22 +1,17 @@
 //! The same load path in 30 and in 300 communication steps gives the same answers: the
 //! internal increments are bounded by the tool's travel, not by the master's step.
 
-use wearsim::cosim::bending_under_tension_fmu::BendingUnderTensionFmu;
+use wearsim::cosim::bending_under_tension_fmu::{BendingUnderTensionFmu, RESOURCE_FILE};
 use wearsim::cosim::Slave;
 
-fn resource() -> String {
-    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/bending_under_tension.json")).unwrap()
-}
-
-fn vr(fmu: &BendingUnderTensionFmu, name: &str) -> u32 {
-    fmu.table().iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
-}
+mod common;
+use common::{resource, vr};
 
 /// The report's run: the blank holder force ramps to 1507.7 N in 5 steps on [0, 0.05] s, then
 /// the strip is pulled 30 mm on [0.05, 1.05] s in `pull_steps` equal steps. Returns the pulling
 /// reaction, the largest die wear and the internal increments of the pull.
 fn report_run(pull_steps: usize) -> (f64, f64, i64) {
-    let mut fmu = BendingUnderTensionFmu::new(&resource()).unwrap();
+    let mut fmu = BendingUnderTensionFmu::new(&resource(RESOURCE_FILE)).unwrap();
     let (u, f) = (vr(&fmu, "tool_displacement"), vr(&fmu, "blank_holder_force"));
     let increments = vr(&fmu, "increments");
     fmu.initialize(0.0).unwrap();

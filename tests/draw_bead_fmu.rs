@@ -2,16 +2,11 @@
 //! FMU's outputs, bad inputs refused with the state unchanged, a serialized state continuing bit
 //! for bit in a fresh instance.
 
-use wearsim::cosim::draw_bead_fmu::DrawBeadFmu;
+use wearsim::cosim::draw_bead_fmu::{DrawBeadFmu, RESOURCE_FILE};
 use wearsim::cosim::Slave;
 
-fn resource() -> String {
-    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/draw_bead.json")).unwrap()
-}
-
-fn vr(fmu: &DrawBeadFmu, name: &str) -> u32 {
-    fmu.table().iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
-}
+mod common;
+use common::{resource, vr};
 
 fn get(fmu: &DrawBeadFmu, name: &str) -> f64 {
     fmu.get(vr(fmu, name))
@@ -27,7 +22,7 @@ fn step(fmu: &mut DrawBeadFmu, k: usize) {
 }
 
 fn started() -> DrawBeadFmu {
-    let mut fmu = DrawBeadFmu::new(&resource()).unwrap();
+    let mut fmu = DrawBeadFmu::new(&resource(RESOURCE_FILE)).unwrap();
     fmu.initialize(0.0).unwrap();
     fmu
 }
@@ -82,7 +77,7 @@ fn a_serialized_state_continues_bit_for_bit_in_a_fresh_instance() {
         step(&mut a, k);
     }
     let saved = a.serialize();
-    let mut b = DrawBeadFmu::new(&resource()).unwrap();
+    let mut b = DrawBeadFmu::new(&resource(RESOURCE_FILE)).unwrap();
     b.deserialize(&saved).unwrap();
     let names = ["pulling_reaction", "clamping_force", "mu_avg", "max_wear_depth", "wear_depth[50]"];
     for k in 6..=7 {
@@ -115,7 +110,7 @@ fn a_state_with_another_number_of_inputs_is_refused_and_changes_nothing() {
 
 /// An instance with fixed or free rollers (`roller_mode`) in force control (`bead_control` = 1).
 fn started_in_force_control(roller_mode: f64) -> DrawBeadFmu {
-    let mut fmu = DrawBeadFmu::new(&resource()).unwrap();
+    let mut fmu = DrawBeadFmu::new(&resource(RESOURCE_FILE)).unwrap();
     fmu.set(vr(&fmu, "roller_mode"), roller_mode).unwrap();
     fmu.set(vr(&fmu, "bead_control"), 1.0).unwrap();
     fmu.initialize(0.0).unwrap();
@@ -170,7 +165,7 @@ fn free_rollers_in_force_control_continue_bit_for_bit_and_refuse_bad_values() {
         force_step(&mut a, k);
     }
     let saved = a.serialize();
-    let mut b = DrawBeadFmu::new(&resource()).unwrap();
+    let mut b = DrawBeadFmu::new(&resource(RESOURCE_FILE)).unwrap();
     b.deserialize(&saved).unwrap();
     for k in 7..=8 {
         force_step(&mut a, k);
@@ -186,7 +181,7 @@ fn free_rollers_in_force_control_continue_bit_for_bit_and_refuse_bad_values() {
     let e = a.do_step(a.time(), 0.01).unwrap_err();
     assert!(e.contains("blank_holder_force"), "{e}");
     assert!(a.serialize() == before);
-    let e = DrawBeadFmu::new(&resource()).unwrap().set(vr(&a, "roller_mode"), 2.0).unwrap_err();
+    let e = DrawBeadFmu::new(&resource(RESOURCE_FILE)).unwrap().set(vr(&a, "roller_mode"), 2.0).unwrap_err();
     assert!(e.contains("roller_mode"), "{e}");
 }
 
@@ -203,7 +198,7 @@ fn a_second_stroke_starts_a_new_strip_on_the_worn_rollers_and_free_rollers_keep_
     };
     let wear = |fmu: &DrawBeadFmu| -> Vec<f64> { (1..=192).map(|i| get(fmu, &format!("wear_depth[{i}]"))).collect() };
     for free in [false, true] {
-        let mut fmu = DrawBeadFmu::new(&resource()).unwrap();
+        let mut fmu = DrawBeadFmu::new(&resource(RESOURCE_FILE)).unwrap();
         fmu.set(vr(&fmu, "roller_mode"), if free { 1.0 } else { 0.0 }).unwrap();
         fmu.set(vr(&fmu, "mu_a1"), 0.0).unwrap();
         fmu.initialize(0.0).unwrap();

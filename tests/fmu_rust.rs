@@ -4,17 +4,10 @@
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::traits::{FmiImport, FmiStatus};
+use fmi::traits::FmiStatus;
 
-fn fmu_path() -> std::path::PathBuf {
-    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("dist/SlidingBlock.fmu");
-    assert!(p.exists(), "{} is missing: run ./build_fmu.sh (the test command does)", p.display());
-    p
-}
-
-fn vr(import: &Fmi2Import, name: &str) -> u32 {
-    import.model_description().model_variables.variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
-}
+mod common;
+use common::{import_vr as vr, start};
 
 struct Refs {
     u: u32,
@@ -26,14 +19,6 @@ struct Refs {
 
 fn refs(import: &Fmi2Import) -> Refs {
     Refs { u: vr(import, "tool_displacement"), f: vr(import, "blank_holder_force"), pull: vr(import, "pulling_reaction"), mu: vr(import, "mu_avg"), wear: vr(import, "wear_depth[6]") }
-}
-
-fn start(import: &Fmi2Import, name: &str) -> InstanceCS {
-    let mut inst = import.instantiate_cs(name, false, true).expect("instantiate");
-    Common::setup_experiment(&mut inst, None, 0.0, None).unwrap();
-    Common::enter_initialization_mode(&mut inst).unwrap();
-    Common::exit_initialization_mode(&mut inst).unwrap();
-    inst
 }
 
 /// The report's load program: normal force up to 200 N on [0, 1], then a 90 mm pull on [1, 2].
@@ -59,7 +44,7 @@ fn run(import: &Fmi2Import, name: &str, steps: usize) -> Vec<[f64; 3]> {
 
 #[test]
 fn sliding_block_fmu_steps_and_reproduces_friction_force() {
-    let import: Fmi2Import = fmi::import::from_path(fmu_path()).unwrap();
+    let import: Fmi2Import = fmi::import::from_path(common::dist_fmu("SlidingBlock")).unwrap();
     let out = run(&import, "a", 20);
     let last = out.last().unwrap();
     // Steady sliding: F = mu_avg · 200 N (the sum of tractions is the sum of forces for equal
@@ -70,7 +55,7 @@ fn sliding_block_fmu_steps_and_reproduces_friction_force() {
 
 #[test]
 fn rollback_and_serialization_reproduce_outputs_bit_for_bit() {
-    let import: Fmi2Import = fmi::import::from_path(fmu_path()).unwrap();
+    let import: Fmi2Import = fmi::import::from_path(common::dist_fmu("SlidingBlock")).unwrap();
     let r = refs(&import);
     let mut inst = start(&import, "rollback");
     let h = 0.1;
@@ -101,7 +86,7 @@ fn rollback_and_serialization_reproduce_outputs_bit_for_bit() {
 
 #[test]
 fn two_instances_in_two_threads_give_identical_results() {
-    let path = fmu_path();
+    let path = common::dist_fmu("SlidingBlock");
     let handles: Vec<_> = (0..2)
         .map(|i| {
             let path = path.clone();
@@ -120,7 +105,7 @@ fn two_instances_in_two_threads_give_identical_results() {
 fn results_do_not_depend_on_the_communication_step() {
     // docs/verification.md: the same load path in 20 or in 200 doSteps gives the same forces and wear
     // within a fraction of a percent (0.2 % here).
-    let import: Fmi2Import = fmi::import::from_path(fmu_path()).unwrap();
+    let import: Fmi2Import = fmi::import::from_path(common::dist_fmu("SlidingBlock")).unwrap();
     let coarse = *run(&import, "coarse", 20).last().unwrap();
     let fine = *run(&import, "fine", 200).last().unwrap();
     for k in 0..3 {

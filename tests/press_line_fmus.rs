@@ -5,25 +5,10 @@
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::traits::{FmiImport, FmiStatus};
+use fmi::traits::FmiStatus;
 
-fn import(id: &str) -> Fmi2Import {
-    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("dist/{id}.fmu"));
-    assert!(p.exists(), "{} is missing: run ./build_fmu.sh (the test command does)", p.display());
-    fmi::import::from_path(p).unwrap()
-}
-
-fn vr(import: &Fmi2Import, name: &str) -> u32 {
-    import.model_description().model_variables.variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
-}
-
-fn start(import: &Fmi2Import, name: &str) -> InstanceCS {
-    let mut inst = import.instantiate_cs(name, false, true).expect("instantiate");
-    Common::setup_experiment(&mut inst, None, 0.0, None).unwrap();
-    Common::enter_initialization_mode(&mut inst).unwrap();
-    Common::exit_initialization_mode(&mut inst).unwrap();
-    inst
-}
+mod common;
+use common::{import, import_vr as vr, start};
 
 /// The press line's step (examples/press_line/press_line.py): 128 per revolution.
 const H: f64 = 1.0 / 128.0;

@@ -1,23 +1,18 @@
 //! Process-window outputs of the forming rigs: the workpiece's largest thinning and plastic
 //! strain, and the warning when the strip necks.
 
-use wearsim::cosim::bending_under_tension_fmu::BendingUnderTensionFmu;
+use wearsim::cosim::bending_under_tension_fmu::{BendingUnderTensionFmu, RESOURCE_FILE};
 use wearsim::cosim::scenario_fmu::necking_thinning;
 use wearsim::cosim::Slave;
 
-fn resource() -> String {
-    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/bending_under_tension.json")).unwrap()
-}
-
-fn vr(fmu: &BendingUnderTensionFmu, name: &str) -> u32 {
-    fmu.table().iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
-}
+mod common;
+use common::{resource, vr};
 
 /// The report's program at blank holder force `bhf` [N]: the force in 15 steps of 1/300 s, then
 /// 0.1 mm of pull per step up to `pull` [mm]; stops at the first warning. Returns the pull
 /// reached, the warning, and (pull, F2, largest thinning, largest plastic strain) per step.
 fn run(bhf: f64, pull: f64) -> (Option<String>, Vec<[f64; 4]>) {
-    let mut fmu = BendingUnderTensionFmu::new(&resource()).unwrap();
+    let mut fmu = BendingUnderTensionFmu::new(&resource(RESOURCE_FILE)).unwrap();
     fmu.initialize(0.0).unwrap();
     let (u, f) = (vr(&fmu, "tool_displacement"), vr(&fmu, "blank_holder_force"));
     let h = 1.0 / 300.0;
@@ -63,7 +58,7 @@ fn the_necking_warning_reaches_the_master_once_as_fmi2_warning() {
     use std::sync::{Arc, Mutex};
     use wearsim::cosim::variables::VarType;
     use wearsim::cosim::{Instance, Status};
-    let slave = BendingUnderTensionFmu::new(&resource()).unwrap();
+    let slave = BendingUnderTensionFmu::new(&resource(RESOURCE_FILE)).unwrap();
     let (u, f) = (vr(&slave, "tool_displacement"), vr(&slave, "blank_holder_force"));
     let log: Arc<Mutex<Vec<(Status, String)>>> = Arc::new(Mutex::new(Vec::new()));
     let sink = log.clone();

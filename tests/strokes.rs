@@ -3,23 +3,18 @@
 //! the FMU state.
 
 use wearsim::contact::{ContactPointState, ContactStatus};
-use wearsim::cosim::bending_under_tension_fmu::BendingUnderTensionFmu;
+use wearsim::cosim::bending_under_tension_fmu::{BendingUnderTensionFmu, RESOURCE_FILE};
 use wearsim::cosim::Slave;
 
-fn resource() -> String {
-    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/bending_under_tension.json")).unwrap()
-}
-
-fn vr(fmu: &BendingUnderTensionFmu, name: &str) -> u32 {
-    fmu.table().iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
-}
+mod common;
+use common::{resource, vr};
 
 fn get(fmu: &BendingUnderTensionFmu, name: &str) -> f64 {
     fmu.get(vr(fmu, name))
 }
 
 fn instance(params: &[(&str, f64)]) -> BendingUnderTensionFmu {
-    let mut fmu = BendingUnderTensionFmu::new(&resource()).unwrap();
+    let mut fmu = BendingUnderTensionFmu::new(&resource(RESOURCE_FILE)).unwrap();
     for (name, v) in params {
         fmu.set(vr(&fmu, name), *v).unwrap();
     }
@@ -125,7 +120,7 @@ fn the_next_stroke_starts_with_the_alpha_and_mu_the_last_one_left_on_the_die() {
 
 /// The friction law of the resource file (its slope), for the checks above.
 fn resource_friction() -> wearsim::contact::FrictionLaw {
-    let doc: serde_json::Value = serde_json::from_str(&resource()).unwrap();
+    let doc: serde_json::Value = serde_json::from_str(&resource(RESOURCE_FILE)).unwrap();
     serde_json::from_value(doc["contact"]["friction"].clone()).unwrap()
 }
 
@@ -164,7 +159,7 @@ fn a_state_saved_after_three_strokes_continues_bit_for_bit() {
     // instance starts it.
     a.set(vr(&a, "stroke"), 3.0).unwrap();
     let bytes = a.serialize();
-    let mut b = BendingUnderTensionFmu::new(&resource()).unwrap();
+    let mut b = BendingUnderTensionFmu::new(&resource(RESOURCE_FILE)).unwrap();
     b.deserialize(&bytes).unwrap();
     assert_eq!(get(&b, "update_tool_geometry"), 1.0);
     for fmu in [&mut a, &mut b] {
