@@ -412,8 +412,8 @@ equal the report's N/mm.
 Each fmi2DoStep interpolates every input linearly across the step, from the values applied at the end of the previous step to the
 values set before this call (a master such as fmpy sets inputs at the start of a step, so the response lags the input table by one
 communication step). The step is solved by Newton's method over adaptive internal increments (at most max_increment of time each,
-and within max_travel_increment of every displacement input's change where that is set, so that the answers do not depend on the
-communication step; halved on failure). A step that cannot be completed returns fmi2Discard, logs why, and leaves the instance exactly as before the
+and within max_travel_increment of every displacement input's change where that is set, so that communication steps coarser than
+that give the answers of steps of that size; halved on failure). A step that cannot be completed returns fmi2Discard, logs why, and leaves the instance exactly as before the
 step, so the master may retry with a smaller step. It gives up after a bounded amount of work: when one increment fails {MAX_CUTBACKS_IN_ROW} times
 in a row (the last attempt at 1/{smallest} of its size), when it has spent {work_per_increment} times the Newton iteration limit ({newton_limit}) per largest internal increment it spans,
 failed attempts included, or when it would need more than max_increments_per_step increments. newton_iterations, increments and

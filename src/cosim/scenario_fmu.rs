@@ -90,8 +90,8 @@ pub trait FmuScenario: 'static {
     const WORK_PER_INCREMENT: usize = WORK_PER_INCREMENT;
     /// Default of the parameter `max_travel_increment` [m]: the largest change of a displacement
     /// input per internal increment (0: none). Friction, wear and plasticity are path
-    /// dependent, so a bound in the tool's travel keeps the answers independent of the master's
-    /// communication step.
+    /// dependent, so a bound in the tool's travel makes communication steps coarser than it give
+    /// the answers of steps of its size.
     const MAX_TRAVEL_INCREMENT: f64 = 0.0;
     /// The rig's own switches (e.g. fixed or free rollers), in value-reference order.
     const SWITCHES: &'static [SwitchDecl] = &[];
@@ -410,7 +410,7 @@ pub fn variables<S: FmuScenario>(base: &S::Config, defaults: &Parameters, wear_s
     t.push(real("width", p.width, Some("m"), "out-of-plane width that turns forces per unit thickness into newtons", Param::Width));
     t.push(integer("mesh_refinement", p.mesh_refinement as f64, 1.0, Some(8.0), "element subdivision factor of the meshes", Param::MeshRefinement));
     t.push(real("max_increment", p.max_increment, Some("s"), "largest internal increment of the load parameter (time)", Param::MaxIncrement));
-    t.push(real("max_travel_increment", p.max_travel_increment, Some("m"), "largest change of a displacement input per internal increment, 0 for none: the increments, and so the answers, do not depend on the communication step", Param::MaxTravelIncrement));
+    t.push(real("max_travel_increment", p.max_travel_increment, Some("m"), "largest change of a displacement input per internal increment, 0 for none: a step that drives further is cut into equal increments within it, so coarser communication steps give the answers of steps of this size", Param::MaxTravelIncrement));
     t.push(integer("max_increments_per_step", p.max_increments_per_step as f64, 1.0, None, "a step needing more internal increments returns fmi2Discard (bounded work per doStep)", Param::MaxIncrementsPerStep));
     t.push(real("newton_tolerance", p.newton_tolerance, None, "relative residual tolerance of Newton's method", Param::NewtonTolerance));
     t.push(integer("contact_discretization", p.contact_discretization as f64, 0.0, Some(1.0), "0: node-to-segment (the report's method), 1: segment-to-segment mortar", Param::ContactDiscretization));
