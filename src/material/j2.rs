@@ -53,10 +53,6 @@ impl StressUpdate {
         let j = self.jacobian;
         [self.kirchhoff[(0, 0)] / j, self.kirchhoff[(1, 1)] / j, self.kirchhoff_33 / j, self.kirchhoff[(0, 1)] / j]
     }
-
-    pub fn von_mises(&self) -> f64 {
-        von_mises(&self.cauchy())
-    }
 }
 
 /// Von Mises equivalent of [σxx, σyy, σzz, σxy].
@@ -171,39 +167,43 @@ impl J2Plasticity {
             eps_p: state.eps_p + dgamma,
         };
 
-        // Algorithmic modulus D = K 1⊗1 + 2G c1 I_dev + c2 N⊗N (de Souza Neto eq. 7.120), N the
-        // unit trial deviator; it acts in the eigenbasis of be_trial, where N is diagonal.
-        let (c1, c2) = if plastic {
-            (factor, 6.0 * g * g * (dgamma / q_trial - 1.0 / (3.0 * g + slope)))
-        } else {
-            (1.0, 0.0)
-        };
-        let n = if s_norm > 0.0 { s_trial / s_norm } else { Vector3::zeros() };
-        let dd = log_divided_difference(l1, l2);
-        let ci_ft = cp_inv * f.transpose();
-
+        // The tangent only if asked: its modulus, the divided difference (an atanh) and four
+        // directional derivatives are wasted on residual-only evaluations.
         let mut tangent = Matrix4::zeros();
-        let q = &eig.vectors;
-        for col in (0..4).filter(|_| with_tangent) {
-            let (i, jj) = (col / 2, col % 2);
-            // dF = e_i ⊗ e_J: d be_trial = e_i ⊗ r + r ⊗ e_i with r = row J of Cp⁻¹·Fᵀ, which in
-            // the eigenbasis is a ⊗ c + c ⊗ a with a = Qᵀ·e_i, c = Qᵀ·r.
-            let a = q.row(i).transpose();
-            let c = q.tr_mul(&ci_ft.row(jj).transpose());
-            // dε = ½ d(ln be_trial) in the eigenbasis; its 33 component is zero.
-            let de11 = a[0] * c[0] / l1;
-            let de22 = a[1] * c[1] / l2;
-            let de12 = 0.5 * dd * (a[0] * c[1] + c[0] * a[1]);
-            let tr = de11 + de22;
-            let nd = n[0] * de11 + n[1] * de22;
-            let dt11 = k * tr + 2.0 * g * c1 * (de11 - tr / 3.0) + c2 * nd * n[0];
-            let dt22 = k * tr + 2.0 * g * c1 * (de22 - tr / 3.0) + c2 * nd * n[1];
-            let dt12 = 2.0 * g * c1 * de12;
-            let dtau = eig.from_eigenbasis(&Matrix2::new(dt11, dt12, dt12, dt22));
-            // dP = dτ·F⁻ᵀ − τ·F⁻ᵀ·dFᵀ·F⁻ᵀ, and τ·F⁻ᵀ·dFᵀ·F⁻ᵀ = (P·e_J) ⊗ (row i of F⁻ᵀ).
-            let dp = dtau * f_inv_t - first_piola.column(jj) * f_inv_t.row(i);
-            for row in 0..4 {
-                tangent[(row, col)] = dp[(row / 2, row % 2)];
+        if with_tangent {
+            // Algorithmic modulus D = K 1⊗1 + 2G c1 I_dev + c2 N⊗N (de Souza Neto eq. 7.120), N the
+            // unit trial deviator; it acts in the eigenbasis of be_trial, where N is diagonal.
+            let (c1, c2) = if plastic {
+                (factor, 6.0 * g * g * (dgamma / q_trial - 1.0 / (3.0 * g + slope)))
+            } else {
+                (1.0, 0.0)
+            };
+            let n = if s_norm > 0.0 { s_trial / s_norm } else { Vector3::zeros() };
+            let dd = log_divided_difference(l1, l2);
+            let ci_ft = cp_inv * f.transpose();
+
+            let q = &eig.vectors;
+            for col in 0..4 {
+                let (i, jj) = (col / 2, col % 2);
+                // dF = e_i ⊗ e_J: d be_trial = e_i ⊗ r + r ⊗ e_i with r = row J of Cp⁻¹·Fᵀ, which in
+                // the eigenbasis is a ⊗ c + c ⊗ a with a = Qᵀ·e_i, c = Qᵀ·r.
+                let a = q.row(i).transpose();
+                let c = q.tr_mul(&ci_ft.row(jj).transpose());
+                // dε = ½ d(ln be_trial) in the eigenbasis; its 33 component is zero.
+                let de11 = a[0] * c[0] / l1;
+                let de22 = a[1] * c[1] / l2;
+                let de12 = 0.5 * dd * (a[0] * c[1] + c[0] * a[1]);
+                let tr = de11 + de22;
+                let nd = n[0] * de11 + n[1] * de22;
+                let dt11 = k * tr + 2.0 * g * c1 * (de11 - tr / 3.0) + c2 * nd * n[0];
+                let dt22 = k * tr + 2.0 * g * c1 * (de22 - tr / 3.0) + c2 * nd * n[1];
+                let dt12 = 2.0 * g * c1 * de12;
+                let dtau = eig.from_eigenbasis(&Matrix2::new(dt11, dt12, dt12, dt22));
+                // dP = dτ·F⁻ᵀ − τ·F⁻ᵀ·dFᵀ·F⁻ᵀ, and τ·F⁻ᵀ·dFᵀ·F⁻ᵀ = (P·e_J) ⊗ (row i of F⁻ᵀ).
+                let dp = dtau * f_inv_t - first_piola.column(jj) * f_inv_t.row(i);
+                for row in 0..4 {
+                    tangent[(row, col)] = dp[(row / 2, row % 2)];
+                }
             }
         }
 
