@@ -1,6 +1,6 @@
 //! Bending under tension (report §3.2) against the closed forms of docs/verification.md.
 
-use wearsim::contact::{ContactStatus, NodeRef};
+use wearsim::contact::{ContactDiscretization, ContactStatus, NodeRef};
 use wearsim::scenarios::bending_under_tension::{build, BendingUnderTensionConfig, ButGeometry, ButOutputs};
 
 /// mu = 0.078 constant (c = 0), the strip pulled by `pull` mm in increments of 0.1 mm.
@@ -63,23 +63,31 @@ fn corner_pull_carries_f3_as_back_tension_and_needs_more_than_it() {
 
 #[test]
 fn die_corner_nodes_start_on_the_sheet_nodes_with_zero_gap() {
-    let c = BendingUnderTensionConfig::default();
-    let but = build(&c).unwrap();
-    let m = &but.model;
-    let die = &m.contacts()[but.layout.die_pair];
-    let sheet_nodes: Vec<_> = die.master.nodes().collect();
-    let arc_slaves = &die.slaves[..=c.corner_elements];
-    for s in arc_slaves {
-        let x = m.node_position(s.node);
-        let nearest = sheet_nodes.iter().map(|n| (m.node_position(*n) - x).norm()).fold(f64::INFINITY, f64::min);
-        assert!(nearest < 1e-12, "die node {x} is {nearest} mm from the sheet's nearest node");
-        assert!(matches!(s.node, NodeRef::Rigid { .. }));
-    }
-    // The die's arc nodes lie on the radius and start open (no load yet).
-    for (st, s) in die.states().iter().zip(&die.slaves).take(c.corner_elements + 1) {
-        assert_eq!(st.status, ContactStatus::Open);
-        let x = m.node_position(s.node);
-        assert!(((x - nalgebra::Vector2::new(0.0, -c.die_radius)).norm() - c.die_radius).abs() < 1e-12);
+    // Every die segment of the corner per sheet element ends on a sheet node (node to segment:
+    // every die node; mortar: every `die_segments_per_corner_element`-th), and every die node of
+    // the arc lies on the radius and starts open.
+    for discretization in [ContactDiscretization::NodeToSegment, ContactDiscretization::Mortar] {
+        let mut c = BendingUnderTensionConfig::default();
+        c.contact.discretization = discretization;
+        let ratio = c.die_arc_segments_per_element();
+        assert_eq!(ratio, if discretization == ContactDiscretization::Mortar { c.die_segments_per_corner_element } else { 1 });
+        let but = build(&c).unwrap();
+        let m = &but.model;
+        let die = &m.contacts()[but.layout.die_pair];
+        let sheet_nodes: Vec<_> = die.master.nodes().collect();
+        let arc_slaves = &die.slaves[..=c.corner_elements * ratio];
+        for (k, s) in arc_slaves.iter().enumerate() {
+            let x = m.node_position(s.node);
+            assert!(matches!(s.node, NodeRef::Rigid { .. }));
+            assert!(((x - nalgebra::Vector2::new(0.0, -c.die_radius)).norm() - c.die_radius).abs() < 1e-12, "{discretization:?}: die node {x} off the radius");
+            if k % ratio == 0 {
+                let nearest = sheet_nodes.iter().map(|n| (m.node_position(*n) - x).norm()).fold(f64::INFINITY, f64::min);
+                assert!(nearest < 1e-12, "{discretization:?}: die node {x} is {nearest} mm from the sheet's nearest node");
+            }
+        }
+        for st in die.states().iter().take(arc_slaves.len()) {
+            assert_eq!(st.status, ContactStatus::Open);
+        }
     }
 }
 
@@ -162,4 +170,36 @@ fn steps_along_the_die_profile_save_newton_iterations_and_keep_the_answers() {
     assert!((f_new - f_old).abs() <= 1e-4 * f_old, "F2 {f_new} against {f_old}");
     assert!(l1 <= 5e-3, "die wear L1 distance {l1}");
     assert!((it_new as f64) <= 0.85 * it_old as f64, "{it_new} Newton iterations against {it_old}");
+}
+
+#[test]
+fn die_pressure_over_the_wrap_peaks_where_the_strip_enters_and_leaves_it_over_a_plateau() {
+    // Issue "Wear that converges with the mesh": a strip bent under tension presses the die
+    // with a peak where it enters the wrap and one where it leaves it, over a plateau between
+    // them, and no die node inside the wrap drops out of contact. Node to segment on the
+    // default mesh, after 8.5 mm of pull, leaves die nodes at s = 2.45 and 5.9-6.9 mm without
+    // pressure; mortar on it leaves two nodes just behind the entry peak open (s = 7.24 and
+    // 7.36 mm: the 0.49 mm elements cannot follow the strip onto the corner). Checked here with
+    // mortar on sheet elements of half that length along the corner (32, the mesh where the
+    // refinement study of docs/contact.md finds no node out of contact), after 8.5 mm with the
+    // report's mu(alpha): every die node on s = 1.1 to 7.6 mm carries more than a third of the
+    // plateau's mean pressure (s = 3 to 5.5 mm), and each end of the wrap has a node 1.5 times
+    // above it (measured: 2.4 and 5.9 times; at mesh_refinement 2, 6 layers of 0.25 mm, 2.3 and
+    // 4.8).
+    let mut c = BendingUnderTensionConfig { pull_distance: 8.5, pull_steps: 85, corner_elements: 32, ..Default::default() };
+    c.contact.discretization = ContactDiscretization::Mortar;
+    let mut but = build(&c).expect("builds");
+    but.run(|_, _, _| {}).expect("every increment converges");
+    let out = but.outputs();
+    let pressure: Vec<(f64, f64)> = but.layout.die_s.iter().zip(&out.die).map(|(s, st)| (*s, st.t_n)).collect();
+    let on = |lo: f64, hi: f64| pressure.iter().filter(move |(s, _)| (lo..=hi).contains(s)).map(|p| p.1);
+    let plateau = on(3.0, 5.5).sum::<f64>() / on(3.0, 5.5).count() as f64;
+    let arc = std::f64::consts::FRAC_PI_2 * c.die_radius;
+    let (exit, entry) = (on(0.0, 3.0).fold(0.0, f64::max), on(5.5, arc).fold(0.0, f64::max));
+    println!("plateau {plateau:.2} MPa, exit peak {exit:.2}, entry peak {entry:.2}");
+    assert!(plateau > 10.0, "plateau {plateau} MPa");
+    for (s, p) in pressure.iter().filter(|(s, _)| (1.1..=7.6).contains(s)) {
+        assert!(*p > plateau / 3.0, "die node at s = {s:.3} mm carries {p:.3} MPa, plateau {plateau:.3}");
+    }
+    assert!(exit > 1.5 * plateau && entry > 1.5 * plateau, "exit {exit}, entry {entry}, plateau {plateau}");
 }

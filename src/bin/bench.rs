@@ -146,7 +146,7 @@ fn bending_under_tension(quick: bool) {
     }
 }
 
-/// `but-mesh [nts|mortar] [chords] [noframe] [penalty=X] [layers=N] [cap=MM] [pull=MM] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
+/// `but-mesh [nts|mortar] [chords] [noframe] [penalty=X] [layers=N] [corner=N] [die=N] [bh=NX] [pressure] [cap=MM] [pull=MM] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
 /// refinement; F2, the die wear profile's peak, place, total and roughness, the L1 distance
 /// between refinements, the cost. Writes docs/figures/but_die_wear_<contact>_r<refinement>.csv
 /// and the plots of every refinement on file, but_die_wear_<contact>{,_corner}.png.
@@ -162,6 +162,10 @@ fn but_mesh(args: &[String]) {
     let mut noframe = false;
     let mut penalty: Option<f64> = None;
     let mut layers: Option<usize> = None;
+    let mut bh: Option<usize> = None;
+    let mut die_ratio: Option<usize> = None;
+    let mut corner: Option<usize> = None;
+    let mut pressure = false;
     let mut pull: Option<f64> = None;
     let mut cap: Option<f64> = None;
     for a in args {
@@ -181,6 +185,18 @@ fn but_mesh(args: &[String]) {
             layers = Some(v.parse().expect("layers=<sheet element layers at refinement 1>"));
             continue;
         }
+        if let Some(v) = a.strip_prefix("corner=") {
+            corner = Some(v.parse().expect("corner=<sheet elements along the corner at refinement 1>"));
+            continue;
+        }
+        if let Some(v) = a.strip_prefix("die=") {
+            die_ratio = Some(v.parse().expect("die=<die segments per sheet element on the corner>"));
+            continue;
+        }
+        if let Some(v) = a.strip_prefix("bh=") {
+            bh = Some(v.parse().expect("bh=<blank holder elements along x at refinement 1>"));
+            continue;
+        }
         match a.as_str() {
             "nts" => discretization = ContactDiscretization::NodeToSegment,
             "mortar" => discretization = ContactDiscretization::Mortar,
@@ -189,6 +205,8 @@ fn but_mesh(args: &[String]) {
             // Newton's steps of the strip linear, not along the die's profile (with cap=0.01:
             // the method before the frame).
             "noframe" => noframe = true,
+            // Print the die's contact pressure over the corner at the end.
+            "pressure" => pressure = true,
             list => factors = list.split(',').filter_map(|f| f.parse().ok()).collect(),
         }
     }
@@ -216,6 +234,30 @@ fn but_mesh(args: &[String]) {
         Some(n) => {
             base.sheet_layers = n;
             format!("{name}_layers{n}")
+        }
+        None => name,
+    };
+    // Another number of sheet elements along the corner (refinements multiply it); its own files.
+    let name = match corner {
+        Some(n) => {
+            base.corner_elements = n;
+            format!("{name}_corner{n}")
+        }
+        None => name,
+    };
+    // Another number of die segments per sheet element on the corner; its own files.
+    let name = match die_ratio {
+        Some(n) => {
+            base.die_segments_per_corner_element = n;
+            format!("{name}_die{n}")
+        }
+        None => name,
+    };
+    // Another number of blank holder elements along x (refinements multiply it); its own files.
+    let name = match bh {
+        Some(n) => {
+            base.blank_holder_elements_x = n;
+            format!("{name}_bh{n}")
         }
         None => name,
     };
@@ -257,6 +299,11 @@ fn but_mesh(args: &[String]) {
         let profile = WearProfile::new(but.layout.die_s.clone(), o.die.iter().map(|s| s.wear_measure).collect());
         let flat_start = std::f64::consts::FRAC_PI_2 * config.die_radius + config.blank_holder_gap;
         let (peak, at) = profile.peak();
+        if pressure {
+            let arc = std::f64::consts::FRAC_PI_2 * config.die_radius;
+            let line: Vec<String> = but.layout.die_s.iter().zip(&o.die).filter(|(s, _)| **s <= arc).map(|(s, st)| format!("{s:.3}:{:.1}", st.t_n)).collect();
+            println!("  die pressure [s mm: MPa] over the corner at pull {:.2} mm: {}", o.pull_displacement, line.join(" "));
+        }
         let timings = solver.timings;
         match &result {
             Ok(records) => {

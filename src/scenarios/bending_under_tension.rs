@@ -50,6 +50,17 @@ pub struct BendingUnderTensionConfig {
     /// Elements of the sheet (and segments of the die) along the corner arc; their length at the
     /// die surface, πR/2 / n, is the fine element length of the sheet near the corner.
     pub corner_elements: usize,
+    /// Mortar contact: segments of the die's corner arc per sheet element along it. The die's
+    /// facets are chords of the arc that sag h²/8R below it (6 µm for the default 0.49 mm, 300
+    /// times the penalty penetration): the sheet's smooth (Hermite) surface then bridges the
+    /// middle of each facet, and on the default mesh two die nodes just inside the entry to the
+    /// wrap carried under a third of the plateau's wear after 30 mm. A quarter of the element
+    /// length (0.4 µm of sag) removes that from the wear map (docs/contact.md: the sheet's
+    /// elements along the corner must still be halved for its pressure to follow the die right
+    /// behind the entry peak); the die is rigid, so its nodes cost no dofs.
+    /// Node to segment keeps one die segment per element (the report's mesh): a die node between
+    /// two sheet nodes would start inside the sheet's faceted surface by the sag.
+    pub die_segments_per_corner_element: usize,
     /// Element length of the sheet and die flat far from the corner (under the blank holder's
     /// left part, where the sheet never reaches the corner) [mm].
     pub coarse_element_length: f64,
@@ -88,6 +99,7 @@ impl Default for BendingUnderTensionConfig {
             sheet_layers: 3,
             die_radius: 5.0,
             corner_elements: 16,
+            die_segments_per_corner_element: 4,
             coarse_element_length: 1.8,
             leg_length: 5.0,
             blank_holder_length: 125.0,
@@ -164,6 +176,14 @@ impl BendingUnderTensionConfig {
         std::f64::consts::FRAC_PI_2 * self.die_radius / self.corner_elements as f64
     }
 
+    /// Die segments per sheet element on the corner arc (see `die_segments_per_corner_element`).
+    pub fn die_arc_segments_per_element(&self) -> usize {
+        match self.contact.discretization {
+            ContactDiscretization::Mortar => self.die_segments_per_corner_element,
+            ContactDiscretization::NodeToSegment => 1,
+        }
+    }
+
     /// Length of the flat part of the sheet: under the blank holder for the whole pull.
     pub fn sheet_flat_length(&self) -> f64 {
         self.blank_holder_length + self.blank_holder_gap + self.pull_distance + SHEET_MARGIN
@@ -197,6 +217,9 @@ impl BendingUnderTensionConfig {
         }
         if self.sheet_layers > 20 || self.corner_elements > 2000 || self.blank_holder_elements_x > 5000 || self.blank_holder_elements_y > 50 {
             return bad("element counts are unreasonably large");
+        }
+        if !(1..=64).contains(&self.die_segments_per_corner_element) {
+            return bad("die_segments_per_corner_element must lie in 1..=64");
         }
         if self.coarse_element_length < self.fine_element_length() {
             return bad("the coarse element length must be at least the corner element length");
@@ -334,7 +357,7 @@ pub fn build(config: &BendingUnderTensionConfig) -> Result<BendingUnderTension, 
     // and along the flat, with the sheet's node spacing (fine, then coarse).
     let mut pieces = Vec::new();
     if !straight {
-        pieces.push(ProfilePiece::Arc { center: [0.0, -r], radius: r, start_deg: 0.0, end_deg: 90.0, segments: c.corner_elements });
+        pieces.push(ProfilePiece::Arc { center: [0.0, -r], radius: r, start_deg: 0.0, end_deg: 90.0, segments: c.corner_elements * c.die_arc_segments_per_element() });
     }
     // Straight: the flat continues past the strip's pulled end so that the strip stays supported.
     let die_ahead = if straight { c.pull_distance + SHEET_MARGIN } else { 0.0 };
