@@ -146,7 +146,7 @@ fn bending_under_tension(quick: bool) {
     }
 }
 
-/// `but-mesh [nts|mortar] [chords] [noframe] [penalty=X] [layers=N] [corner=N] [die=N] [bh=NX] [pressure] [cap=MM] [pull=MM] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
+/// `but-mesh [nts|mortar] [chords] [noframe] [penalty=X] [layers=N] [corner=N] [die=N] [chorddie] [bh=NX] [pressure] [cap=MM] [pull=MM] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
 /// refinement; F2, the die wear profile's peak, place, total and roughness, the L1 distance
 /// between refinements, the cost. Writes docs/figures/but_die_wear_<contact>_r<refinement>.csv
 /// and the plots of every refinement on file, but_die_wear_<contact>{,_corner}.png.
@@ -166,6 +166,7 @@ fn but_mesh(args: &[String]) {
     let mut die_ratio: Option<usize> = None;
     let mut corner: Option<usize> = None;
     let mut pressure = false;
+    let mut chord_die = false;
     let mut pull: Option<f64> = None;
     let mut cap: Option<f64> = None;
     for a in args {
@@ -207,6 +208,8 @@ fn but_mesh(args: &[String]) {
             "noframe" => noframe = true,
             // Print the die's contact pressure over the corner at the end.
             "pressure" => pressure = true,
+            // The die's segments as chords (mortar), not Hermite curves with the exact normals.
+            "chorddie" => chord_die = true,
             list => factors = list.split(',').filter_map(|f| f.parse().ok()).collect(),
         }
     }
@@ -219,6 +222,8 @@ fn but_mesh(args: &[String]) {
     base.contact.discretization = discretization;
     base.die_master_smoothing = !chords;
     base.sliding_frame = !noframe;
+    base.die_exact_surface = !chord_die;
+    let name = if chord_die { format!("{name}_chorddie") } else { name.to_string() };
     let name = if noframe { format!("{name}_noframe") } else { name.to_string() };
     // Another normal penalty, the tangential one in the default ratio; its own files.
     let name = match penalty {
@@ -790,7 +795,7 @@ fn mortar_kernel() {
     let x: [f64; MORTAR_COORDS] = [-0.5, 0.0, 0.0, 0.0, 0.5, 0.0, 1.0, 0.01, 0.6, -1e-4, 0.15, -1e-4, 1.05, -2e-4, -0.3, 0.0];
     let u = [0.0; MORTAR_COORDS];
     let un = [0.0; MORTAR_COORDS];
-    let topology = Topology { slave_neighbours: [true, true], free_ends: [false, false], master_neighbours: [true, true], smooth_master: true };
+    let topology = Topology { slave_neighbours: [true, true], free_ends: [false, false], master_neighbours: [true, true], smooth_master: true, slave_normals: None };
     let reps = 20_000;
     let time = |label: &str, f: &mut dyn FnMut() -> f64| {
         let t0 = Instant::now();

@@ -14,7 +14,7 @@ pub mod surface;
 pub use friction::{FrictionError, FrictionLaw, FrictionUpdate};
 pub use contribution::{ContactBuffer, ContactContribution};
 pub use pair::{ContactDiscretization, ContactPair, ContactParameters, ContactPointState, ContactStatus, NodeKinematics, SlaveNode};
-pub use rigid::{FreeCoordinate, ProfilePiece, RigidMotion, RigidTool};
+pub use rigid::{profile_normals, FreeCoordinate, ProfilePiece, RigidMotion, RigidTool};
 pub use surface::{MasterSurface, NodeRef};
 
 /// Scalars the contact kinematics are written for: f64, or dual numbers whose derivative part

@@ -46,7 +46,7 @@ pub const SLOT_C_PREV: usize = 6;
 pub const SLOT_D_NEXT: usize = 7;
 
 /// Which neighbours of a mortar segment exist, and how the master is represented.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct Topology {
     /// The slave nodes before a and after b.
     pub slave_neighbours: [bool; 2],
@@ -57,6 +57,11 @@ pub struct Topology {
     /// The master segment is a cubic Hermite curve through c and d with the tangents of the
     /// averaged nodal normals (C¹ over the master's nodes), not the chord.
     pub smooth_master: bool,
+    /// The exact unit outward normals of the slave surface at a and b (a rigid tool's profile
+    /// that translates only): they replace the averaged nodal normals, and the slave segment
+    /// becomes the cubic Hermite curve through a and b with their tangents, so that a tool's
+    /// arc is not a chain of chords that sag h²/8R below it.
+    pub slave_normals: Option<[[f64; 2]; 2]>,
 }
 
 /// Three-point Gauss–Legendre rule on [0, 1]: exact for the polynomial part of N_j·g of degree
@@ -161,6 +166,64 @@ fn project_on_slave<T: Scalar>(x: (T, T), pa: (T, T), t: (T, T), na: (T, T), nb:
     Some(implicit_root(root, f, df, d2f.re())).filter(|r| r.re().is_finite())
 }
 
+/// A smooth slave segment: the cubic Hermite curve x_s(ξ) = c0 + c1·ξ + c2·ξ² + c3·ξ³ through
+/// a (ξ = 0) and b (ξ = 1) with end tangents ta, tb (each scaled by the chord length).
+#[derive(Clone, Copy)]
+struct SlaveCubic<T> {
+    c: [(T, T); 4],
+}
+
+impl<T: Scalar> SlaveCubic<T> {
+    fn new(pa: (T, T), pb: (T, T), ta: (T, T), tb: (T, T)) -> Self {
+        let (d0, d1) = (pb.0 - pa.0, pb.1 - pa.1);
+        let c2 = (d0 * 3.0 - ta.0 * 2.0 - tb.0, d1 * 3.0 - ta.1 * 2.0 - tb.1);
+        let c3 = (ta.0 + tb.0 - d0 * 2.0, ta.1 + tb.1 - d1 * 2.0);
+        SlaveCubic { c: [pa, ta, c2, c3] }
+    }
+
+    fn re(&self) -> SlaveCubic<f64> {
+        SlaveCubic { c: self.c.map(re) }
+    }
+
+    /// x_s(ξ), dx_s/dξ and d²x_s/dξ² (Horner).
+    #[inline(always)]
+    fn at<X: Scalar>(&self, xi: X) -> [(X, X); 3]
+    where
+        T: Into<X>,
+    {
+        let [c0, c1, c2, c3] = self.c.map(|(x, y)| -> (X, X) { (x.into(), y.into()) });
+        let p = (c0.0 + xi * (c1.0 + xi * (c2.0 + xi * c3.0)), c0.1 + xi * (c1.1 + xi * (c2.1 + xi * c3.1)));
+        let d = (c1.0 + xi * (c2.0 * 2.0 + xi * (c3.0 * 3.0)), c1.1 + xi * (c2.1 * 2.0 + xi * (c3.1 * 3.0)));
+        let dd = (c2.0 * 2.0 + xi * (c3.0 * 6.0), c2.1 * 2.0 + xi * (c3.1 * 6.0));
+        [p, d, dd]
+    }
+}
+
+/// ξ where the ray of the slave normal field through the smooth slave's x_s(ξ) passes through
+/// `x`: f(ξ) = (x − x_s(ξ)) × ñ(ξ) = 0, by Newton on plain values from the chord's projection,
+/// then its derivatives by the implicit function theorem.
+fn project_on_smooth_slave<T: Scalar>(x: (T, T), slave: &SlaveCubic<T>, start: f64, na: (T, T), nb: (T, T)) -> Option<T> {
+    let (plain, xr, nar, nbr) = (slave.re(), re(x), re(na), re(nb));
+    let m = (nbr.0 - nar.0, nbr.1 - nar.1);
+    let ray = |xi: f64| {
+        let [p, d, dd] = plain.at(xi);
+        let n = (nar.0 + m.0 * xi, nar.1 + m.1 * xi);
+        let r = (xr.0 - p.0, xr.1 - p.1);
+        (cross(r, n), cross((-d.0, -d.1), n) + cross(r, m), cross((-dd.0, -dd.1), n) + cross((-d.0, -d.1), m) * 2.0)
+    };
+    let root = newton(start, |xi| {
+        let (f, df, _) = ray(xi);
+        (f, df)
+    })?;
+    let d2f = ray(root).2;
+    let [p, d, _] = slave.at(T::from(root));
+    let mt = (nb.0 - na.0, nb.1 - na.1);
+    let n = (na.0 + mt.0 * root, na.1 + mt.1 * root);
+    let r = (x.0 - p.0, x.1 - p.1);
+    let (f, df) = (cross(r, n), cross((-d.0, -d.1), n) + cross(r, mt));
+    Some(implicit_root(root, f, df, d2f)).filter(|r| r.re().is_finite())
+}
+
 /// The master segment: the chord from c by tm, or the cubic Hermite curve through c and d with
 /// end tangents tc, td (each scaled by the chord length).
 #[derive(Clone, Copy)]
@@ -234,7 +297,7 @@ impl<T: Scalar> MasterCurve<T> {
 /// Positions are formed relative to node a's reference position, (X_i − X_a) + u_i, so that the
 /// gaps carry the round-off of the local distances rather than of absolute coordinates.
 pub fn mortar_segment<T: Scalar>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COORDS], u_n: &[f64; MORTAR_COORDS], topology: &Topology) -> Option<MortarIntegrals<T>> {
-    let Topology { slave_neighbours: neighbours, free_ends, master_neighbours, smooth_master } = *topology;
+    let Topology { slave_neighbours: neighbours, free_ends, master_neighbours, smooth_master, slave_normals } = *topology;
     let p = |i: usize| (u[2 * i] + (x_ref[2 * i] - x_ref[2 * SLOT_A]), u[2 * i + 1] + (x_ref[2 * i + 1] - x_ref[2 * SLOT_A + 1]));
     let du = |i: usize| (u[2 * i] - u_n[2 * i], u[2 * i + 1] - u_n[2 * i + 1]);
     let (pa, pb, pc, pd) = (p(SLOT_A), p(SLOT_B), p(SLOT_C), p(SLOT_D));
@@ -255,14 +318,27 @@ pub fn mortar_segment<T: Scalar>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_CO
         let (a, b) = (p(from), p(to));
         average(outward((b.0 - a.0, b.1 - a.1)), own)
     };
-    let na = nodal(neighbours[0], SLOT_PREV, SLOT_A, ns);
-    let nb = nodal(neighbours[1], SLOT_B, SLOT_NEXT, ns);
+    let constant = |n: [f64; 2]| (T::from(n[0]), T::from(n[1]));
+    let (na, nb) = match slave_normals {
+        Some([a, b]) => (constant(a), constant(b)),
+        None => (nodal(neighbours[0], SLOT_PREV, SLOT_A, ns), nodal(neighbours[1], SLOT_B, SLOT_NEXT, ns)),
+    };
+    let ls = (ts.0 * ts.0 + ts.1 * ts.1).sqrt();
+    let tangent_at = |n: (T, T), l: T| (-n.1 * l, n.0 * l);
+    let slave_curve = slave_normals.map(|_| SlaveCubic::new(pa, pb, tangent_at(na, ls), tangent_at(nb, ls)));
     // A master node's projection must be computed the same way from both segments it ends
     // (bit for bit), so only free ends are moved.
     let end_c = if free_ends[0] { (pc.0 - tm.0 * FREE_END_EXTENSION, pc.1 - tm.1 * FREE_END_EXTENSION) } else { pc };
     let end_d = if free_ends[1] { (pd.0 + tm.0 * FREE_END_EXTENSION, pd.1 + tm.1 * FREE_END_EXTENSION) } else { pd };
-    let xi_c = project_on_slave(end_c, pa, ts, na, nb)?;
-    let xi_d = project_on_slave(end_d, pa, ts, na, nb)?;
+    let project = |x: (T, T)| match &slave_curve {
+        None => project_on_slave(x, pa, ts, na, nb),
+        Some(curve) => {
+            let chord = project_on_slave(re(x), re(pa), re(ts), re(na), re(nb))?;
+            project_on_smooth_slave(x, curve, chord, na, nb)
+        }
+    };
+    let xi_c = project(end_c)?;
+    let xi_d = project(end_d)?;
     let c_first = xi_c.re() <= xi_d.re();
     let (lo_m, hi_m) = (pick(c_first, xi_c, xi_d), pick(c_first, xi_d, xi_c));
     // Ties go to the master projection, in both clips: a master node that projects exactly
@@ -275,10 +351,9 @@ pub fn mortar_segment<T: Scalar>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_CO
     if hi.re() < lo.re() {
         return None;
     }
-    let ls = (ts.0 * ts.0 + ts.1 * ts.1).sqrt();
     // The master curve: x_m(η) and dx_m/dη (the chord, or the Hermite cubic).
     let lm = (tm.0 * tm.0 + tm.1 * tm.1).sqrt();
-    let tangent_of = |n: (T, T)| (-n.1 * lm, n.0 * lm);
+    let tangent_of = |n: (T, T)| tangent_at(n, lm);
     let (tc, td) = if smooth_master {
         let nc = nodal(master_neighbours[0], SLOT_C_PREV, SLOT_C, nm);
         let nd = nodal(master_neighbours[1], SLOT_D, SLOT_D_NEXT, nm);
@@ -294,7 +369,10 @@ pub fn mortar_segment<T: Scalar>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_CO
     for (zeta, w) in GAUSS {
         let xi = lo + (hi - lo) * zeta;
         let wk = (hi - lo) * ls * w;
-        let xs = (pa.0 + ts.0 * xi, pa.1 + ts.1 * xi);
+        let xs = match &slave_curve {
+            None => (pa.0 + ts.0 * xi, pa.1 + ts.1 * xi),
+            Some(curve) => curve.at(xi)[0],
+        };
         let nt = (na.0 + (nb.0 - na.0) * xi, na.1 + (nb.1 - na.1) * xi);
         let nl = (nt.0 * nt.0 + nt.1 * nt.1).sqrt();
         let nu = (nt.0 / nl, nt.1 / nl);
@@ -360,8 +438,15 @@ mod tests {
         let u0 = [0.01, -0.02, 0.003, 0.001, -0.002, 0.004, 0.0, 0.01, 0.02, 0.01, -0.01, 0.0, 0.003, -0.002, 0.001, 0.004];
         let un = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.03, 0.0, -0.05, 0.01, -0.02, 0.0, -0.04, 0.0];
         let (lam, mu) = ([3.0, -2.0], [0.7, 1.3]);
-        for smooth_master in [false, true] {
-            let topology = Topology { slave_neighbours: [true, true], master_neighbours: [true, true], smooth_master, ..Default::default() };
+        // The exact slave normals (a tool's profile): tilted against the segment, so that the
+        // Hermite slave is curved.
+        let unit = |x: f64, y: f64| {
+            let l = (x * x + y * y).sqrt();
+            [x / l, y / l]
+        };
+        let exact = Some([unit(-0.06, -1.0), unit(0.04, -1.0)]);
+        for (smooth_master, slave_normals) in [(false, None), (true, None), (false, exact), (true, exact)] {
+            let topology = Topology { slave_neighbours: [true, true], master_neighbours: [true, true], smooth_master, slave_normals, ..Default::default() };
             let phi = |u: &[Dual2<MORTAR_COORDS, { MORTAR_COORDS * (MORTAR_COORDS + 1) / 2 }>; MORTAR_COORDS]| {
                 let r = mortar_segment(&x, u, &un, &topology).unwrap();
                 r.gap[0] * lam[0] + r.gap[1] * lam[1] + r.slip[0] * mu[0] + r.slip[1] * mu[1]
@@ -388,8 +473,8 @@ mod tests {
                 worst_g = worst_g.max((fdg - g0[k]).abs());
                 largest_g = largest_g.max(g0[k].abs());
             }
-            assert!(worst < 1e-6 * largest, "smooth {smooth_master}: Hessian error {worst:e} of {largest:e}");
-            assert!(worst_g < 1e-6 * largest_g, "smooth {smooth_master}: gradient error {worst_g:e} of {largest_g:e}");
+            assert!(worst < 1e-6 * largest, "smooth {smooth_master}, exact slave normals {}: Hessian error {worst:e} of {largest:e}", slave_normals.is_some());
+            assert!(worst_g < 1e-6 * largest_g, "smooth {smooth_master}, exact slave normals {}: gradient error {worst_g:e} of {largest_g:e}", slave_normals.is_some());
             // The master's neighbours only matter for the smoothed curve.
             let moved = g0[2 * SLOT_C_PREV].abs() + g0[2 * SLOT_D_NEXT + 1].abs();
             assert_eq!(moved > 0.0, smooth_master);
@@ -428,6 +513,34 @@ mod tests {
         println!("mean gap: Hermite {smooth:.4e}, chords {chord:.4e}, slave chord against the arc {exact:.4e} mm (master sag {sag:.2e})");
         assert!((smooth - exact).abs() < 1e-2 * sag, "Hermite: {smooth:e} vs {exact:e}");
         assert!((chord - exact).abs() > 0.3 * sag, "chord: {chord:e} vs {exact:e}");
+    }
+
+    #[test]
+    fn hermite_slave_with_the_exact_normals_follows_the_arc_where_its_chord_sags() {
+        // A rigid tool's arc of radius 5 mm (its material inside), slave nodes on it 0.1 rad
+        // apart with the exact radial normals, against the sheet's Hermite master through nodes
+        // on the same arc: the slave chord sags below the arc by R(1 − cos 0.05) = 6.25 µm, so
+        // the mean gap between chord and arc is 2/3 of it; the Hermite slave with the exact
+        // normals lies on the arc within 1 % of the sag (both cubics are O(h⁴/R³) off it).
+        let r = 5.0;
+        let at = |th: f64| [r * th.cos(), r * th.sin()];
+        let (ta, tb) = (0.0, 0.1);
+        // Slave counter-clockwise (material inside, on the left); master clockwise, shifted by a
+        // third of a segment (non-matching).
+        let (a, b, pa, pb) = (at(ta), at(tb), at(ta - 0.1), at(tb + 0.1));
+        let (c, d, cp, dn) = (at(0.133), at(0.033), at(0.233), at(-0.067));
+        let x = [pa[0], pa[1], a[0], a[1], b[0], b[1], pb[0], pb[1], c[0], c[1], d[0], d[1], cp[0], cp[1], dn[0], dn[1]];
+        let zero = [0.0; MORTAR_COORDS];
+        let mean_gap = |slave_normals| {
+            let t = Topology { slave_neighbours: [true, true], master_neighbours: [true, true], smooth_master: true, slave_normals, ..Default::default() };
+            let m = mortar_segment::<f64>(&x, &zero, &zero, &t).unwrap();
+            (m.gap[0] + m.gap[1]) / (m.overlap[0] + m.overlap[1])
+        };
+        let sag = r * (1.0 - 0.05f64.cos());
+        let (exact, chord) = (mean_gap(Some([[ta.cos(), ta.sin()], [tb.cos(), tb.sin()]])), mean_gap(None));
+        println!("mean gap against the arc: Hermite slave {exact:.3e} mm, chord slave {chord:.3e} mm (sag {sag:.3e})");
+        assert!(exact.abs() < 1e-2 * sag, "Hermite slave: {exact:e}");
+        assert!(chord > 0.3 * sag, "chord slave: {chord:e}");
     }
 
     #[test]

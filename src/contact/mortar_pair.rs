@@ -167,7 +167,8 @@ impl ContactPair {
         let (s, nb) = self.segment_slaves(k);
         let [c, d] = self.master.segments[m];
         let (before, after) = (self.master.prev(m), self.master.next(m));
-        let topology = Topology { slave_neighbours: nb, free_ends: [before.is_none(), after.is_none()], master_neighbours: [before.is_some(), after.is_some()], smooth_master: self.params.master_smoothing };
+        let slave_normals = self.slave_normals.as_ref().map(|n| [n[s[1]], n[s[2]]]);
+        let topology = Topology { slave_neighbours: nb, free_ends: [before.is_none(), after.is_none()], master_neighbours: [before.is_some(), after.is_some()], smooth_master: self.params.master_smoothing, slave_normals };
         let c_prev = before.map_or(c, |j| self.master.segments[j][0]);
         let d_next = after.map_or(d, |j| self.master.segments[j][1]);
         ([self.slaves[s[0]].node, self.slaves[s[1]].node, self.slaves[s[2]].node, self.slaves[s[3]].node, c, d, c_prev, d_next], topology)

@@ -179,6 +179,9 @@ pub struct ContactPair {
     /// Mortar: differentiate the rigid tools' coordinates too (set when a tool of the pair has
     /// free coordinates; otherwise only their translation resultant is kept, which is cheaper).
     pub(super) rigid_derivatives: bool,
+    /// Mortar: exact unit outward normals of a rigid slave tool's profile, one per slave node
+    /// (`with_exact_slave_normals`).
+    pub(super) slave_normals: Option<Vec<[f64; 2]>>,
 }
 
 impl ContactPair {
@@ -203,6 +206,7 @@ impl ContactPair {
             slave_neighbours: Vec::new(),
             mortar: Default::default(),
             rigid_derivatives: false,
+            slave_normals: None,
         };
         // The search structures are built once here so that `closest` works before the first
         // evaluation too.
@@ -284,8 +288,30 @@ impl ContactPair {
 
     /// Whether the contact forces must be differentiated with respect to the rigid tools'
     /// node coordinates (a tool of the pair has free coordinates).
-    pub fn set_rigid_derivatives(&mut self, on: bool) {
+    pub fn set_rigid_derivatives(&mut self, on: bool) -> Result<(), String> {
+        if on && self.slave_normals.is_some() {
+            return Err(format!("contact pair '{}': exact slave normals are for a tool that only translates, not one with free coordinates", self.name));
+        }
         self.rigid_derivatives = on;
+        Ok(())
+    }
+
+    /// Mortar: the slave is a rigid tool's profile that only translates, with these exact unit
+    /// outward normals at its nodes (`contact::profile_normals`); each slave segment is then the
+    /// cubic Hermite curve through its nodes with their tangents, within O(h⁴/R³) of an arc
+    /// instead of a chord that sags h²/8R. Node to segment does not use them.
+    pub fn with_exact_slave_normals(mut self, normals: Vec<[f64; 2]>) -> Result<Self, FrictionError> {
+        if normals.len() != self.slaves.len() {
+            return Err(FrictionError::InvalidParameter(format!("contact pair '{}': {} slave normals for {} slave nodes", self.name, normals.len(), self.slaves.len())));
+        }
+        if self.slaves.iter().any(|s| !matches!(s.node, NodeRef::Rigid { .. })) {
+            return Err(FrictionError::InvalidParameter(format!("contact pair '{}': exact slave normals need a rigid slave", self.name)));
+        }
+        if normals.iter().any(|n| !((n[0] * n[0] + n[1] * n[1]).sqrt() - 1.0).abs().lt(&1e-9)) {
+            return Err(FrictionError::InvalidParameter(format!("contact pair '{}': slave normals must be unit vectors", self.name)));
+        }
+        self.slave_normals = Some(normals);
+        Ok(self)
     }
 
     pub fn set_states(&mut self, states: Vec<ContactPointState>, lengths: Vec<f64>) -> Result<(), String> {

@@ -31,6 +31,48 @@ impl ProfilePiece {
     }
 }
 
+impl ProfilePiece {
+    /// Unit outward normals at `points()`, the material on the left of the walk: exact for the
+    /// line and the arc.
+    fn normals(&self) -> Vec<Vector2<f64>> {
+        match *self {
+            ProfilePiece::Line { from, to, segments } => {
+                let d = (Vector2::from(to) - Vector2::from(from)).normalize();
+                vec![Vector2::new(d.y, -d.x); segments + 1]
+            }
+            ProfilePiece::Arc { start_deg, end_deg, segments, .. } => {
+                // Counter-clockwise the material is inside the circle, so the outward normal points
+                // away from the centre; clockwise, towards it.
+                let sign = if end_deg > start_deg { 1.0 } else { -1.0 };
+                (0..=segments)
+                    .map(|i| {
+                        let th = (start_deg + (end_deg - start_deg) * i as f64 / segments as f64).to_radians();
+                        Vector2::new(th.cos(), th.sin()) * sign
+                    })
+                    .collect()
+            }
+        }
+    }
+}
+
+/// Unit outward normals at the nodes of `RigidTool::from_profile(pieces)`, in its node order:
+/// exact on every piece; where two pieces meet, their mean (the exact normal where they meet
+/// with a common tangent, as the BUT die's arc and flat do).
+pub fn profile_normals(pieces: &[ProfilePiece]) -> Vec<[f64; 2]> {
+    let mut normals: Vec<Vector2<f64>> = Vec::new();
+    for piece in pieces {
+        let n = piece.normals();
+        match normals.last_mut() {
+            Some(last) => {
+                *last = (*last + n[0]).normalize();
+                normals.extend_from_slice(&n[1..]);
+            }
+            None => normals = n,
+        }
+    }
+    normals.iter().map(|n| [n.x, n.y]).collect()
+}
+
 /// Translation `displacement` · a(t) of every node.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
 pub struct RigidMotion {

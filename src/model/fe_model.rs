@@ -306,7 +306,7 @@ impl Model {
             return Err(ProblemError::Other(format!("contact pair '{}' refers to unknown nodes", pair.name)));
         }
         let moves_freely = |n: NodeRef| matches!(n, NodeRef::Rigid { tool, .. } if !self.rigid_tools[tool].free.is_empty());
-        pair.set_rigid_derivatives(pair.slaves.iter().any(|s| moves_freely(s.node)) || pair.master.nodes().any(moves_freely));
+        pair.set_rigid_derivatives(pair.slaves.iter().any(|s| moves_freely(s.node)) || pair.master.nodes().any(moves_freely)).map_err(ProblemError::Other)?;
         // The couplings a rigid tool's contact can reach go in as static blocks, ahead of the
         // ones added as contact appears (see `ContactPair::coupling_windows`).
         let windows = pair.coupling_windows();

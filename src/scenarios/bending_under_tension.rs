@@ -24,7 +24,7 @@
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use crate::contact::{ContactDiscretization, ContactPair, ContactParameters, ContactPointState, ContactStatus, FrictionLaw, MasterSurface, NodeRef, ProfilePiece, RigidMotion, RigidTool, SlaveNode};
+use crate::contact::{profile_normals, ContactDiscretization, ContactPair, ContactParameters, ContactPointState, ContactStatus, FrictionLaw, MasterSurface, NodeRef, ProfilePiece, RigidMotion, RigidTool, SlaveNode};
 use crate::fe::{Formulation, Mesh, Spacing};
 use crate::material::J2Plasticity;
 use crate::model::{Amplitude, Dirichlet, EdgePressure, Model};
@@ -82,6 +82,10 @@ pub struct BendingUnderTensionConfig {
     /// Mortar contact: the sheet's die side as C¹ Hermite curves (the faceted strip wrapped on
     /// the corner otherwise sags 6 µm between its nodes, 300 times the penalty penetration).
     pub die_master_smoothing: bool,
+    /// Mortar contact: the die's segments as cubic Hermite curves with the profile's exact
+    /// normals (`ContactPair::with_exact_slave_normals`), so that its corner is the arc and not
+    /// chords that sag h²/8R (6 µm for 0.49 mm segments) below it.
+    pub die_exact_surface: bool,
     pub newton: NewtonSettings,
     /// Newton steps of the strip's nodes follow the die's profile (`model::sliding_frame`): with
     /// it a 0.02 mm cap converges, which saves a quarter of the iterations of the report's run.
@@ -126,6 +130,7 @@ impl Default for BendingUnderTensionConfig {
                 master_smoothing: false,
             },
             die_master_smoothing: true,
+            die_exact_surface: true,
             // Contact residuals stall near 1e-7 of the force scale (stick/slip and segment flips
             // of single nodes); 1e-6 of 1.2 kN is a force error of about 1 mN.
             // Steps are capped at 0.02 mm (2 % of the thickness): a linearization taken across
@@ -388,7 +393,10 @@ pub fn build(config: &BendingUnderTensionConfig) -> Result<BendingUnderTension, 
     let master = |edges: &[[usize; 2]]| MasterSurface::new(edges.iter().map(|[a, b]| [NodeRef::Mesh(*a), NodeRef::Mesh(*b)]).collect());
     let die_edges: Vec<[NodeRef; 2]> = (1..n_die).map(|k| [NodeRef::Rigid { tool: die_tool, node: k - 1 }, NodeRef::Rigid { tool: die_tool, node: k }]).collect();
     let die_contact = ContactParameters { master_smoothing: c.die_master_smoothing, ..c.contact.clone() };
-    let die_pair = ContactPair::new("die_on_sheet", die_slaves, master(&bottom), die_contact, |n| model.node_position(n)).and_then(|p| p.with_slave_surface(&die_edges)).map_err(mesh_err)?;
+    let mut die_pair = ContactPair::new("die_on_sheet", die_slaves, master(&bottom), die_contact, |n| model.node_position(n)).and_then(|p| p.with_slave_surface(&die_edges)).map_err(mesh_err)?;
+    if c.die_exact_surface {
+        die_pair = die_pair.with_exact_slave_normals(profile_normals(&pieces)).map_err(mesh_err)?;
+    }
     let die_pair = model.add_contact(die_pair)?;
 
     let mut bh_nodes: Vec<(usize, f64)> = bh_tributary;
