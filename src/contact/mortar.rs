@@ -16,6 +16,10 @@
 //! The slip is the relative displacement of the material points that face each other now: it
 //! needs no path over master segments and is the same whichever segment a node faces.
 //!
+//! For a rigid tool's profile with known normals (`Topology::slave_normals`) the slave segment
+//! is instead the cubic Hermite curve through a and b with the tangents of those normals, and
+//! ñ interpolates them: a die's arc then is the arc, not chords that sag h²/8R below it.
+//!
 //! Optionally (`Topology::smooth_master`) the master segment is the cubic Hermite curve
 //! x_m(η) = h00·x_c + h10·L·T_c + h01·x_d + h11·L·T_d through its nodes, T the unit tangents of the
 //! averaged nodal normals, L the chord: a faceted sheet wrapped on a die corner then presents a
