@@ -291,6 +291,34 @@ mod tests {
     use super::*;
 
     #[test]
+    fn profile_normals_are_radial_on_the_arc_and_the_segment_normals_on_the_flat() {
+        // The BUT die: a quarter arc of radius 5 about (0, −5), counter-clockwise from (5, −5) to
+        // (0, 0), then the flat to (−3, 0). Exact: radial on the arc (material inside), (0, 1)
+        // on the flat, and at the common tangent point both pieces' normal, (0, 1). The averaged
+        // segment normals of `RigidTool::outward_normal` agree with them at the interior nodes
+        // but are off by a quarter of a segment angle at the tangent point (the last arc segment's
+        // normal is half a segment angle off the vertical, the flat's is on it: π/128 for 16).
+        let pieces = [
+            ProfilePiece::Arc { center: [0.0, -5.0], radius: 5.0, start_deg: 0.0, end_deg: 90.0, segments: 16 },
+            ProfilePiece::Line { from: [0.0, 0.0], to: [-3.0, 0.0], segments: 3 },
+        ];
+        let tool = RigidTool::from_profile("die", &pieces, RigidMotion::default()).unwrap();
+        let normals = profile_normals(&pieces);
+        assert_eq!(normals.len(), tool.nodes.len());
+        for (k, (n, x)) in normals.iter().zip(&tool.nodes).enumerate() {
+            let n = Vector2::new(n[0], n[1]);
+            let exact = if k <= 16 { (x - Vector2::new(0.0, -5.0)) / 5.0 } else { Vector2::new(0.0, 1.0) };
+            assert!((n - exact).norm() < 1e-12, "node {k} at {x}: {n} against {exact}");
+            if k > 0 && k < tool.nodes.len() - 1 {
+                let averaged = tool.outward_normal(k);
+                let angle = (n.x * averaged.y - n.y * averaged.x).abs().asin();
+                let expected = if k == 16 { std::f64::consts::PI / 128.0 } else { 0.0 };
+                assert!((angle - expected).abs() < 1e-12, "node {k}: averaged normal {angle} rad off, expected {expected}");
+            }
+        }
+    }
+
+    #[test]
     fn line_and_arc_profile_samples_corner_with_requested_segments() {
         // Flat part then a 90° corner of radius 5: the die of the BUT test, sampled.
         let pieces = [
