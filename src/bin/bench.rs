@@ -234,38 +234,16 @@ fn but_mesh(args: &[String]) {
         }
         None => name,
     };
-    // Another number of element layers through the sheet (refinements multiply it); its own files.
-    let name = match layers {
-        Some(n) => {
-            base.sheet_layers = n;
-            format!("{name}_layers{n}")
+    // Other element counts (layers through the sheet, elements along the corner, die segments per
+    // corner element, blank holder elements along x; refinements multiply the element counts),
+    // each with its own files.
+    let mut name = name;
+    for (value, suffix, field) in [(layers, "layers", &mut base.sheet_layers), (corner, "corner", &mut base.corner_elements), (die_ratio, "die", &mut base.die_segments_per_corner_element), (bh, "bh", &mut base.blank_holder_elements_x)] {
+        if let Some(n) = value {
+            *field = n;
+            name = format!("{name}_{suffix}{n}");
         }
-        None => name,
-    };
-    // Another number of sheet elements along the corner (refinements multiply it); its own files.
-    let name = match corner {
-        Some(n) => {
-            base.corner_elements = n;
-            format!("{name}_corner{n}")
-        }
-        None => name,
-    };
-    // Another number of die segments per sheet element on the corner; its own files.
-    let name = match die_ratio {
-        Some(n) => {
-            base.die_segments_per_corner_element = n;
-            format!("{name}_die{n}")
-        }
-        None => name,
-    };
-    // Another number of blank holder elements along x (refinements multiply it); its own files.
-    let name = match bh {
-        Some(n) => {
-            base.blank_holder_elements_x = n;
-            format!("{name}_bh{n}")
-        }
-        None => name,
-    };
+    }
     // Another cap on Newton's steps; its own files.
     let name = match cap {
         Some(c) => {
