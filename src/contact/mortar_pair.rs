@@ -94,12 +94,15 @@ fn outputs<T: Copy>(r: &MortarIntegrals<T>) -> [T; 4] {
     [r.gap[0], r.gap[1], r.slip[0], r.slip[1]]
 }
 
-/// Gradients over the coordinates `free` (the others are a rigid tool's, without dofs) and, with
-/// `hessian`, the Hessian of φ over them: one pass of second-order duals, or of first-order
-/// ones without the Hessian. The other coordinates' gradients are not computed: the integrals
-/// are invariant under a translation of all 16 coordinates, so theirs sum, per direction, to
-/// minus the free ones'; that sum is put on `rigid_slot`, which is all a tool's resultant needs.
-fn segment_derivatives<const N: usize, const M: usize>(free: [usize; N], rigid_slot: Option<usize>, x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], topology: &Topology, weights: [f64; 4], hessian: bool) -> Option<SegmentDerivatives> {
+/// Gradients over the coordinates `free` (the others are a rigid tool's, or those of one node,
+/// slave node a, between two bodies with dofs) and, with `hessian`, the Hessian of φ over them:
+/// one pass of second-order duals, or of first-order ones without the Hessian. The other
+/// coordinates' derivatives are not seeded: the integrals are invariant under a translation of
+/// all 16 coordinates, so theirs sum, per direction, to minus the free ones'; that sum, and the
+/// Hessian's rows and columns of the same translation, are put on `summed_slot`. That is exact
+/// for a single node, and all that a tool's resultant and a translating tool's free
+/// coordinates need.
+fn segment_derivatives<const N: usize, const M: usize>(free: [usize; N], summed_slot: Option<usize>, x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], topology: &Topology, weights: [f64; 4], hessian: bool) -> Option<SegmentDerivatives> {
     let mut d = SegmentDerivatives { grad: [[0.0; MORTAR_COORDS]; 4], hessian: [[0.0; MORTAR_COORDS]; MORTAR_COORDS] };
     let seeded = |i: usize| free.iter().position(|f| *f == i);
     if hessian {
@@ -132,10 +135,29 @@ fn segment_derivatives<const N: usize, const M: usize>(free: [usize; N], rigid_s
             }
         }
     }
-    if let Some(slot) = rigid_slot {
+    if let Some(slot) = summed_slot {
         for g in d.grad.iter_mut() {
             for c in 0..2 {
                 g[2 * slot + c] = -free.iter().filter(|f| *f % 2 == c).map(|f| g[*f]).sum::<f64>();
+            }
+        }
+        // The same invariance for the Hessian: the tool's translation derivative D_c = −Σ_free,c ∂,
+        // so ∂²φ/∂T_c∂x_f = −Σ_free,c H_if and ∂²φ/∂T_c∂T_e = Σ_free,c Σ_free,e H_ik. Exact for a
+        // tool whose free coordinates translate it (all its nodes share ∂x/∂q); a tool that turns
+        // is differentiated node by node instead.
+        if hessian {
+            let h = &mut d.hessian;
+            for c in 0..2 {
+                for f in free {
+                    let v = -free.iter().filter(|i| *i % 2 == c).map(|i| h[*i][f]).sum::<f64>();
+                    h[2 * slot + c][f] = v;
+                    h[f][2 * slot + c] = v;
+                }
+            }
+            for c in 0..2 {
+                for e in 0..2 {
+                    h[2 * slot + c][2 * slot + e] = free.iter().filter(|i| *i % 2 == c).flat_map(|i| free.iter().filter(|k| *k % 2 == e).map(move |k| (*i, *k))).map(|(i, k)| h[i][k]).sum::<f64>();
+                }
             }
         }
     }
@@ -149,6 +171,11 @@ const MASTER_FREE: [usize; 4] = [8, 9, 10, 11];
 const SMOOTH_MASTER_FREE: [usize; 8] = [8, 9, 10, 11, 12, 13, 14, 15];
 const ALL_FREE: [usize; 12] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11];
 const ALL_SMOOTH_FREE: [usize; 16] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15];
+/// Between two deformable bodies, all but slave node a's: its derivatives follow from the
+/// others' by translation invariance (as a rigid side's do), which saves two of the 12 or 16
+/// seeds (Hessian widths 55 and 105 instead of 78 and 136).
+const ALL_BUT_A: [usize; 10] = [0, 1, 4, 5, 6, 7, 8, 9, 10, 11];
+const ALL_SMOOTH_BUT_A: [usize; 14] = [0, 1, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15];
 
 /// Nodes of one mortar segment, in slot order.
 type SegmentNodes = [NodeRef; MORTAR_COORDS / 2];
@@ -277,11 +304,17 @@ impl ContactPair {
             // A side without dofs is one rigid tool (slave or master surface): its resultant
             // goes on its first slot.
             let (slave_rigid, master_rigid) = (Some(SLOT_A), Some(4));
-            // A tool with free coordinates needs its own derivatives (a rotation is not a
-            // translation): all coordinates seeded, as between two deformable bodies.
-            let (slave_free, master_free) = if self.rigid_derivatives { (true, true) } else { (slave_free, master_free) };
+            // A tool that turns needs its own nodes' derivatives (a rotation is not a
+            // translation): all coordinates seeded, as between two deformable bodies. One that
+            // translates under force control gets them from the translation invariance, on its
+            // slot (BUT blank holder: 8 instead of 12 seeded coordinates, Hessian width 36
+            // instead of 78).
+            let turns = self.rigid_derivatives;
+            let (slave_free, master_free) = if turns { (true, true) } else { (slave_free, master_free) };
             let d = match (slave_free, master_free, topology.smooth_master) {
                 (false, false, _) => continue,
+                (true, true, false) if !turns => segment_derivatives::<10, 55>(ALL_BUT_A, Some(SLOT_A), &x, &u, &un, t, weights, with_tangent),
+                (true, true, true) if !turns => segment_derivatives::<14, 105>(ALL_SMOOTH_BUT_A, Some(SLOT_A), &x, &u, &un, t, weights, with_tangent),
                 (false, true, false) => segment_derivatives::<4, 10>(MASTER_FREE, slave_rigid, &x, &u, &un, t, weights, with_tangent),
                 (false, true, true) => segment_derivatives::<8, 36>(SMOOTH_MASTER_FREE, slave_rigid, &x, &u, &un, t, weights, with_tangent),
                 (true, false, _) => segment_derivatives::<8, 36>(SLAVE_FREE, master_rigid, &x, &u, &un, t, weights, with_tangent),
@@ -519,6 +552,56 @@ mod tests {
             for r in &resultants {
                 assert!((r - reference).norm() <= 1e-12 * reference.norm(), "smooth {smooth}, moved {moved}: {r} against {reference}");
             }
+        }
+    }
+
+    #[test]
+    fn derivatives_summed_on_one_slot_equal_the_seeded_ones_by_translation_invariance() {
+        // Slave node a's derivatives (between two deformable bodies), and a whole side's summed
+        // on one slot (a tool that translates), from the others' by translation invariance,
+        // against the same derivatives seeded: gradient and Hessian of φ equal to round-off
+        // (1e-12 of the largest entry), chord and Hermite master.
+        let x = [-1.0, 0.1, 0.0, 0.0, 1.0, 0.0, 2.0, 0.1, 0.8, -0.05, -0.3, -0.02, 1.9, -0.15, -1.4, -0.1];
+        let u = [0.01, -0.02, 0.003, 0.001, -0.002, 0.004, 0.0, 0.01, 0.02, 0.01, -0.01, 0.0, 0.003, -0.002, 0.001, 0.004];
+        let un = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.03, 0.0, -0.05, 0.01, -0.02, 0.0, -0.04, 0.0];
+        let weights = [3.0, -2.0, 0.7, 1.3];
+        for smooth_master in [false, true] {
+            let t = Topology { slave_neighbours: [true, true], master_neighbours: [true, true], smooth_master, ..Default::default() };
+            let all = segment_derivatives::<16, 136>(ALL_SMOOTH_FREE, None, &x, &u, &un, &t, weights, true).unwrap();
+            let largest = all.hessian.iter().flatten().chain(all.grad.iter().flatten()).fold(0.0f64, |m, v| m.max(v.abs()));
+            let but_a = segment_derivatives::<14, 105>(ALL_SMOOTH_BUT_A, Some(SLOT_A), &x, &u, &un, &t, weights, true).unwrap();
+            let worst = |d: &SegmentDerivatives, keep: &dyn Fn(usize) -> bool| {
+                let mut w = 0.0f64;
+                for i in (0..MORTAR_COORDS).filter(|i| keep(*i)) {
+                    for j in (0..MORTAR_COORDS).filter(|j| keep(*j)) {
+                        w = w.max((d.hessian[i][j] - all.hessian[i][j]).abs());
+                    }
+                    for q in 0..4 {
+                        w = w.max((d.grad[q][i] - all.grad[q][i]).abs());
+                    }
+                }
+                w
+            };
+            let e = worst(&but_a, &|_| true);
+            assert!(e <= 1e-12 * largest, "smooth {smooth_master}: slave node a summed: {e:e} of {largest:e}");
+            // The slave side summed on slot a: against the seeded derivatives summed the same way
+            // (the translation of the slave's four nodes together).
+            let side = segment_derivatives::<8, 36>(SMOOTH_MASTER_FREE, Some(SLOT_A), &x, &u, &un, &t, weights, true).unwrap();
+            let slave_sum = |v: &dyn Fn(usize) -> f64, c: usize| (0..4).map(|n| v(2 * n + c)).sum::<f64>();
+            for c in 0..2 {
+                for f in SMOOTH_MASTER_FREE {
+                    let expected = slave_sum(&|i| all.hessian[i][f], c);
+                    assert!((side.hessian[2 * SLOT_A + c][f] - expected).abs() <= 1e-12 * largest, "smooth {smooth_master}: slave side against master coordinate {f}");
+                }
+                for e2 in 0..2 {
+                    let expected: f64 = (0..4).map(|n| slave_sum(&|k| all.hessian[2 * n + c][k], e2)).sum();
+                    assert!((side.hessian[2 * SLOT_A + c][2 * SLOT_A + e2] - expected).abs() <= 1e-12 * largest, "smooth {smooth_master}: slave side with itself");
+                }
+                for q in 0..4 {
+                    assert!((side.grad[q][2 * SLOT_A + c] - slave_sum(&|i| all.grad[q][i], c)).abs() <= 1e-12 * largest);
+                }
+            }
+            assert!(worst(&side, &|i| i >= 8) <= 1e-12 * largest);
         }
     }
 

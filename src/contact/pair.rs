@@ -176,8 +176,9 @@ pub struct ContactPair {
     pub(super) grid: SegmentGrid,
     pub(super) ends: Vec<[Vector2<f64>; 2]>,
     pub(super) mortar: super::mortar_pair::MortarScratch,
-    /// Mortar: differentiate the rigid tools' coordinates too (set when a tool of the pair has
-    /// free coordinates; otherwise only their translation resultant is kept, which is cheaper).
+    /// Mortar: differentiate the rigid tools' node coordinates too (set when a tool of the pair
+    /// turns about a free rotation; a tool that only translates gets its derivatives from the
+    /// deformable side's by translation invariance, which is cheaper).
     pub(super) rigid_derivatives: bool,
     /// Mortar: exact unit outward normals of a rigid slave tool's profile, one per slave node
     /// (`with_exact_slave_normals`).
@@ -287,10 +288,10 @@ impl ContactPair {
     }
 
     /// Whether the contact forces must be differentiated with respect to the rigid tools'
-    /// node coordinates (a tool of the pair has free coordinates).
+    /// node coordinates one by one (a tool of the pair turns about a free rotation).
     pub fn set_rigid_derivatives(&mut self, on: bool) -> Result<(), String> {
         if on && self.slave_normals.is_some() {
-            return Err(format!("contact pair '{}': exact slave normals are for a tool that only translates, not one with free coordinates", self.name));
+            return Err(format!("contact pair '{}': exact slave normals are for a tool that only translates, not one that turns", self.name));
         }
         self.rigid_derivatives = on;
         Ok(())

@@ -167,6 +167,11 @@ impl RigidTool {
         Ok(self)
     }
 
+    /// Whether a free coordinate turns the tool (its nodes then move differently).
+    pub fn turns(&self) -> bool {
+        self.free.iter().any(|c| matches!(c, FreeCoordinate::Rotation { .. }))
+    }
+
     /// Pieces are joined end to start (a gap of more than 1e-9 mm is an error).
     pub fn from_profile(name: &str, pieces: &[ProfilePiece], motion: RigidMotion) -> Result<Self, RigidToolError> {
         let mut points: Vec<Vector2<f64>> = Vec::new();

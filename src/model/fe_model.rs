@@ -305,8 +305,8 @@ impl Model {
         if !pair.slaves.iter().all(|s| valid(&s.node)) || !pair.master.nodes().all(|n| valid(&n)) {
             return Err(ProblemError::Other(format!("contact pair '{}' refers to unknown nodes", pair.name)));
         }
-        let moves_freely = |n: NodeRef| matches!(n, NodeRef::Rigid { tool, .. } if !self.rigid_tools[tool].free.is_empty());
-        pair.set_rigid_derivatives(pair.slaves.iter().any(|s| moves_freely(s.node)) || pair.master.nodes().any(moves_freely)).map_err(ProblemError::Other)?;
+        let turns = |n: NodeRef| matches!(n, NodeRef::Rigid { tool, .. } if self.rigid_tools[tool].turns());
+        pair.set_rigid_derivatives(pair.slaves.iter().any(|s| turns(s.node)) || pair.master.nodes().any(turns)).map_err(ProblemError::Other)?;
         // The couplings a rigid tool's contact can reach go in as static blocks, ahead of the
         // ones added as contact appears (see `ContactPair::coupling_windows`).
         let windows = pair.coupling_windows();
