@@ -170,47 +170,35 @@ fn but_mesh(args: &[String]) {
     let mut pull: Option<f64> = None;
     let mut cap: Option<f64> = None;
     for a in args {
-        if let Some(v) = a.strip_prefix("cap=") {
-            cap = Some(v.parse().expect("cap=<largest Newton step, mm; 0: none>"));
-            continue;
-        }
-        if let Some(v) = a.strip_prefix("pull=") {
-            pull = Some(v.parse().expect("pull=<mm>"));
-            continue;
-        }
-        if let Some(v) = a.strip_prefix("penalty=") {
-            penalty = Some(v.parse().expect("penalty=<N/mm³>"));
-            continue;
-        }
-        if let Some(v) = a.strip_prefix("layers=") {
-            layers = Some(v.parse().expect("layers=<sheet element layers at refinement 1>"));
-            continue;
-        }
-        if let Some(v) = a.strip_prefix("corner=") {
-            corner = Some(v.parse().expect("corner=<sheet elements along the corner at refinement 1>"));
-            continue;
-        }
-        if let Some(v) = a.strip_prefix("die=") {
-            die_ratio = Some(v.parse().expect("die=<die segments per sheet element on the corner>"));
-            continue;
-        }
-        if let Some(v) = a.strip_prefix("bh=") {
-            bh = Some(v.parse().expect("bh=<blank holder elements along x at refinement 1>"));
-            continue;
-        }
-        match a.as_str() {
-            "nts" => discretization = ContactDiscretization::NodeToSegment,
-            "mortar" => discretization = ContactDiscretization::Mortar,
-            // Mortar with the sheet's die side as chords (no Hermite smoothing).
-            "chords" => chords = true,
-            // Newton's steps of the strip linear, not along the die's profile (with cap=0.01:
-            // the method before the frame).
-            "noframe" => noframe = true,
-            // Print the die's contact pressure over the corner at the end.
-            "pressure" => pressure = true,
-            // The die's segments as chords (mortar), not Hermite curves with the exact normals.
-            "chorddie" => chord_die = true,
-            list => factors = list.split(',').filter_map(|f| f.parse().ok()).collect(),
+        if let Some(v) = keyed(a, "cap", "largest Newton step, mm; 0: none") {
+            cap = Some(v);
+        } else if let Some(v) = keyed(a, "pull", "mm") {
+            pull = Some(v);
+        } else if let Some(v) = keyed(a, "penalty", "N/mm³") {
+            penalty = Some(v);
+        } else if let Some(v) = keyed(a, "layers", "sheet element layers at refinement 1") {
+            layers = Some(v);
+        } else if let Some(v) = keyed(a, "corner", "sheet elements along the corner at refinement 1") {
+            corner = Some(v);
+        } else if let Some(v) = keyed(a, "die", "die segments per sheet element on the corner") {
+            die_ratio = Some(v);
+        } else if let Some(v) = keyed(a, "bh", "blank holder elements along x at refinement 1") {
+            bh = Some(v);
+        } else {
+            match a.as_str() {
+                "nts" => discretization = ContactDiscretization::NodeToSegment,
+                "mortar" => discretization = ContactDiscretization::Mortar,
+                // Mortar with the sheet's die side as chords (no Hermite smoothing).
+                "chords" => chords = true,
+                // Newton's steps of the strip linear, not along the die's profile (with cap=0.01:
+                // the method before the frame).
+                "noframe" => noframe = true,
+                // Print the die's contact pressure over the corner at the end.
+                "pressure" => pressure = true,
+                // The die's segments as chords (mortar), not Hermite curves with the exact normals.
+                "chorddie" => chord_die = true,
+                list => factors = list.split(',').filter_map(|f| f.parse().ok()).collect(),
+            }
         }
     }
     let name = match (discretization, chords) {
@@ -450,48 +438,34 @@ fn draw_bead(args: &[String]) {
     use wearsim::scenarios::draw_bead::{build, DrawBeadConfig};
     let mut config = DrawBeadConfig::default();
     for a in args {
-        if a == "mortar" {
-            config.contact.discretization = ContactDiscretization::Mortar;
+        match a.as_str() {
+            "mortar" => config.contact.discretization = ContactDiscretization::Mortar,
+            "no-guides" => config.guides = false,
+            "free" => config.rollers = wearsim::scenarios::draw_bead::RollerSupport::Free,
+            "force" => config.bead_control = wearsim::scenarios::draw_bead::BeadControl::Force,
+            _ => {}
         }
-        if let Some(v) = a.strip_prefix("cap=") {
-            config.newton.max_step = v.parse().ok();
-        }
-        if let Some(v) = a.strip_prefix("mu0=") {
-            config.contact.friction.mu0 = v.parse().expect("mu0=<friction coefficient>");
-        }
-        if let Some(v) = a.strip_prefix("layers=") {
-            config.sheet_layers = v.parse().expect("layers=<n>");
-        }
-        if let Some(v) = a.strip_prefix("h=") {
-            config.element_length = v.parse().expect("h=<element length, mm>");
-        }
-        if let Some(v) = a.strip_prefix("bead_steps=") {
-            config.bead_steps = v.parse().expect("bead_steps=<n>");
-        }
-        if a == "no-guides" {
-            config.guides = false;
-        }
-        if a == "free" {
-            config.rollers = wearsim::scenarios::draw_bead::RollerSupport::Free;
-        }
-        if a == "force" {
-            config.bead_control = wearsim::scenarios::draw_bead::BeadControl::Force;
-        }
-        if let Some(v) = a.strip_prefix("bead=") {
-            config.bead_depth = v.parse().expect("bead=<mm>");
-        }
-        if let Some(v) = a.strip_prefix("roller_ratio=") {
-            config.roller_segment_ratio = v.parse().expect("roller_ratio=<segment length / element length>");
-        }
-        if let Some(v) = a.strip_prefix("bead_force=") {
-            config.bead_force = v.parse().expect("bead_force=<N/mm>");
-        }
-        if let Some(v) = a.strip_prefix("its=") {
-            config.newton.max_iterations = v.parse().expect("its=<Newton iterations>");
-        }
-        if let Some(v) = a.strip_prefix("draw=") {
-            config.draw_distance = v.parse().expect("draw=<mm>");
-            config.draw_steps = (config.draw_distance / 0.1).round().max(1.0) as usize;
+        if let Some(v) = keyed::<f64>(a, "cap", "largest Newton step, mm; 0: none") {
+            config.newton.max_step = Some(v).filter(|c| *c > 0.0);
+        } else if let Some(v) = keyed(a, "mu0", "friction coefficient") {
+            config.contact.friction.mu0 = v;
+        } else if let Some(v) = keyed(a, "layers", "n") {
+            config.sheet_layers = v;
+        } else if let Some(v) = keyed(a, "h", "element length, mm") {
+            config.element_length = v;
+        } else if let Some(v) = keyed(a, "bead_steps", "n") {
+            config.bead_steps = v;
+        } else if let Some(v) = keyed(a, "bead", "mm") {
+            config.bead_depth = v;
+        } else if let Some(v) = keyed(a, "roller_ratio", "segment length / element length") {
+            config.roller_segment_ratio = v;
+        } else if let Some(v) = keyed(a, "bead_force", "N/mm") {
+            config.bead_force = v;
+        } else if let Some(v) = keyed(a, "its", "Newton iterations") {
+            config.newton.max_iterations = v;
+        } else if let Some(v) = keyed::<f64>(a, "draw", "mm") {
+            config.draw_distance = v;
+            config.draw_steps = (v / 0.1).round().max(1.0) as usize;
         }
     }
     let mut dbs = build(&config).expect("model");
@@ -647,10 +621,10 @@ fn but_strokes(args: &[String]) {
     use wearsim::cosim::Slave;
     let (mut pull, mut strokes) = (1.0f64, 10usize);
     for a in args {
-        if let Some(v) = a.strip_prefix("pull=") {
-            pull = v.parse().expect("pull=<mm>");
-        } else if let Some(v) = a.strip_prefix("strokes=") {
-            strokes = v.parse().expect("strokes=<n>");
+        if let Some(v) = keyed(a, "pull", "mm") {
+            pull = v;
+        } else if let Some(v) = keyed(a, "strokes", "n") {
+            strokes = v;
         }
     }
     let resource = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/bending_under_tension.json")).expect("resource");
@@ -698,6 +672,13 @@ fn but_strokes(args: &[String]) {
     let title = format!("BUT, {pull} mm strokes on one die (mu slope 0): peak wear per press stroke");
     wearsim::output::plot::line_plot(&dir.join("but_worn_die_strokes.png"), &title, "simulated stroke", "peak die wear per press stroke [nm]", &series, (900, 600)).expect("png");
     println!("wrote docs/figures/but_worn_die_strokes.csv and .png");
+}
+
+/// The value of a `key=value` word of the command line, parsed (a bad value stops the benchmark
+/// with what the key takes).
+fn keyed<T: std::str::FromStr>(arg: &str, key: &str, what: &str) -> Option<T> {
+    let v = arg.strip_prefix(key)?.strip_prefix('=')?;
+    Some(v.parse().unwrap_or_else(|_| panic!("{key}=<{what}>, not '{v}'")))
 }
 
 fn main() {

@@ -15,6 +15,11 @@ pub enum ProfilePiece {
 }
 
 impl ProfilePiece {
+    /// Angle of an arc's i-th sampled point [rad].
+    fn arc_angle(start_deg: f64, end_deg: f64, segments: usize, i: usize) -> f64 {
+        (start_deg + (end_deg - start_deg) * i as f64 / segments as f64).to_radians()
+    }
+
     fn points(&self) -> Vec<Vector2<f64>> {
         match *self {
             ProfilePiece::Line { from, to, segments } => {
@@ -23,15 +28,13 @@ impl ProfilePiece {
             }
             ProfilePiece::Arc { center, radius, start_deg, end_deg, segments } => (0..=segments)
                 .map(|i| {
-                    let th = (start_deg + (end_deg - start_deg) * i as f64 / segments as f64).to_radians();
+                    let th = Self::arc_angle(start_deg, end_deg, segments, i);
                     Vector2::from(center) + Vector2::new(th.cos(), th.sin()) * radius
                 })
                 .collect(),
         }
     }
-}
 
-impl ProfilePiece {
     /// Unit outward normals at `points()`, the material on the left of the walk: exact for the
     /// line and the arc.
     fn normals(&self) -> Vec<Vector2<f64>> {
@@ -46,7 +49,7 @@ impl ProfilePiece {
                 let sign = if end_deg > start_deg { 1.0 } else { -1.0 };
                 (0..=segments)
                     .map(|i| {
-                        let th = (start_deg + (end_deg - start_deg) * i as f64 / segments as f64).to_radians();
+                        let th = Self::arc_angle(start_deg, end_deg, segments, i);
                         Vector2::new(th.cos(), th.sin()) * sign
                     })
                     .collect()
