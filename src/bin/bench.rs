@@ -279,7 +279,7 @@ fn but_mesh(args: &[String]) {
         match &result {
             Ok(records) => {
                 let iterations: usize = records.iter().map(|r| r.newton.iterations).sum();
-                println!("BUT {name}, refinement {f} ({n_dofs} dofs): {} increments, {:.2} Newton iterations per increment, wall {wall:.2} s (assembly {:.2} s, contact {:.2} s, linear {:.2} s, {} symbolic analyses taking {:.2} s)", records.len(), iterations as f64 / records.len() as f64, timings.assembly.as_secs_f64(), but.model.contact_time.as_secs_f64(), timings.linear.as_secs_f64(), solver.lu.symbolic_count, solver.lu.symbolic_time.as_secs_f64());
+                println!("BUT {name}, refinement {f} ({n_dofs} dofs): {} increments, {:.2} Newton iterations per increment, wall {wall:.2} s ({} evaluations: assembly {:.2} s, contact {:.2} s; linear {:.2} s, {} symbolic analyses taking {:.2} s)", records.len(), iterations as f64 / records.len() as f64, timings.evaluations, timings.assembly.as_secs_f64(), but.model.contact_time.as_secs_f64(), timings.linear.as_secs_f64(), solver.lu.symbolic_count, solver.lu.symbolic_time.as_secs_f64());
             }
             Err(e) => println!("BUT {name}, refinement {f}: stopped at pull {:.3} mm: {e}", o.pull_displacement),
         }
