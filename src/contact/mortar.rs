@@ -130,7 +130,10 @@ fn slave_ray<T: Scalar>(xi: T, x: (T, T), pa: (T, T), t: (T, T), na: (T, T), nb:
     (cross(d, n), cross((-t.0, -t.1), n) + cross(d, m), cross((-t.0, -t.1), m) * 2.0)
 }
 
-/// Newton on plain values from `start` for a root of `f` (residual, derivative).
+/// Newton on plain values from `start` for a root of `f` (residual, derivative); `None` if it
+/// does not converge in 30 iterations. (An iterate returned unconverged can land anywhere: on a
+/// worn BUT die it put sheet segments 1 to 3 mm away onto a die segment, with penetrations of
+/// 0.16 mm.)
 fn newton(start: f64, f: impl Fn(f64) -> (f64, f64)) -> Option<f64> {
     let mut xi = start;
     for _ in 0..30 {
@@ -141,10 +144,10 @@ fn newton(start: f64, f: impl Fn(f64) -> (f64, f64)) -> Option<f64> {
             return None;
         }
         if step.abs() <= 1e-15 * (1.0 + xi.abs()) {
-            break;
+            return Some(xi);
         }
     }
-    Some(xi)
+    None
 }
 
 /// The root r(p) of F(r, p) = 0 with its first and second derivatives, from the plain root r*
@@ -338,6 +341,13 @@ pub fn mortar_segment<T: Scalar>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_CO
         None => project_on_slave(x, pa, ts, na, nb),
         Some(curve) => {
             let chord = project_on_slave(re(x), re(pa), re(ts), re(na), re(nb))?;
+            // More than a segment beyond the slave segment, the point only says on which side
+            // the overlap is clipped: the chord's value does (the curve's root differs from it
+            // by the sag over the length), and the curve's quartic ray equation, far from its
+            // root, need not be solved.
+            if !(-1.0..=2.0).contains(&chord) {
+                return Some(T::from(chord));
+            }
             project_on_smooth_slave(x, curve, chord, na, nb)
         }
     };
@@ -545,6 +555,32 @@ mod tests {
         println!("mean gap against the arc: Hermite slave {exact:.3e} mm, chord slave {chord:.3e} mm (sag {sag:.3e})");
         assert!(exact.abs() < 1e-2 * sag, "Hermite slave: {exact:e}");
         assert!(chord > 0.3 * sag, "chord slave: {chord:e}");
+    }
+
+    #[test]
+    fn a_sheet_segment_millimetres_along_the_die_does_not_overlap_a_worn_die_segment() {
+        // Taken from the BUT die after a stroke with the geometry update (mortar, 32 sheet
+        // elements along the corner, four die segments each): die segment 126 (a at x = 0.123 mm,
+        // just before the tangent point, its nodes moved into the die by their wear, the
+        // profile's exact normals) and the sheet's segment 1.45 to 1.68 mm along the arc. The
+        // sheet nodes project along the die's normal field 22 and 26 segments beyond it. An
+        // unconverged Newton iterate of the Hermite slave's ray equation once put them both
+        // inside [0, 1]: full overlap, a gap of −4.9e-3 mm, and 0.16 mm penetration at a die
+        // node once summed over ten such segments.
+        let x = [
+            0.18402865785226402, -0.003590531931366539, 0.1227011213405154, -0.0017104505468934317, 0.0613562637837134, -0.0004928199354794252, -2.4650712346758657e-8, -8.03485790267008e-6,
+            1.4514233862723116, -0.2152983213389552, 1.6844492669611002, -0.2922796740848961, 1.21490089951632, -0.14984373402728046, 1.9134171618254492, -0.3806023374435661,
+        ];
+        let topology = Topology {
+            slave_neighbours: [true, true],
+            master_neighbours: [true, true],
+            smooth_master: true,
+            slave_normals: Some([[0.024541228522912264, 0.9996988186962042], [0.012271538285719944, 0.9999247018391445]]),
+            ..Default::default()
+        };
+        let zero = [0.0; MORTAR_COORDS];
+        let r = mortar_segment::<f64>(&x, &zero, &zero, &topology);
+        assert!(r.is_none_or(|r| r.overlap == [0.0; 2]), "overlap {:?}, gap {:?}", r.map(|r| r.overlap), r.map(|r| r.gap));
     }
 
     #[test]
