@@ -305,10 +305,10 @@ impl ContactPair {
             // goes on its first slot.
             let (slave_rigid, master_rigid) = (Some(SLOT_A), Some(4));
             // A tool that turns needs its own nodes' derivatives (a rotation is not a
-            // translation): all coordinates seeded, as between two deformable bodies. One that
-            // translates under force control gets them from the translation invariance, on its
-            // slot (BUT blank holder: 8 instead of 12 seeded coordinates, Hessian width 36
-            // instead of 78).
+            // translation): all coordinates seeded. One that translates under force control gets
+            // them from the translation invariance, on its slot, as a fixed tool (a pressed
+            // roller: 8 instead of 12 seeded coordinates, Hessian width 36 instead of 78); between
+            // two deformable bodies (the BUT blank holder on the strip) slave node a's do.
             let turns = self.rigid_derivatives;
             let (slave_free, master_free) = if turns { (true, true) } else { (slave_free, master_free) };
             let d = match (slave_free, master_free, topology.smooth_master) {
