@@ -203,3 +203,31 @@ fn die_pressure_over_the_wrap_peaks_where_the_strip_enters_and_leaves_it_over_a_
     }
     assert!(exit > 1.5 * plateau && entry > 1.5 * plateau, "exit {exit}, entry {entry}, plateau {plateau}");
 }
+
+#[test]
+fn mortar_meets_the_wrapped_strip_without_force_and_releases_its_interference_as_the_strip_slides() {
+    // The strip wrapped on the die overlaps it, as mortar integrates the surfaces, by the
+    // Hermite master's interpolation error: up to 3.8e-4 mm at the ends of the wrap (tilted
+    // averaged normals where the curvature jumps, docs/contact.md), which pressed with 35-40 N
+    // at each end before any load. It is taken off as interference: the initial residual is
+    // exactly zero (contract). It is released as the strip slides, by e^(-slip / A) with the die
+    // nodes' A = 0.06 mm: after 0.5 mm of pull the strip has slid 0.22 mm over the die nodes
+    // next to the wrap's exit (measured), which leaves e^(-0.22 / 0.061) = 0.03 of it there;
+    // below 0.05 of the initial largest value.
+    use wearsim::solver::{IncrementalProblem, NonlinearProblem};
+    let mut c = config(ButGeometry::Corner, 0.5);
+    c.contact.discretization = ContactDiscretization::Mortar;
+    c.corner_elements = 32;
+    let mut but = build(&c).expect("builds");
+    let largest = |but: &wearsim::scenarios::bending_under_tension::BendingUnderTension| but.model.contacts()[but.layout.die_pair].states().iter().map(|s| s.interference).fold(0.0f64, f64::max);
+    let initial = largest(&but);
+    assert!(initial > 1e-4 && initial < 1e-3, "largest interference {initial} mm");
+    let m = &mut but.model;
+    let mut x = vec![0.0; m.size()];
+    m.begin_increment(0.0, &mut x).unwrap();
+    let mut r = vec![0.0; m.size()];
+    m.evaluate(&x, &mut r, false).unwrap();
+    assert!(r.iter().all(|v| *v == 0.0), "largest initial residual {}", r.iter().fold(0.0f64, |a, v| a.max(v.abs())));
+    but.run(|_, _, _| {}).expect("every increment converges");
+    assert!(largest(&but) < 0.05 * initial, "{} mm left", largest(&but));
+}

@@ -12,14 +12,20 @@ fn loaded() -> BendingUnderTensionFmu {
     loaded_with(&[])
 }
 
-/// `loaded`, with parameters set before initialization.
-fn loaded_with(params: &[(&str, f64)]) -> BendingUnderTensionFmu {
+/// A fresh instance with parameters set, initialized at t = 0.
+fn loaded_params(params: &[(&str, f64)]) -> BendingUnderTensionFmu {
     let mut fmu = BendingUnderTensionFmu::new(&resource(RESOURCE_FILE)).unwrap();
     for (name, v) in params {
         fmu.set(vr(&fmu, name), *v).unwrap();
     }
-    let (u, f) = (vr(&fmu, "tool_displacement"), vr(&fmu, "blank_holder_force"));
     fmu.initialize(0.0).unwrap();
+    fmu
+}
+
+/// `loaded`, with parameters set before initialization.
+fn loaded_with(params: &[(&str, f64)]) -> BendingUnderTensionFmu {
+    let mut fmu = loaded_params(params);
+    let (u, f) = (vr(&fmu, "tool_displacement"), vr(&fmu, "blank_holder_force"));
     let h = 0.01;
     let mut t = 0.0;
     for k in 1..=7 {
@@ -88,6 +94,60 @@ fn contact_discretization_parameter_selects_mortar_and_refuses_other_codes() {
     let mut fresh = BendingUnderTensionFmu::new(&resource(RESOURCE_FILE)).unwrap();
     let k = vr(&fresh, "contact_discretization");
     assert!(fresh.set(k, 2.0).is_err() && fresh.set(k, 0.5).is_err());
+}
+
+/// Steps of `h` from t = 0 with the blank holder force `bhf(t)` at each step's start and no
+/// pull, until `until`; every step must converge. Returns the instance.
+fn blank_holder_program(params: &[(&str, f64)], h: f64, until: f64, bhf: impl Fn(f64) -> f64, mut check: impl FnMut(usize, &BendingUnderTensionFmu)) -> BendingUnderTensionFmu {
+    let mut fmu = loaded_params(params);
+    let (u, f) = (vr(&fmu, "tool_displacement"), vr(&fmu, "blank_holder_force"));
+    let mut k = 0;
+    while fmu.time() < until - 1e-12 {
+        let t = fmu.time();
+        fmu.set(f, bhf(t)).unwrap();
+        fmu.set(u, 0.0).unwrap();
+        fmu.do_step(t, h).unwrap_or_else(|e| panic!("step {k} at t = {t}, blank holder force {} N: {e}", bhf(t)));
+        check(k, &fmu);
+        k += 1;
+    }
+    fmu
+}
+
+#[test]
+fn mortar_takes_the_reports_load_program_from_zero_blank_holder_force() {
+    // The report's load program as fmpy feeds it (examples/bending_under_tension_load_program.csv):
+    // the blank holder force ramps from 0 at t = 0 to 1507.7 N at 0.05 s, in steps of 1/300 s.
+    // The first step applies no load: it holds the initial state (no Newton iteration, no
+    // displacement). Then every step converges (before the initial interference was taken off,
+    // the first failed: 16 cutbacks) and the blank holder's contact force is the applied one
+    // within 0.1 % (issue).
+    let fmu = blank_holder_program(&[("contact_discretization", 1.0)], 1.0 / 300.0, 0.055, |t| 1507.7 * (t / 0.05).min(1.0), |k, fmu| {
+        if k == 0 {
+            assert_eq!(fmu.get(vr(fmu, "newton_iterations")), 0.0);
+            assert!(fmu.model().unwrap().state().displacement.iter().all(|d| *d == 0.0));
+        }
+    });
+    let bh = fmu.get(vr(&fmu, "blank_holder_normal_force"));
+    assert!((bh - 1507.7).abs() < 1e-3 * 1507.7, "blank holder force {bh}");
+}
+
+#[test]
+fn mortar_converges_under_the_first_newtons_of_a_press_cushion() {
+    // The press line's start (src/press_line/crank_press.rs defaults: 60 strokes/min, crank
+    // 25 mm, rod 100 mm, cushion 1500 N reached at 48 mm of ram travel; steps of 1/128 s): the
+    // blank holder force grows as the ram's travel, 1.2 N after the first step, 4.7 N after the
+    // second. Mortar met such forces with the strip pushed off the wrap's ends by the initial
+    // interference, and Newton cycled on the zero-pressure contacts of the flat (the second step
+    // failed). Every step converges, and the contact force is the applied one within 0.1 %.
+    let (r, l) = (0.025f64, 0.1f64);
+    let cushion = |t: f64| {
+        let phi = 2.0 * std::f64::consts::PI * t;
+        let x = r * (1.0 - phi.cos()) + l - (l * l - (r * phi.sin()).powi(2)).sqrt();
+        1500.0 * (x / 0.048).min(1.0)
+    };
+    let fmu = blank_holder_program(&[("contact_discretization", 1.0)], 1.0 / 128.0, 0.125, cushion, |_, _| {});
+    let (bh, applied) = (fmu.get(vr(&fmu, "blank_holder_normal_force")), cushion(fmu.time() - 1.0 / 128.0));
+    assert!(applied > 100.0 && (bh - applied).abs() < 1e-3 * applied, "blank holder force {bh} N for {applied} N");
 }
 
 /// Runs the first steps of `loaded_with` (blank holder force `bhf`, then the pull) until one

@@ -251,3 +251,33 @@ fn cooks_membrane_nearly_incompressible_q1p0_converges_on_coarse_mesh_and_q4_loc
     assert!((coarse - reference).abs() / reference < 0.02);
     assert!(q4 < 0.7 * reference);
 }
+
+#[test]
+fn an_interval_without_load_change_holds_the_state_and_a_pulse_inside_one_is_solved() {
+    // Rate independence: where no load or prescribed value changes, the committed state is the
+    // solution and the stepper takes it without a Newton iteration. A table that leaves its
+    // value and comes back to it inside the interval is a change (its kink is checked).
+    let mesh = distorted_patch();
+    let pulse = Amplitude::Table { points: vec![[0.0, 0.0], [1.0, 0.5], [1.5, 1.0], [2.0, 0.5], [3.0, 0.5], [4.0, 1.0]] };
+    let top: Vec<usize> = (0..mesh.nodes.len()).filter(|n| mesh.nodes[*n].y == 2.0).collect();
+    let bottom: Vec<usize> = (0..mesh.nodes.len()).filter(|n| mesh.nodes[*n].y == 0.0).collect();
+    let bcs = vec![
+        Dirichlet::fixed(&bottom, 0),
+        Dirichlet::fixed(&bottom, 1),
+        Dirichlet { nodes: top, component: 1, value: -2e-4, amplitude: pulse },
+    ];
+    let mut model = Model::new(mesh, J2Plasticity::default(), Formulation::MixedQ1P0, bcs, vec![], vec![]).unwrap();
+    let mut solver = NewtonSolver::new(NewtonSettings::default());
+    let mut stepper = Stepper::new(StepControl { initial_increment: 0.25, max_increment: 0.25, min_increment: 1e-3, ..Default::default() });
+    stepper.advance(&mut model, &mut solver, 1.0, |_, _| {}).unwrap();
+    assert!(model.loads_change(2.0), "the same value at 1 and 2, but the pulse between them");
+    let solved = stepper.advance(&mut model, &mut solver, 2.0, |_, _| {}).unwrap();
+    assert!(solved.len() == 4 && solved.iter().all(|r| r.newton.iterations > 0), "{solved:?}");
+    assert!(!model.loads_change(3.0), "constant on [2, 3]");
+    let before = model.state().clone();
+    let held = stepper.advance(&mut model, &mut solver, 3.0, |_, _| {}).unwrap();
+    assert!(held.len() == 1 && held[0].newton.iterations == 0 && held[0].increment == 1.0, "{held:?}");
+    assert_eq!(model.time(), 3.0);
+    assert!(model.state().displacement == before.displacement && model.state().history == before.history);
+    assert!(model.loads_change(3.5));
+}

@@ -29,6 +29,17 @@ use super::surface::NodeRef;
 /// Sparse gradient over node coordinates.
 type Gradient = Vec<(NodeRef, [f64; 2])>;
 
+/// Reference positions, displacements and committed displacements of a mortar segment's nodes,
+/// coordinate by coordinate.
+fn gather_coordinates(at: &impl Fn(NodeRef) -> NodeKinematics, nodes: &SegmentNodes) -> [[f64; MORTAR_COORDS]; 3] {
+    let (mut x, mut u, mut un) = ([0.0; MORTAR_COORDS], [0.0; MORTAR_COORDS], [0.0; MORTAR_COORDS]);
+    for (k, node) in nodes.iter().enumerate() {
+        let (xr, ud, uc) = at(*node);
+        (x[2 * k], x[2 * k + 1], u[2 * k], u[2 * k + 1], un[2 * k], un[2 * k + 1]) = (xr.x, xr.y, ud.x, ud.y, uc.x, uc.y);
+    }
+    [x, u, un]
+}
+
 fn add_to(g: &mut Gradient, node: NodeRef, v: [f64; 2]) {
     match g.iter_mut().find(|(n, _)| *n == node) {
         Some((_, w)) => {
@@ -201,23 +212,11 @@ impl ContactPair {
         ([self.slaves[s[0]].node, self.slaves[s[1]].node, self.slaves[s[2]].node, self.slaves[s[3]].node, c, d, c_prev, d_next], topology)
     }
 
-    pub(super) fn evaluate_mortar(&mut self, at: &impl Fn(NodeRef) -> NodeKinematics, with_tangent: bool, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
-        if self.slave_segments.is_empty() && !self.slaves.is_empty() {
-            return Err(FrictionError::InvalidParameter(format!("contact pair '{}': mortar contact needs the slave surface's segments", self.name)));
-        }
-        let n = self.slaves.len();
-        let mut s = std::mem::take(&mut self.mortar);
-        s.reset(n);
-        let gather = |nodes: &SegmentNodes| {
-            let (mut x, mut u, mut un) = ([0.0; MORTAR_COORDS], [0.0; MORTAR_COORDS], [0.0; MORTAR_COORDS]);
-            for (k, node) in nodes.iter().enumerate() {
-                let (xr, ud, uc) = at(*node);
-                (x[2 * k], x[2 * k + 1], u[2 * k], u[2 * k + 1], un[2 * k], un[2 * k + 1]) = (xr.x, xr.y, ud.x, ud.y, uc.x, uc.y);
-            }
-            (x, u, un)
-        };
+    /// Pass 1 of a mortar evaluation: each slave node's weighted gap, slip and overlap, summed
+    /// over the mortar segments of its support (plain f64), and the segment pairs that touch.
+    fn mortar_integrals(&self, at: &impl Fn(NodeRef) -> NodeKinematics, s: &mut MortarScratch) {
+        let gather = |nodes: &SegmentNodes| gather_coordinates(at, nodes);
         let radius = self.params.search_radius;
-        // Pass 1: the integrals, plain f64.
         for k in 0..self.slave_segments.len() {
             let [a, b] = self.slave_segments[k];
             let pos = |j: usize| {
@@ -229,7 +228,7 @@ impl ContactPair {
             for ci in 0..s.candidates.len() {
                 let m = s.candidates[ci];
                 let (nodes, topology) = self.segment_nodes(k, m);
-                let (x, u, un) = gather(&nodes);
+                let [x, u, un] = gather(&nodes);
                 let Some(r) = mortar_segment::<f64>(&x, &u, &un, &topology) else { continue };
                 let length = r.overlap[0] + r.overlap[1];
                 // Facing surface farther than the search radius: not this contact.
@@ -247,6 +246,31 @@ impl ContactPair {
                 s.pairs.push((k, m));
             }
         }
+    }
+
+    /// Each slave node's weighted gap g̃/A at the positions `at` (None where its support does
+    /// not overlap the master), for `ContactPair::take_initial_interference`.
+    pub(super) fn mortar_weighted_gaps(&mut self, at: &impl Fn(NodeRef) -> NodeKinematics) -> Result<Vec<Option<f64>>, FrictionError> {
+        if self.slave_segments.is_empty() {
+            return Err(FrictionError::InvalidParameter(format!("contact pair '{}': mortar contact needs the slave surface's segments", self.name)));
+        }
+        let mut s = std::mem::take(&mut self.mortar);
+        s.reset(self.slaves.len());
+        self.mortar_integrals(at, &mut s);
+        let gaps = self.slaves.iter().enumerate().map(|(j, slave)| (s.overlap[j] > 1e-9 * slave.area).then(|| s.gap[j] / slave.area)).collect();
+        self.mortar = s;
+        Ok(gaps)
+    }
+
+    pub(super) fn evaluate_mortar(&mut self, at: &impl Fn(NodeRef) -> NodeKinematics, with_tangent: bool, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
+        if self.slave_segments.is_empty() && !self.slaves.is_empty() {
+            return Err(FrictionError::InvalidParameter(format!("contact pair '{}': mortar contact needs the slave surface's segments", self.name)));
+        }
+        let n = self.slaves.len();
+        let mut s = std::mem::take(&mut self.mortar);
+        s.reset(n);
+        self.mortar_integrals(at, &mut s);
+        let gather = |nodes: &SegmentNodes| gather_coordinates(at, nodes);
 
         // Nodal pressures and the frictional return mapping at the slave nodes.
         let (eps_n, eps_t) = (self.params.penalty_normal, self.params.penalty_tangential);
@@ -256,7 +280,10 @@ impl ContactPair {
             let old = self.committed[j];
             let mut st = ContactPointState { reference: None, status: ContactStatus::Open, penetration: 0.0, t_n: 0.0, t_t: 0.0, mu: friction.mu(old.alpha), ..old };
             let area = self.slaves[j].area;
-            let weighted_gap = s.gap[j] / area;
+            let geometric = s.gap[j] / area;
+            let weighted_gap = geometric + old.interference;
+            // What is left of the initial interference: no more than the penetration now.
+            st.interference = old.interference.min((-geometric).max(0.0));
             // Touching (g̃ = 0) counts as closed so that the penalty stiffness is there from the start.
             // A node whose support overlaps the master only by round-off (a master node on its
             // support's end) is not in contact.
@@ -273,6 +300,7 @@ impl ContactPair {
                 st.alpha = fr.alpha;
                 st.mu = friction.mu(fr.alpha);
                 st.slip = old.slip + fr.gamma;
+                st.interference *= (-fr.gamma / area).exp();
                 st.work = old.work + st.t_t.abs() * fr.gamma;
                 let measure = self.params.wear_multiplier * t_n * fr.gamma;
                 st.wear_measure = old.wear_measure + measure;
@@ -296,7 +324,7 @@ impl ContactPair {
                 continue;
             }
             let (nodes, topology) = self.segment_nodes(k, m);
-            let (x, u, un) = gather(&nodes);
+            let [x, u, un] = gather(&nodes);
             let weights = [s.t_n[a], s.t_n[b], -s.t_t[a], -s.t_t[b]];
             let slave_free = nodes[..4].iter().any(|n| matches!(n, NodeRef::Mesh(_)));
             let master_free = nodes[4..].iter().any(|n| matches!(n, NodeRef::Mesh(_)));

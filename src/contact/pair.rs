@@ -149,6 +149,12 @@ pub struct ContactPointState {
     /// nodal tangent).
     #[serde(default)]
     pub direction: [f64; 2],
+    /// Mortar: penetration of the discretized surfaces in the model's initial state that is
+    /// not a load (`ContactPair::take_initial_interference`): taken off the weighted gap, never
+    /// more than the current penetration, and released as the surfaces slide, by the factor
+    /// e^(−γ/A) per slip increment γ over the tributary length A [mm].
+    #[serde(default)]
+    pub interference: f64,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -368,6 +374,15 @@ impl ContactPair {
     /// at(node)`, appended to `out`; the trial history is updated. Returns the round-off noise
     /// of the forces.
     pub fn evaluate(&mut self, at: impl Fn(NodeRef) -> NodeKinematics, with_tangent: bool, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
+        self.rebuild_search(&at);
+        match self.params.discretization {
+            ContactDiscretization::NodeToSegment => self.evaluate_node_to_segment(&at, with_tangent, out),
+            ContactDiscretization::Mortar => self.evaluate_mortar(&at, with_tangent, out),
+        }
+    }
+
+    /// The master segments' current ends and the search grid over them.
+    fn rebuild_search(&mut self, at: &impl Fn(NodeRef) -> NodeKinematics) {
         let pos = |n: NodeRef| {
             let (x, u, _) = at(n);
             x + u
@@ -376,10 +391,25 @@ impl ContactPair {
         self.ends.extend(self.master.segments.iter().map(|[a, b]| [pos(*a), pos(*b)]));
         let radius = self.params.search_radius;
         self.grid.rebuild(&self.ends, radius);
-        match self.params.discretization {
-            ContactDiscretization::NodeToSegment => self.evaluate_node_to_segment(&at, with_tangent, out),
-            ContactDiscretization::Mortar => self.evaluate_mortar(&at, with_tangent, out),
+    }
+
+    /// Mortar: records the penetration of each slave node's weighted gap at the positions `at`
+    /// (the model's initial state) as interference that is not a load. Discretized surfaces
+    /// that start in contact overlap by their interpolation error: a strip wrapped on the BUT
+    /// die overlaps it by 4e-4 mm at the ends of the wrap (docs/contact.md), which would press
+    /// with 400 MPa before any load. Node to segment: nothing to do (its nodes start on the
+    /// master).
+    pub fn take_initial_interference(&mut self, at: impl Fn(NodeRef) -> NodeKinematics) -> Result<(), FrictionError> {
+        if self.params.discretization != ContactDiscretization::Mortar || self.slaves.is_empty() {
+            return Ok(());
         }
+        self.rebuild_search(&at);
+        let gaps = self.mortar_weighted_gaps(&at)?;
+        for (st, g) in self.committed.iter_mut().zip(gaps) {
+            st.interference = g.map_or(0.0, |g| (-g).max(0.0));
+        }
+        self.trial.clone_from(&self.committed);
+        Ok(())
     }
 
     fn evaluate_node_to_segment(&mut self, at: &impl Fn(NodeRef) -> NodeKinematics, with_tangent: bool, out: &mut ContactBuffer) -> Result<f64, FrictionError> {

@@ -52,6 +52,11 @@ pub struct ModelState {
     /// the geometry as built.
     #[serde(default)]
     pub tool_nodes: Vec<Vec<[f64; 2]>>,
+    /// The loads and prescribed values the state is in equilibrium with (`Model::load_levels`;
+    /// all zero in the initial state). Empty in states of older versions: unknown, so the next
+    /// increment is solved.
+    #[serde(default)]
+    pub load_levels: Vec<f64>,
 }
 
 /// Stiffness of the spring that holds each free coordinate of a rigid tool to its committed
@@ -186,6 +191,8 @@ impl Model {
             max_penetration: 0.0,
             coupling_blocks: Vec::new(),
             tool_nodes: Vec::new(),
+            // The initial state carries no load.
+            load_levels: vec![0.0; dirichlet.len() + nodal_loads.len() + pressures.len()],
         };
         Ok(Model {
             tangent_values: vec![0.0; pattern.nnz()],
@@ -237,6 +244,31 @@ impl Model {
         Ok(())
     }
 
+    /// Every load and prescribed value at time `t`, in a fixed order: the prescribed
+    /// displacements, the nodal loads, the edge pressures, then per rigid tool its prescribed
+    /// translation and the forces on its free translations.
+    pub fn load_levels(&self, t: f64) -> Vec<f64> {
+        let mut levels: Vec<f64> = self.dirichlet.iter().map(|d| d.value * d.amplitude.at(t)).collect();
+        levels.extend(self.nodal_loads.iter().map(|l| l.value * l.amplitude.at(t)));
+        levels.extend(self.pressures.iter().map(|p| p.pressure * p.amplitude.at(t)));
+        for tool in &self.rigid_tools {
+            levels.extend(tool.displacement(t).iter());
+            levels.extend((0..tool.free.len()).filter(|k| matches!(tool.free[*k], FreeCoordinate::Translation { .. })).map(|k| tool.applied_load(k, t)));
+        }
+        levels
+    }
+
+    /// The time functions of all loads and prescribed values.
+    fn amplitudes(&self) -> impl Iterator<Item = &super::loads::Amplitude> {
+        let tools = self.rigid_tools.iter().flat_map(|t| {
+            std::iter::once(&t.motion.amplitude).chain(t.free.iter().filter_map(|c| match c {
+                FreeCoordinate::Translation { amplitude, .. } => Some(amplitude),
+                FreeCoordinate::Rotation { .. } => None,
+            }))
+        });
+        self.dirichlet.iter().map(|d| &d.amplitude).chain(self.nodal_loads.iter().map(|l| &l.amplitude)).chain(self.pressures.iter().map(|p| &p.amplitude)).chain(tools)
+    }
+
     /// Replaces the value and time function of prescribed displacement `i` (e.g. the inputs of a
     /// co-simulation step). Does not touch the committed state.
     pub fn set_dirichlet_drive(&mut self, i: usize, value: f64, amplitude: super::loads::Amplitude) -> Result<(), ProblemError> {
@@ -259,6 +291,9 @@ impl Model {
     /// Adds a rigid tool; returns its index for `NodeRef::Rigid`. Its free coordinates become
     /// dofs after all the existing ones, with the value 0 in the committed state.
     pub fn add_rigid_tool(&mut self, tool: RigidTool) -> usize {
+        // Its entries of `load_levels`, unloaded (the state it joins is the initial one).
+        let translations = tool.free.iter().filter(|c| matches!(c, FreeCoordinate::Translation { .. })).count();
+        self.committed.load_levels.extend(std::iter::repeat_n(0.0, 2 + translations));
         let dofs = self.dofs.push_free(tool.free.len());
         self.tool_dof_start.push(dofs.start);
         if !dofs.is_empty() {
@@ -328,6 +363,8 @@ impl Model {
             self.blocks.splice(at..at, reserved);
             self.rebuild_pattern();
         }
+        // Added to a model in its initial state: the trial positions are the initial ones.
+        pair.take_initial_interference(|n| self.trial_position(n)).map_err(|e| ProblemError::Other(format!("contact pair '{}': {e}", pair.name)))?;
         self.committed.contact.push((pair.states().to_vec(), pair.committed_lengths().to_vec()));
         self.contacts.push(pair);
         Ok(self.contacts.len() - 1)
@@ -848,7 +885,19 @@ impl IncrementalProblem for Model {
         }
         self.committed.tool_forces.clone_from(&self.trial_tool_forces);
         self.committed.max_penetration = self.trial_max_penetration;
+        self.committed.load_levels = self.load_levels(self.trial_time);
         self.prune_stale_couplings();
+    }
+
+    fn loads_change(&self, time: f64) -> bool {
+        let t0 = self.committed.time;
+        let level_changes = |t: f64| self.load_levels(t) != self.committed.load_levels;
+        level_changes(time) || self.amplitudes().any(|a| a.kinks_between(t0.min(time), t0.max(time)).any(level_changes))
+    }
+
+    fn hold(&mut self, time: f64) {
+        self.committed.time = time;
+        self.trial_time = time;
     }
 }
 

@@ -32,6 +32,16 @@ impl Amplitude {
         }
     }
 
+    /// The times strictly between t0 and t1 where a(t) changes slope (a table's points): with
+    /// the ends, where a piecewise linear function takes all its extreme values on [t0, t1].
+    pub fn kinks_between(&self, t0: f64, t1: f64) -> impl Iterator<Item = f64> + '_ {
+        let points: &[[f64; 2]] = match self {
+            Amplitude::Table { points } => points,
+            _ => &[],
+        };
+        points.iter().map(|p| p[0]).filter(move |t| *t > t0 && *t < t1)
+    }
+
     pub fn validate(&self) -> Result<(), String> {
         if let Amplitude::Table { points } = self {
             let ok = !points.is_empty()

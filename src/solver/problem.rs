@@ -61,4 +61,12 @@ pub trait IncrementalProblem: NonlinearProblem {
     fn begin_increment(&mut self, time: f64, x: &mut Vec<f64>) -> Result<(), ProblemError>;
     /// Makes the last evaluation, which the solver made at the converged `x`, the committed state.
     fn commit(&mut self, x: &[f64]);
+    /// Whether some load or prescribed value differs anywhere on [committed time, `time`]. The
+    /// problems solved here are rate independent, so over an interval where none does the
+    /// committed state stays the solution (`hold`). The default assumes that something changes.
+    fn loads_change(&self, _time: f64) -> bool {
+        true
+    }
+    /// Moves the committed state to `time` unchanged; called only where `loads_change` is false.
+    fn hold(&mut self, time: f64);
 }

@@ -94,6 +94,17 @@ impl Stepper {
                 return Err(SolverError::TooManyIncrements { time: problem.time(), limit: self.control.max_increments });
             }
             let t0 = problem.time();
+            // Nothing to solve where nothing is applied (the problems are rate independent): a
+            // converged state stays converged, and the stress-free initial one stays so, also
+            // where a mortar contact meets it with a small interference that nothing would hold
+            // the strip against without load (docs/contact.md).
+            if !problem.loads_change(t_end) {
+                problem.hold(t_end);
+                let rec = IncrementRecord { time: t_end, increment: t_end - t0, newton: NewtonReport::default(), cutbacks: 0 };
+                on_increment(problem, &rec);
+                records.push(rec);
+                break;
+            }
             let dt = self.increment.min(t_end - t0);
             let t1 = if t_end - (t0 + dt) <= eps { t_end } else { t0 + dt };
             let attempt = problem.begin_increment(t1, &mut x).map_err(SolverError::from).and_then(|_| newton.solve(problem, &mut x));
@@ -181,6 +192,9 @@ mod tests {
         }
         fn commit(&mut self, x: &[f64]) {
             (self.time, self.x) = (self.trial_time, x[0]);
+        }
+        fn hold(&mut self, time: f64) {
+            self.time = time;
         }
     }
 
