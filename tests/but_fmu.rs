@@ -77,17 +77,19 @@ fn serialized_state_continues_bit_for_bit_in_a_fresh_instance() {
 }
 
 #[test]
-fn contact_discretization_parameter_selects_mortar_and_refuses_other_codes() {
-    // Mortar through the FMU parameter: the blank holder's normal contact force equals the
-    // applied 1507.7 N within 0.1 % (equilibrium), F2 is in the node-to-segment run's range
-    // (within 2 %) but not bit-equal to it (the parameter took effect); codes other than 0 and 1
-    // are refused.
-    let nts = loaded();
-    let mortar = loaded_with(&[("contact_discretization", 1.0)]);
+fn contact_discretization_parameter_selects_the_contact_and_refuses_other_codes() {
+    // The contact through the FMU parameter (mortar is the default, 1; node to segment 0): the
+    // blank holder's normal contact force equals the applied 1507.7 N within 0.1 % with both
+    // (equilibrium), F2 of one is in the other's range (within 2 %) but not bit-equal to it (the
+    // parameter took effect); codes other than 0 and 1 are refused.
+    let nts = loaded_with(&[("contact_discretization", 0.0)]);
+    let mortar = loaded();
     let get = |f: &BendingUnderTensionFmu, name: &str| f.get(vr(f, name));
-    assert_eq!(get(&mortar, "contact_discretization"), 1.0);
-    let bh = get(&mortar, "blank_holder_normal_force");
-    assert!((bh - 1507.7).abs() < 1e-3 * 1507.7, "blank holder force {bh}");
+    assert_eq!((get(&mortar, "contact_discretization"), get(&nts, "contact_discretization")), (1.0, 0.0));
+    for f in [&mortar, &nts] {
+        let bh = get(f, "blank_holder_normal_force");
+        assert!((bh - 1507.7).abs() < 1e-3 * 1507.7, "blank holder force {bh}");
+    }
     let (fm, fn_) = (get(&mortar, "pulling_reaction"), get(&nts, "pulling_reaction"));
     println!("after 0.5 mm: F2 mortar {fm:.3} N, node to segment {fn_:.3} N");
     assert!((fm - fn_).abs() < 0.02 * fn_ && fm != fn_, "{fm} vs {fn_}");

@@ -192,14 +192,16 @@ ends 2 mm before the corner. tool_displacement pulls the leg's lower end down. b
 top as a uniform pressure, and the press guides that top (no horizontal motion).
 
 The tools are the slave sides, so the wear history lives on the die and the blank holder; the strip's surfaces are the masters.
-Contact is node-to-segment with a smoothed normal field. Friction follows mu(alpha) = mu0 + a1 alpha, with mu0 = 0.078 and
+Contact is segment-to-segment mortar (contact_discretization = 1, the default; 0 is the report's node-to-segment with a
+smoothed normal field), with the strip in 32 elements of 0.25 mm along the corner and the die in segments of 0.06 mm there:
+the mesh on which the largest die wear converges. Friction follows mu(alpha) = mu0 + a1 alpha, with mu0 = 0.078 and
 alpha the density of frictional work. The penalties are 1e6 / 1e4 N/mm^3 (1e15 / 1e13 Pa/m), not the report's 1e12 / 1e10: with
 mm coordinates, the report's values put a contact at a penetration near the round-off of the coordinates, and Newton's method
 no longer converges.
 
 pulling_reaction is the report's F2 and back_tension is the tension of the strip between the blank holder and the corner, i.e.
-the friction of the flat section (the report's F3 = 2 mu F_BH). In steady sliding with the defaults, F2 = 278.2 N against the
-capstan value 2 mu F_BH exp(mu pi/2) = 265.9 N, and the back tension is 233.5 N against F3 = 235.2 N. The difference in F2 is the
+the friction of the flat section (the report's F3 = 2 mu F_BH). In steady sliding with the defaults, F2 = 275.8 N against the
+capstan value 2 mu F_BH exp(mu pi/2) = 265.9 N, and the back tension is 233.9 N against F3 = 235.2 N. The difference in F2 is the
 bending of the strip. With geometry: straight in the resource file the strip is drawn straight through the flat section and
 pulling_reaction is F3.",
     load_program: "The report's program, examples/bending_under_tension_load_program.csv: blank_holder_force ramps to 1507.7 N over

@@ -48,7 +48,9 @@ pub struct BendingUnderTensionConfig {
     pub sheet_layers: usize,
     pub die_radius: f64,
     /// Elements of the sheet (and segments of the die) along the corner arc; their length at the
-    /// die surface, πR/2 / n, is the fine element length of the sheet near the corner.
+    /// die surface, πR/2 / n, is the fine element length of the sheet near the corner. Default
+    /// 32 (0.25 mm, twice the report's 16): the mesh on which the largest die wear converges
+    /// with mortar contact (docs/contact.md).
     pub corner_elements: usize,
     /// Mortar contact: segments of the die's corner arc per sheet element along it. The die's
     /// facets are chords of the arc that sag h²/8R below it (6 µm for the default 0.49 mm, 300
@@ -102,7 +104,7 @@ impl Default for BendingUnderTensionConfig {
             sheet_thickness: 1.0,
             sheet_layers: 3,
             die_radius: 5.0,
-            corner_elements: 16,
+            corner_elements: 32,
             die_segments_per_corner_element: 4,
             coarse_element_length: 1.8,
             leg_length: 5.0,
@@ -119,6 +121,8 @@ impl Default for BendingUnderTensionConfig {
             // above the round-off of coordinates of 100 mm: Newton then stalls on open/close and
             // stick/slip flips (measured: no increment of phase 1 converges). 1e6 / 1e5 keep the
             // report's ratio of 100 and penetrations below 1e-4 mm (1e-4 of the thickness).
+            // Mortar (segment to segment): the wear map converges with the mesh; node to
+            // segment, the report's method, is the option (docs/contact.md).
             contact: ContactParameters {
                 penalty_normal: 1e6,
                 penalty_tangential: 1e4,
@@ -126,7 +130,7 @@ impl Default for BendingUnderTensionConfig {
                 wear_coefficient: crate::contact::pair::TOOL_STEEL_K_OVER_H,
                 wear_multiplier: 1.0,
                 search_radius: 0.5,
-                discretization: ContactDiscretization::NodeToSegment,
+                discretization: ContactDiscretization::Mortar,
                 master_smoothing: false,
             },
             die_master_smoothing: true,

@@ -178,8 +178,8 @@ def test_tool_life_sweep_on_a_local_cluster_matches_the_cases_run_one_by_one():
 
 
 def test_bending_under_tension_hopeless_step_returns_discard_and_keeps_the_state():
-    # The report's penalty, 1e21 Pa/m: the blank holder force converges, the first step of pull
-    # cannot (its increments converge ever smaller until the step's iteration budget is spent).
+    # The report's penalty, 1e21 Pa/m: a step cannot converge (its increments converge ever
+    # smaller until the step's iteration budget is spent).
     # fmi2DoStep must return fmi2Discard with a logged reason and leave the instance as it was,
     # so that a master can restore, change the step and go on.
     from ctypes import byref
@@ -204,15 +204,19 @@ def test_bending_under_tension_hopeless_step_returns_discard_and_keeps_the_state
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
     t, h = 0.0, 0.01
-    for bhf in (753.85, 1507.7):
-        fmu.setReal([vr["blank_holder_force"]], [bhf])
-        fmu.doStep(t, h)
+    # Node to segment fails on the first step of pull, mortar (the default) already on the
+    # blank holder force: the contract is checked on the first step that fails.
+    for bhf, pull in ((753.85, 0.0), (1507.7, 0.0), (1507.7, 1e-4)):
+        fmu.setReal([vr["blank_holder_force"], vr["tool_displacement"]], [bhf, pull])
+        before = fmu.serializeFMUstate(fmu.getFMUstate())
+        try:
+            fmu.doStep(t, h)
+        except FMICallException as failure:
+            assert failure.status == 2  # fmi2Discard
+            break
         t += h
-    fmu.setReal([vr["tool_displacement"]], [1e-4])
-    before = fmu.serializeFMUstate(fmu.getFMUstate())
-    with pytest.raises(FMICallException) as failure:
-        fmu.doStep(t, h)
-    assert failure.value.status == 2  # fmi2Discard
+    else:
+        pytest.fail("every step converged")
     assert any(status == 2 and ("times in a row" in m or "Newton iterations, failed attempts included" in m) for status, m in messages), messages[-3:]
     assert fmu.serializeFMUstate(fmu.getFMUstate()) == before
     fmu.terminate()
