@@ -132,6 +132,40 @@ fn missing_or_broken_resources_fail_instantiation_with_the_path_in_the_log() {
 }
 
 #[test]
+fn the_same_step_discarded_twice_asks_the_master_to_terminate() {
+    // FMI 2.0 §4.2.3: after fmi2Discard a master asks fmi2GetBooleanStatus(fmi2Terminated).
+    // The slave is deterministic, so the same request (time, step, state and inputs) discarded
+    // a second time cannot succeed: it answers true then, and a master that retries a step as
+    // it was (fmpy's simulate) stops instead of retrying without end. A changed request (a
+    // smaller step) is tried as any, and a success clears the answer.
+    let log: Log = Mutex::new(Vec::new());
+    let cb = callbacks(&log);
+    let c = instantiate(&log, &cb);
+    let (frac, limit) = (vr_of("max_increment"), vr_of("max_increments_per_step"));
+    assert_eq!(fmi2SetReal(c, &frac, 1, &0.25), OK);
+    assert_eq!(fmi2SetInteger(c, &limit, 1, &2), OK);
+    assert_eq!(fmi2EnterInitializationMode(c), OK);
+    assert_eq!(fmi2ExitInitializationMode(c), OK);
+    let f = vr_of("blank_holder_force");
+    assert_eq!(fmi2SetReal(c, &f, 1, &200.0), OK);
+    let terminated = |c| {
+        let mut v = fmi2False;
+        assert_eq!(fmi2GetBooleanStatus(c, 3, &mut v), OK);
+        v
+    };
+    assert_eq!(fmi2DoStep(c, 0.0, 1.0, 1), DISCARD);
+    assert_eq!(terminated(c), fmi2False);
+    assert_eq!(fmi2DoStep(c, 0.0, 0.75, 1), DISCARD);
+    assert_eq!(terminated(c), fmi2False, "another step size is another request");
+    assert_eq!(fmi2DoStep(c, 0.0, 0.75, 1), DISCARD);
+    assert_eq!(terminated(c), fmi2True);
+    assert!(last_message(&log).contains("asks to terminate"), "{}", last_message(&log));
+    assert_eq!(fmi2DoStep(c, 0.0, 0.25, 1), OK);
+    assert_eq!(terminated(c), fmi2False);
+    fmi2FreeInstance(c);
+}
+
+#[test]
 fn a_step_that_cannot_finish_is_discarded_and_a_smaller_step_succeeds() {
     // max_increments_per_step = 2 with internal increments of at most 0.25: a step of 1 needs
     // 4 increments and is discarded with the instance unchanged; a step of 0.25 passes.

@@ -46,6 +46,13 @@ pub struct Instance {
     start_time: f64,
     stop_time: Option<f64>,
     last_step_status: Status,
+    /// The last discarded request: its communication point, its step and a hash of the slave's
+    /// state, inputs included.
+    discarded: Option<(f64, f64, u64)>,
+    /// The same request was discarded twice in a row. The slave is deterministic, so it cannot
+    /// succeed: fmi2GetBooleanStatus(fmi2Terminated) says so, and a master that retries a
+    /// discarded step as it was (fmpy does) stops instead of retrying without end.
+    terminate_requested: bool,
 }
 
 /// Saved FMU state (fmi2GetFMUstate): the state machine's state and the slave's bytes.
@@ -56,7 +63,7 @@ pub struct SavedState {
 
 impl Instance {
     pub fn new(name: &str, slave: Box<dyn Slave>, logger: Logger, debug_logging: bool) -> Self {
-        Instance { name: name.into(), state: FmiState::Instantiated, slave, logger, debug_logging, start_time: 0.0, stop_time: None, last_step_status: Status::Ok }
+        Instance { name: name.into(), state: FmiState::Instantiated, slave, logger, debug_logging, start_time: 0.0, stop_time: None, last_step_status: Status::Ok, discarded: None, terminate_requested: false }
     }
 
     pub fn log(&self, status: Status, category: &str, message: &str) {
@@ -133,6 +140,7 @@ impl Instance {
                 self.state = FmiState::Instantiated;
                 self.start_time = 0.0;
                 self.stop_time = None;
+                (self.discarded, self.terminate_requested) = (None, false);
                 Status::Ok
             }
             Err(e) => self.error(&format!("fmi2Reset: {e}")),
@@ -203,7 +211,11 @@ impl Instance {
                 return self.error(&format!("fmi2DoStep: step to {} beyond the stop time {stop}", t + h));
             }
         }
-        match self.slave.do_step(now, h) {
+        let result = self.slave.do_step(now, h);
+        if result.is_ok() {
+            (self.discarded, self.terminate_requested) = (None, false);
+        }
+        match result {
             Ok(()) => match self.slave.take_warning() {
                 Some(w) => {
                     self.log(Status::Warning, "logStatusWarning", &format!("fmi2DoStep from t = {now} with h = {h}: {w}"));
@@ -219,6 +231,12 @@ impl Instance {
                 // The slave is exactly as before: the master may retry with a smaller step.
                 self.log(Status::Discard, "logStatusDiscard", &format!("fmi2DoStep from t = {now} with h = {h}: {e}; state left as before the step"));
                 self.last_step_status = Status::Discard;
+                let request = (now, h, state_hash(&self.slave.serialize()));
+                self.terminate_requested = self.discarded == Some(request);
+                if self.terminate_requested {
+                    self.log(Status::Discard, "logStatusDiscard", "fmi2DoStep: the same step failed twice with the same state and inputs; it cannot succeed, so the slave asks to terminate (fmi2Terminated)");
+                }
+                self.discarded = Some(request);
                 Status::Discard
             }
         }
@@ -230,6 +248,11 @@ impl Instance {
 
     pub fn last_step_status(&self) -> Status {
         self.last_step_status
+    }
+
+    /// fmi2GetBooleanStatus(fmi2Terminated): whether the slave asks the master to stop.
+    pub fn terminate_requested(&self) -> bool {
+        self.terminate_requested
     }
 
     pub fn get_fmu_state(&self) -> Result<SavedState, Status> {
@@ -286,4 +309,12 @@ fn state_from_code(c: u8) -> Option<FmiState> {
     [FmiState::Instantiated, FmiState::InitializationMode, FmiState::StepComplete, FmiState::StepFailed, FmiState::StepCanceled, FmiState::Terminated, FmiState::Error]
         .into_iter()
         .find(|s| state_code(*s) == c)
+}
+
+/// A hash of a serialized slave state, to recognize a request that was discarded before.
+fn state_hash(bytes: &[u8]) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    bytes.hash(&mut h);
+    h.finish()
 }

@@ -511,9 +511,8 @@ pub extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, kind: fmi2StatusKind, v
             inst.log(Status::Error, "logStatusError", &format!("fmi2GetBooleanStatus: status kind {kind} is not available"));
             return Status::Error;
         }
-        // The slave never asks to terminate the simulation.
         // SAFETY: non-null output slot.
-        unsafe { *value = fmi2False };
+        unsafe { *value = if inst.terminate_requested() { fmi2True } else { fmi2False } };
         Status::Ok
     })
 }

@@ -28,6 +28,8 @@ CLI_RUNS = {
 }
 FIRST_OUTPUT = {"CrankPress.fmu": "tool_displacement", "ToolLife.fmu": "wear_per_stroke"}
 sys.path.insert(0, os.path.join(ROOT, "examples"))
+# ctypes callbacks handed to fmpy's logger proxy: they must outlive every FMU that may call them.
+_KEEP_ALIVE = []
 
 
 def test_fmus_were_built():
@@ -186,7 +188,7 @@ def test_bending_under_tension_hopeless_step_returns_discard_and_keeps_the_state
     from fmpy import extract, read_model_description
     from fmpy.fmi1 import FMICallException
     from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-    from fmpy.fmi2 import defaultCallbacks
+    from fmpy.fmi2 import defaultCallbacks, printLogMessage
     from fmpy.logging import addLoggerProxy
 
     md = read_model_description(BUT)
@@ -197,6 +199,10 @@ def test_bending_under_tension_hopeless_step_returns_discard_and_keeps_the_state
     callbacks.allocateMemory = defaultCallbacks.allocateMemory
     callbacks.freeMemory = defaultCallbacks.freeMemory
     addLoggerProxy(byref(callbacks))
+    # fmpy's proxy keeps the last logger it was given in a C global, which every FMU on fmpy's
+    # default callbacks calls afterwards: keep ours alive, and hand the proxy fmpy's printer back
+    # at the end (a later test's logged discard otherwise called a freed ctypes thunk: segfault).
+    _KEEP_ALIVE.append(callbacks)
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(BUT), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="but")
     fmu.instantiate(callbacks=callbacks, loggingOn=True)
     fmu.setReal([vr["penalty_normal"]], [1e21])
@@ -221,6 +227,20 @@ def test_bending_under_tension_hopeless_step_returns_discard_and_keeps_the_state
     assert fmu.serializeFMUstate(fmu.getFMUstate()) == before
     fmu.terminate()
     fmu.freeInstance()
+    restore = fmi2CallbackFunctions()
+    restore.logger = fmi2CallbackLoggerTYPE(printLogMessage)
+    addLoggerProxy(byref(restore))
+    _KEEP_ALIVE.append(restore)
+
+
+def test_fmpy_simulate_stops_at_a_step_that_cannot_succeed_instead_of_retrying_it():
+    # fmpy's simulate retries a discarded step as it was unless the FMU says fmi2Terminated.
+    # The sliding block limited to 2 increments of 0.01 s per step cannot do a step of 0.1 s
+    # once the load moves: the second identical attempt makes the FMU ask to terminate, and
+    # fmpy returns the result up to the last successful time (before: it never returned).
+    result = simulate_fmu(SLIDING_BLOCK, start_time=0.0, stop_time=2.0, output_interval=0.1, input=load_program(),
+                          start_values={"max_increment": 0.01, "max_increments_per_step": 2}, output=["normal_force"])
+    assert result["time"][-1] < 2.0 and result["time"][-1] == pytest.approx(0.1), result["time"]
 
 
 def test_bending_under_tension_second_stroke_through_fmi2_set_integer_wears_the_worn_die_again():
