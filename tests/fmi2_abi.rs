@@ -44,6 +44,17 @@ fn instantiate(log: &Log, cb: &fmi2CallbackFunctions) -> fmi2Component {
     fmi2Instantiate(name.as_ptr(), 1, guid().as_ptr(), resources_uri().as_ptr(), cb, 0, 0)
 }
 
+/// An initialized sliding block whose steps may take 2 internal increments of at most 0.25 s.
+fn limited_to_two_increments_of_a_quarter(log: &Log, cb: &fmi2CallbackFunctions) -> fmi2Component {
+    let c = instantiate(log, cb);
+    let (frac, limit) = (vr_of("max_increment"), vr_of("max_increments_per_step"));
+    assert_eq!(fmi2SetReal(c, &frac, 1, &0.25), OK);
+    assert_eq!(fmi2SetInteger(c, &limit, 1, &2), OK);
+    assert_eq!(fmi2EnterInitializationMode(c), OK);
+    assert_eq!(fmi2ExitInitializationMode(c), OK);
+    c
+}
+
 fn vr_of(name: &str) -> u32 {
     let json = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/sliding_block.json")).unwrap();
     let fmu = wearsim::cosim::sliding_block_fmu::SlidingBlockFmu::new(&json).unwrap();
@@ -140,12 +151,7 @@ fn the_same_step_discarded_twice_asks_the_master_to_terminate() {
     // smaller step) is tried as any, and a success clears the answer.
     let log: Log = Mutex::new(Vec::new());
     let cb = callbacks(&log);
-    let c = instantiate(&log, &cb);
-    let (frac, limit) = (vr_of("max_increment"), vr_of("max_increments_per_step"));
-    assert_eq!(fmi2SetReal(c, &frac, 1, &0.25), OK);
-    assert_eq!(fmi2SetInteger(c, &limit, 1, &2), OK);
-    assert_eq!(fmi2EnterInitializationMode(c), OK);
-    assert_eq!(fmi2ExitInitializationMode(c), OK);
+    let c = limited_to_two_increments_of_a_quarter(&log, &cb);
     let f = vr_of("blank_holder_force");
     assert_eq!(fmi2SetReal(c, &f, 1, &200.0), OK);
     let terminated = |c| {
@@ -171,12 +177,7 @@ fn a_step_that_cannot_finish_is_discarded_and_a_smaller_step_succeeds() {
     // 4 increments and is discarded with the instance unchanged; a step of 0.25 passes.
     let log: Log = Mutex::new(Vec::new());
     let cb = callbacks(&log);
-    let c = instantiate(&log, &cb);
-    let (frac, limit) = (vr_of("max_increment"), vr_of("max_increments_per_step"));
-    assert_eq!(fmi2SetReal(c, &frac, 1, &0.25), OK);
-    assert_eq!(fmi2SetInteger(c, &limit, 1, &2), OK);
-    assert_eq!(fmi2EnterInitializationMode(c), OK);
-    assert_eq!(fmi2ExitInitializationMode(c), OK);
+    let c = limited_to_two_increments_of_a_quarter(&log, &cb);
     let (f, pull_vr) = (vr_of("blank_holder_force"), vr_of("normal_force"));
     let mut before = vec![0u8; 0];
     let mut size = 0usize;
