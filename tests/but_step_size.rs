@@ -9,9 +9,12 @@ use common::{resource, vr};
 
 /// The report's run: the blank holder force ramps to 1507.7 N in 5 steps on [0, 0.05] s, then
 /// the strip is pulled 30 mm on [0.05, 1.05] s in `pull_steps` equal steps. Returns the pulling
-/// reaction, the largest die wear and the internal increments of the pull.
+/// reaction, the largest die wear and the internal increments of the pull. The stepping, not
+/// the contact, is under test: node to segment runs it in less than half the time of the
+/// mortar default, which passes it too (measured 2026-12-18: 92 s against 211 s for both runs).
 fn report_run(pull_steps: usize) -> (f64, f64, i64) {
     let mut fmu = BendingUnderTensionFmu::new(&resource(RESOURCE_FILE)).unwrap();
+    fmu.set(vr(&fmu, "contact_discretization"), 0.0).unwrap();
     let (u, f) = (vr(&fmu, "tool_displacement"), vr(&fmu, "blank_holder_force"));
     let increments = vr(&fmu, "increments");
     fmu.initialize(0.0).unwrap();
