@@ -289,6 +289,24 @@ impl ContactPair {
             .collect()
     }
 
+    /// The nodes of one of this pair's contributions with its master nodes moved `shift` nodes
+    /// along the master surface, the others kept: where that coupling will be once the
+    /// surfaces have slid so far against each other (what the model reserves in the sparsity
+    /// pattern ahead of the sliding). `false` if a master node's chain ends first.
+    pub fn shifted_along_master(&self, nodes: &[NodeRef], shift: isize, out: &mut Vec<NodeRef>) -> bool {
+        out.clear();
+        for n in nodes {
+            match self.master.node_along(*n, 0) {
+                None => out.push(*n),
+                Some(_) => match self.master.node_along(*n, shift) {
+                    Some(m) => out.push(m),
+                    None => return false,
+                },
+            }
+        }
+        true
+    }
+
     pub fn states(&self) -> &[ContactPointState] {
         &self.committed
     }

@@ -23,6 +23,9 @@ pub struct MasterSurface {
     pub segments: Vec<[NodeRef; 2]>,
     next: Vec<Option<usize>>,
     prev: Vec<Option<usize>>,
+    /// (start node, segment) and (end node, segment), sorted: walks along the chains.
+    by_start: Vec<(NodeRef, usize)>,
+    by_end: Vec<(NodeRef, usize)>,
 }
 
 impl MasterSurface {
@@ -31,6 +34,8 @@ impl MasterSurface {
         let (mut next, mut prev) = (vec![None; n], vec![None; n]);
         let mut by_start: Vec<(NodeRef, usize)> = segments.iter().enumerate().map(|(i, s)| (s[0], i)).collect();
         by_start.sort();
+        let mut by_end: Vec<(NodeRef, usize)> = segments.iter().enumerate().map(|(i, s)| (s[1], i)).collect();
+        by_end.sort();
         for (i, s) in segments.iter().enumerate() {
             if let Ok(k) = by_start.binary_search_by(|(node, _)| node.cmp(&s[1])) {
                 let j = by_start[k].1;
@@ -38,7 +43,21 @@ impl MasterSurface {
                 prev[j] = Some(i);
             }
         }
-        MasterSurface { segments, next, prev }
+        MasterSurface { segments, next, prev, by_start, by_end }
+    }
+
+    /// The node `shift` nodes further along its chain (back for a negative shift); `None` if
+    /// `node` is not on this surface or the chain ends before.
+    pub fn node_along(&self, node: NodeRef, shift: isize) -> Option<NodeRef> {
+        let find = |list: &[(NodeRef, usize)], n: NodeRef| list.binary_search_by(|(m, _)| m.cmp(&n)).ok().map(|k| list[k].1);
+        if shift == 0 {
+            return (find(&self.by_start, node).is_some() || find(&self.by_end, node).is_some()).then_some(node);
+        }
+        let mut n = node;
+        for _ in 0..shift.unsigned_abs() {
+            n = if shift > 0 { self.segments[find(&self.by_start, n)?][1] } else { self.segments[find(&self.by_end, n)?][0] };
+        }
+        Some(n)
     }
 
     pub fn next(&self, s: usize) -> Option<usize> {

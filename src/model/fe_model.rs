@@ -3,6 +3,8 @@
 //! Committed state (time, displacements, plastic and contact history) and trial state are kept
 //! apart: only `commit` changes the former, so an abandoned increment needs no undo.
 
+use std::collections::HashSet;
+
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
@@ -65,6 +67,10 @@ pub struct ModelState {
 /// below the Newton tolerance (1e-6 of forces of 1..100 N/mm), so equilibrium is unchanged.
 const FREE_COORDINATE_STIFFNESS: f64 = 1e-9;
 
+/// How far along the master surface, in nodes either way, the sparsity pattern reserves a
+/// contact coupling ahead of the sliding when it first appears (`Model::reservations`).
+const COUPLING_REACH: isize = 2;
+
 /// Buffers of `Model::append_free_coordinates`, reused from one contribution to the next.
 #[derive(Clone, Debug, Default)]
 struct FreeCoordinateScratch {
@@ -98,6 +104,10 @@ pub struct Model {
     pattern: SparsityPattern,
     pattern_version: u64,
     contact_buffer: ContactBuffer,
+    /// End of each contact pair's contributions in `contact_buffer`.
+    contact_pair_ends: Vec<usize>,
+    /// The dof sets of `committed.coupling_blocks`, to tell a reserved coupling from a new one.
+    coupling_set: HashSet<Vec<usize>>,
     free_scratch: FreeCoordinateScratch,
     /// Where each Jacobian entry of each contact contribution goes in `tangent_values`
     /// (`usize::MAX`: a constrained row or a rigid-tool coordinate), found once per evaluation
@@ -221,6 +231,8 @@ impl Model {
             tool_dof_start: Vec::new(),
             contacts: Vec::new(),
             contact_buffer: ContactBuffer::default(),
+            contact_pair_ends: Vec::new(),
+            coupling_set: HashSet::new(),
             free_scratch: FreeCoordinateScratch::default(),
             contact_positions: Vec::new(),
             contact_position_offsets: Vec::new(),
@@ -793,6 +805,7 @@ impl Model {
         let mut contacts = std::mem::take(&mut self.contacts);
         let mut noise_sq = 0.0;
         let mut result = Ok(());
+        self.contact_pair_ends.clear();
         for pair in contacts.iter_mut() {
             match pair.evaluate(|n| self.trial_position(n), with_tangent, &mut buffer) {
                 Ok(n) => noise_sq += n * n,
@@ -801,6 +814,7 @@ impl Model {
                     break;
                 }
             }
+            self.contact_pair_ends.push(buffer.len());
         }
         self.trial_max_penetration = contacts.iter().flat_map(|p| p.trial_states()).map(|s| s.penetration).fold(0.0, f64::max);
         self.contacts = contacts;
@@ -824,12 +838,20 @@ impl Model {
                 }
             }
             if with_tangent && !self.find_contact_positions(c, index) {
-                // Only the element's own couplings: blocks widened to the master nodes a few
-                // segments either way re-analyse the pattern less often but fill the LU more
-                // (BUT, 30 mm: 19.0 s as is; 2 segments 20.0 s, 4 23.4 s, 8 31.8 s, measured).
-                let cols = coupling_dofs(c);
-                self.blocks.push(self.coupling_block(&cols));
-                self.committed.coupling_blocks.push(cols);
+                // The coupling and its copies slid a few nodes along the master, each a block of
+                // its own (one block widened over all of them filled the LU more than it saved:
+                // node to segment, 30 mm, 19.0 s as is, 2 segments wider 20.0 s, 4 23.4 s).
+                // BUT, mortar, 30 mm: 1276 symbolic analyses and 99.7 s without the copies, 436
+                // and 93.1 s with a reach of 2, 311 and no faster with 3 (the LU fills more).
+                let pair = self.contact_pair_ends.partition_point(|end| *end <= index);
+                let mut reserved = Vec::new();
+                self.reservations(pair, c, &mut reserved);
+                for cols in reserved {
+                    if self.coupling_set.insert(cols.clone()) {
+                        self.blocks.push(self.coupling_block(&cols));
+                        self.committed.coupling_blocks.push(cols);
+                    }
+                }
                 grow = true;
             }
         }
@@ -913,16 +935,47 @@ impl Model {
         if self.committed.coupling_blocks.is_empty() {
             return;
         }
-        let used: std::collections::HashSet<Vec<usize>> = self.contact_buffer.iter().map(coupling_dofs).collect();
-        let kept = self.committed.coupling_blocks.iter().filter(|b| used.contains(*b)).count();
-        if 2 * kept >= self.committed.coupling_blocks.len() {
+        // What the converged contact would reserve afresh: the couplings of its contributions
+        // that needed blocks of their own, with their reach. Rebuilt once the pattern holds
+        // twice that (the contact has slid on), so that the LU does not fill with couplings
+        // left behind.
+        let mut fresh: Vec<Vec<usize>> = Vec::new();
+        let mut seen = HashSet::new();
+        let mut reserved = Vec::new();
+        for (index, c) in self.contact_buffer.iter().enumerate() {
+            if !self.coupling_set.contains(&coupling_dofs(c)) {
+                continue;
+            }
+            let pair = self.contact_pair_ends.partition_point(|end| *end <= index);
+            self.reservations(pair, c, &mut reserved);
+            fresh.extend(reserved.drain(..).filter(|cols| seen.insert(cols.clone())));
+        }
+        if self.committed.coupling_blocks.len() <= 2 * fresh.len().max(1) {
             return;
         }
         let current = self.committed.coupling_blocks.len();
-        let mut kept = std::mem::take(&mut self.committed.coupling_blocks);
-        kept.retain(|b| used.contains(b));
-        self.replace_coupling_blocks(current, &kept);
-        self.committed.coupling_blocks = kept;
+        self.replace_coupling_blocks(current, &fresh);
+        self.committed.coupling_blocks = fresh;
+    }
+
+    /// The coupling blocks reserved for contribution `c` of contact pair `pair`: its own dofs,
+    /// and those of the same contribution slid by up to `COUPLING_REACH` nodes either way along
+    /// the master surface. The sparsity pattern then grows, and the LU is analysed anew, once
+    /// per few segments of sliding instead of at every segment the contact reaches.
+    fn reservations(&self, pair: usize, c: &ContactContribution, out: &mut Vec<Vec<usize>>) {
+        out.clear();
+        out.push(coupling_dofs(c));
+        let Some(pair) = self.contacts.get(pair) else { return };
+        let mut nodes = Vec::with_capacity(c.nodes.len());
+        for shift in (-COUPLING_REACH..=COUPLING_REACH).filter(|s| *s != 0) {
+            if !pair.shifted_along_master(&c.nodes, shift, &mut nodes) {
+                continue;
+            }
+            let mut cols: Vec<usize> = nodes.iter().filter_map(|n| if let NodeRef::Mesh(i) = n { Some(*i) } else { None }).flat_map(|i| [2 * i, 2 * i + 1]).chain(c.generalized.iter().copied()).collect();
+            cols.sort_unstable();
+            cols.dedup();
+            out.push(cols);
+        }
     }
 
     /// Replaces the last `current` blocks (the contact couplings) by `couplings` and rebuilds the
@@ -932,6 +985,7 @@ impl Model {
         for cols in couplings {
             self.blocks.push(self.coupling_block(cols));
         }
+        self.coupling_set = couplings.iter().cloned().collect();
         self.rebuild_pattern();
     }
 
