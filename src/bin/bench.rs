@@ -764,7 +764,7 @@ fn mortar_kernel() {
         }
         println!("  {label:34} {:8.2} us  (checksum {sum:.6e})", t0.elapsed().as_secs_f64() * 1e6 / reps as f64);
     };
-    println!("mortar segment kinematics (2 Gauss points, Hermite master):");
+    println!("mortar segment kinematics (3 Gauss points, Hermite master):");
     time("f64", &mut || mortar_segment::<f64>(&x, &u, &un, &topology).map_or(0.0, |r| r.gap[0]));
     time("first order, 16 coordinates", &mut || {
         let ud: [Dual<MORTAR_COORDS>; MORTAR_COORDS] = std::array::from_fn(|i| Dual::variable(u[i], i));

@@ -68,12 +68,10 @@ pub struct Topology {
     pub slave_normals: Option<[[f64; 2]; 2]>,
 }
 
-/// Two-point Gauss–Legendre rule on [0, 1]: exact for the polynomial part of N_j·g of degree
-/// up to 3 (along a straight pair N_j·g is quadratic, so the contact patch test holds). The
-/// curvature of the Hermite curves adds smooth terms that the die's short segments (0.07 mm on
-/// R = 5 mm) leave small: against three points the BUT die wear moves by 1.6e-4 (L1) and F2 by
-/// less than 0.01 N/mm, and the contact evaluation takes 18 % less (`bench -- but-mesh`, 30 mm).
-const GAUSS: [(f64, f64); 2] = [(0.211_324_865_405_187_1, 0.5), (0.788_675_134_594_812_9, 0.5)];
+/// Three-point Gauss–Legendre rule on [0, 1]: exact for the polynomial part of N_j·g of degree
+/// up to 5 (the gap is linear along a straight pair, the normal field adds a smooth rational
+/// factor).
+const GAUSS: [(f64, f64); 3] = [(0.112_701_665_379_258_3, 5.0 / 18.0), (0.5, 8.0 / 18.0), (0.887_298_334_620_741_7, 5.0 / 18.0)];
 
 /// Integrals of one mortar segment for slave nodes [a, b].
 #[derive(Clone, Copy, Debug)]
