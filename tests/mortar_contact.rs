@@ -1,6 +1,7 @@
 //! Mortar (segment-to-segment) contact against closed forms: the contact patch test (Taylor &
 //! Papadopoulos 1991) on non-matching meshes, Hertz's elastic cylinder on a rigid flat, and
-//! Newton's quadratic rate with it.
+//! Newton's quadratic rate with it; and the sparsity pattern's couplings reserved ahead of a
+//! sliding contact.
 
 use nalgebra::Vector2;
 use wearsim::contact::{ContactDiscretization, ContactPair, ContactParameters, ContactStatus, FrictionLaw, MasterSurface, NodeRef, ProfilePiece, RigidMotion, RigidTool, SlaveNode};
@@ -145,4 +146,42 @@ fn hertz_cylinder_on_rigid_flat_pressure_follows_p0_sqrt_1_minus_x2_over_a2() {
     assert!(a > 8.0 * h, "the contact must span many elements (a = {a}, h = {h})");
     assert!(worst < 0.03, "pressure off Hertz by {:.2} % of p0", 100.0 * worst);
     assert!((half_width - a).abs() <= h, "contact edge {half_width} vs a = {a} (element {h})");
+}
+
+/// An elastic block (8 elements of 0.5 mm, its bottom the slave) pressed with 10 MPa on a long
+/// strip (40 elements of 0.5 mm, its top the master), then slid 4 mm over it with friction in 8
+/// increments of one master segment each. Returns the symbolic LU analyses of the run.
+fn sliding_block_symbolic_analyses() -> usize {
+    let mut mesh = Mesh::rectangle(Vector2::new(0.0, -1.0), 20.0, 1.0, 40, 1, Spacing::Uniform, Spacing::Uniform).unwrap();
+    let block = Mesh::rectangle(Vector2::new(6.0, 0.0), 4.0, 1.0, 8, 1, Spacing::Uniform, Spacing::Uniform).unwrap();
+    mesh.append(&block, "block_");
+    let bottom = mesh.node_sets["bottom"].clone();
+    let top = mesh.node_sets["block_top"].clone();
+    let slide = Dirichlet { nodes: top.clone(), component: 0, value: 4.0, amplitude: Amplitude::Table { points: vec![[0.0, 0.0], [1.0, 0.0], [2.0, 1.0]] } };
+    let bcs = vec![Dirichlet::fixed(&bottom, 0), Dirichlet::fixed(&bottom, 1), slide];
+    let press = Amplitude::Table { points: vec![[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]] };
+    let pressure = EdgePressure { edges: mesh.edge_sets["block_top"].clone(), pressure: 10.0, amplitude: press };
+    let (slaves, edges) = slave_surface(&mesh, "block_bottom");
+    let master = MasterSurface::new(mesh.edge_sets["top"].iter().map(|[a, b]| [NodeRef::Mesh(*a), NodeRef::Mesh(*b)]).collect());
+    let mut model = Model::new(mesh, elastic(), Formulation::MixedQ1P0, bcs, vec![], vec![pressure]).unwrap();
+    let params = ContactParameters { penalty_normal: 1e6, penalty_tangential: 1e4, friction: FrictionLaw { mu0: 0.1, ..Default::default() }, search_radius: 0.5, discretization: ContactDiscretization::Mortar, ..Default::default() };
+    let pair = ContactPair::new("block_on_strip", slaves, master, params, |n| model.node_position(n)).unwrap().with_slave_surface(&edges).unwrap();
+    model.add_contact(pair).unwrap();
+    let mut solver = NewtonSolver::new(NewtonSettings { residual_tolerance: 1e-9, ..Default::default() });
+    let control = StepControl { initial_increment: 0.125, max_increment: 0.125, min_increment: 1e-4, ..Default::default() };
+    let records = Stepper::new(control).advance(&mut model, &mut solver, 2.0, |_, _| {}).unwrap();
+    assert!(records.iter().all(|r| r.cutbacks == 0));
+    solver.lu.symbolic_count
+}
+
+#[test]
+fn a_sliding_contact_reserves_its_couplings_ahead_so_the_pattern_is_analysed_every_few_segments() {
+    // The block's couplings with the strip move by one master segment per increment.
+    // Each new coupling comes in with its copies slid two master nodes either way
+    // (`Model::reservations`), so the pattern changes less often than the couplings do: the whole
+    // run (pressing and sliding) takes 8 analyses with the reservation and 16 without it (reach
+    // 0, measured); the bound lies between.
+    let analyses = sliding_block_symbolic_analyses();
+    println!("symbolic analyses, pressing and 8 segments of sliding: {analyses}");
+    assert!(analyses <= 12, "{analyses} symbolic analyses for 8 segments of sliding");
 }

@@ -163,6 +163,20 @@ mod tests {
     }
 
     #[test]
+    fn node_along_walks_the_chain_both_ways_and_stops_at_its_ends() {
+        let (m, _) = chain(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [3.0, 0.0]]);
+        let n = |i: usize| NodeRef::Rigid { tool: 0, node: i };
+        assert_eq!(m.node_along(n(1), 2), Some(n(3)));
+        assert_eq!(m.node_along(n(3), -3), Some(n(0)));
+        assert_eq!(m.node_along(n(2), 0), Some(n(2)));
+        // Past an end of the open chain, and a node that is not on the surface.
+        assert_eq!(m.node_along(n(2), 2), None);
+        assert_eq!(m.node_along(n(0), -1), None);
+        assert_eq!(m.node_along(n(7), 0), None);
+        assert_eq!(m.node_along(n(7), 1), None);
+    }
+
+    #[test]
     fn neighbours_are_linked_through_shared_nodes() {
         let (m, _) = chain(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]);
         assert_eq!(m.next(0), Some(1));
