@@ -842,7 +842,8 @@ impl Model {
                 // its own (one block widened over all of them filled the LU more than it saved:
                 // node to segment, 30 mm, 19.0 s as is, 2 segments wider 20.0 s, 4 23.4 s).
                 // BUT, mortar, 30 mm: 1276 symbolic analyses and 99.7 s without the copies, 436
-                // and 93.1 s with a reach of 2, 311 and no faster with 3 (the LU fills more).
+                // and 93.1 s with a reach of 2, 311 and no faster with 3 (the LU fills more); at
+                // refinement 2 1676 against 912, and no faster (docs/verification.md).
                 let pair = self.contact_pair_ends.partition_point(|end| *end <= index);
                 let mut reserved = Vec::new();
                 self.reservations(pair, c, &mut reserved);
