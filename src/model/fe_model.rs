@@ -972,10 +972,7 @@ impl Model {
             if !pair.shifted_along_master(&c.nodes, shift, &mut nodes) {
                 continue;
             }
-            let mut cols: Vec<usize> = nodes.iter().filter_map(|n| if let NodeRef::Mesh(i) = n { Some(*i) } else { None }).flat_map(|i| [2 * i, 2 * i + 1]).chain(c.generalized.iter().copied()).collect();
-            cols.sort_unstable();
-            cols.dedup();
-            out.push(cols);
+            out.push(node_dofs(&nodes, &c.generalized));
         }
     }
 
@@ -1036,7 +1033,13 @@ impl PositionCache {
 /// The dofs a contact contribution couples, sorted and without repeats: its coupling block's
 /// columns.
 fn coupling_dofs(c: &ContactContribution) -> Vec<usize> {
-    let mut cols: Vec<usize> = (0..c.coordinates()).filter_map(|k| c.dof(k)).collect();
+    node_dofs(&c.nodes, &c.generalized)
+}
+
+/// The dofs of mesh nodes `nodes` (rigid-tool nodes have none) and the generalized dofs
+/// `generalized`, sorted and without repeats.
+fn node_dofs(nodes: &[NodeRef], generalized: &[usize]) -> Vec<usize> {
+    let mut cols: Vec<usize> = nodes.iter().filter_map(|n| if let NodeRef::Mesh(i) = n { Some(*i) } else { None }).flat_map(|i| [2 * i, 2 * i + 1]).chain(generalized.iter().copied()).collect();
     cols.sort_unstable();
     cols.dedup();
     cols
