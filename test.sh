@@ -5,6 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 source ./scripts_env.sh
-./build_fmu.sh
+# --all-targets: the packager's release build is the tests' build too (build_fmu.sh).
+./build_fmu.sh --all-targets
 cargo test --release --all-targets 2>&1
 .venv/bin/python -m pytest -q tests/python
