@@ -1,7 +1,8 @@
 //! The BendingUnderTension slave (the FMU's safe layer below the C ABI): bad inputs leave the
 //! state exactly as it was, and a serialized state continues bit for bit in a fresh instance.
 
-use wearsim::cosim::bending_under_tension_fmu::{BendingUnderTensionFmu, RESOURCE_FILE};
+use wearsim::cosim::bending_under_tension_fmu::{BendingUnderTensionFmu, BendingUnderTensionScenario, RESOURCE_FILE};
+use wearsim::cosim::scenario_fmu::FmuScenario;
 use wearsim::cosim::Slave;
 
 mod common;
@@ -174,32 +175,33 @@ fn first_failure(params: &[(&str, f64)], bhf: f64) -> String {
     panic!("every step converged");
 }
 
-/// Whether `e` is the step's iteration budget running out: 16 x 25 iterations for a step of one
-/// increment, checked after each attempt, so at most one attempt (25 iterations) beyond it.
-fn gave_up_on_the_budget(e: &str) -> bool {
-    let spent = e.split("after ").nth(1).and_then(|r| r.split(' ').next()).and_then(|n| n.parse::<usize>().ok());
-    e.contains("Newton iterations, failed attempts included") && spent.is_some_and(|n| (400..=425).contains(&n))
+/// Whether `e` is one increment failing `MAX_CUTBACKS_IN_ROW` (4) times in a row, the BUT's
+/// bound that stops a hopeless step.
+fn gave_up_after_cutbacks(e: &str) -> bool {
+    let limit = <BendingUnderTensionScenario as FmuScenario>::MAX_CUTBACKS_IN_ROW;
+    e.contains(&format!("failed {limit} times in a row"))
 }
 
 #[test]
 fn the_reports_penalty_1e21_is_discarded_after_bounded_work() {
     // The report's 1e21 Pa/m (1e12 N/mm³): the blank holder force still converges, the pull does
-    // not. Without the bounds the step went on for 10,000 increments (730 s); now the pull's
-    // first step stops on its iteration budget (16 x 25), after increments that converged ever
-    // smaller (1.6 s here), or on 16 failed attempts in a row, whichever comes first.
+    // not. Without any bound the step went on for 10,000 increments (730 s); with a budget of
+    // 16 x 25 iterations it stopped after 1812 evaluations (25 s), its failed attempts
+    // backtracking 4 times per iteration. Now the pull's first increment fails 4 times in a row
+    // (measured: 327 evaluations).
     let e = first_failure(&[("penalty_normal", 1e21)], 1507.7);
     println!("{e}");
-    let cutbacks = format!("failed {} times in a row", wearsim::cosim::scenario_fmu::MAX_CUTBACKS_IN_ROW);
-    assert!(e.contains(&cutbacks) || gave_up_on_the_budget(&e), "{e}");
+    assert!(gave_up_after_cutbacks(&e), "{e}");
 }
 
 #[test]
 fn a_blank_holder_force_of_1e7_n_is_discarded_after_bounded_work() {
-    // 1e7 N on the 1 mm wide strip crushes it: increments converge, ever smaller, until the
-    // step's iteration budget (16 x 25 iterations per increment it spans) is spent.
+    // 1e7 N on the 1 mm wide strip crushes it: the first increment fails in ever smaller
+    // attempts (before the bound, 7 times in a row, then increments of 1/128 converged and
+    // failed again until 456 evaluations were spent). Now it fails 4 times in a row (104).
     let e = first_failure(&[], 1e7);
     println!("{e}");
-    assert!(gave_up_on_the_budget(&e), "{e}");
+    assert!(gave_up_after_cutbacks(&e), "{e}");
 }
 
 /// Every output's value, in value-reference order.

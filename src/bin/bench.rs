@@ -674,6 +674,43 @@ fn but_strokes(args: &[String]) {
     println!("wrote docs/figures/but_worn_die_strokes.csv and .png");
 }
 
+/// `but-hopeless`: the two steps of the BUT FMU that cannot succeed (the report's 1e21 Pa/m
+/// penalty; a blank holder force of 1e7 N), each after the load program's steps that converge
+/// before it: the failing doStep's wall time, its residual evaluations and its message, against
+/// a normal step of the report's program.
+fn but_hopeless() {
+    use wearsim::cosim::bending_under_tension_fmu::BendingUnderTensionFmu;
+    use wearsim::cosim::Slave;
+    let resource = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/bending_under_tension.json")).expect("resource");
+    for (label, params, bhf) in [("penalty_normal = 1e21 Pa/m", vec![("penalty_normal", 1e21)], 1507.7), ("blank_holder_force = 1e7 N", vec![], 1e7), ("the report's program (normal steps)", vec![], 1507.7)] {
+        let mut fmu = BendingUnderTensionFmu::new(&resource).expect("fmu");
+        let vr = |fmu: &BendingUnderTensionFmu, name: &str| fmu.table().iter().find(|v| v.name == name).expect("variable").value_reference;
+        for (name, v) in &params {
+            fmu.set(vr(&fmu, name), *v).expect("parameter");
+        }
+        fmu.initialize(0.0).expect("init");
+        let (u, f) = (vr(&fmu, "tool_displacement"), vr(&fmu, "blank_holder_force"));
+        let mut normal = Vec::new();
+        for k in 1..=7 {
+            fmu.set(f, bhf * (k as f64 / 2.0).min(1.0)).expect("force");
+            fmu.set(u, 1e-4 * (k as f64 - 2.0).max(0.0)).expect("pull");
+            let (t, evaluations) = (fmu.time(), fmu.solver_timings().evaluations);
+            let t0 = Instant::now();
+            let result = fmu.do_step(t, 0.01);
+            let (wall, spent) = (t0.elapsed().as_secs_f64(), fmu.solver_timings().evaluations - evaluations);
+            match result {
+                Ok(()) => normal.push((wall, spent)),
+                Err(e) => {
+                    println!("{label}: step {k} discarded after {wall:.2} s and {spent} residual evaluations: {e}");
+                    break;
+                }
+            }
+        }
+        let (w, e) = normal.iter().fold((0.0f64, 0usize), |(w, e), s| (w.max(s.0), e.max(s.1)));
+        println!("  {label}: {} converged steps before, the slowest {w:.2} s and {e} evaluations", normal.len());
+    }
+}
+
 /// The value of a `key=value` word of the command line, parsed (a bad value stops the benchmark
 /// with what the key takes).
 fn keyed<T: std::str::FromStr>(arg: &str, key: &str, what: &str) -> Option<T> {
@@ -697,6 +734,9 @@ fn main() {
     }
     if let Some(k) = which.iter().position(|w| w == "but-mesh") {
         but_mesh(&which[k + 1..]);
+    }
+    if which.iter().any(|w| w == "but-hopeless") {
+        but_hopeless();
     }
     if let Some(k) = which.iter().position(|w| w == "but-strokes") {
         but_strokes(&which[k + 1..]);

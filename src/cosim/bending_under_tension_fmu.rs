@@ -60,6 +60,15 @@ impl FmuScenario for BendingUnderTensionScenario {
     const RESOURCE_FILE: &'static str = RESOURCE_FILE;
     const NOTES: &'static RigNotes = &REFERENCE_NOTES;
     const STROKES: bool = true;
+    /// Steps of the report's kind take up to 311 evaluations (a step of the process window's
+    /// sweep, 122 iterations) and never more than one cutback in a row (measured 2026-12-18 over
+    /// tests/but_fmu.rs, strokes.rs and process_window.rs).
+    const EVALUATIONS_PER_INCREMENT: usize = 1000;
+    /// Four failed attempts in a row (the increment down to 1/8) stop a step: the two hopeless
+    /// cases of tests/but_fmu.rs fail their first increment 7 times in a row before attempts of
+    /// 1/128 converge, then fail again; under the default bounds they spent 456 and 1812
+    /// evaluations (12 and 25 s) before giving up.
+    const MAX_CUTBACKS_IN_ROW: usize = 4;
     /// The report's increment, 0.1 mm of pull: 30 steps of 1 mm then give the answers of 300
     /// of 0.1 mm (F2 0.05 %, largest die wear 3.1 % apart without the bound, measured).
     const MAX_TRAVEL_INCREMENT: f64 = 1e-4;

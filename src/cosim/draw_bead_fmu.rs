@@ -63,9 +63,10 @@ impl FmuScenario for DrawBeadScenario {
     const RESOURCE_FILE: &'static str = RESOURCE_FILE;
     const NOTES: &'static RigNotes = &REFERENCE_NOTES;
     /// A step of the report's phase 1 (0.32 mm of roller travel) takes 20 to 40 internal
-    /// increments of about 10 iterations (docs/draw_bead.md): 400 iterations, the bound of the
-    /// other rigs, stops it (measured: steps 10 to 25 discarded).
-    const WORK_PER_INCREMENT: usize = 80;
+    /// increments of about 10 iterations (docs/draw_bead.md): 400 iterations stopped it
+    /// (measured: steps 10 to 25 discarded). Its bound was 80 × 25 iterations; this is that
+    /// with four evaluations per iteration (the short runs of tests/draw_bead_fmu.rs take 1.3).
+    const EVALUATIONS_PER_INCREMENT: usize = 8000;
     const STROKES: bool = true;
     const INPUTS: &'static [InputDecl] = &[
         InputDecl { name: "tool_displacement", kind: InputKind::Displacement, description: "draw of the strip's right end (+x), the stroke" },

@@ -40,8 +40,10 @@ pub struct RigNotes {
 pub struct ReferenceInfo<'a> {
     pub page: PageInfo<'a>,
     pub notes: &'a RigNotes,
-    /// The rig's bound on a step's work (`FmuScenario::WORK_PER_INCREMENT`).
-    pub work_per_increment: usize,
+    /// The rig's bound on a step's work (`FmuScenario::EVALUATIONS_PER_INCREMENT`).
+    pub evaluations_per_increment: usize,
+    /// Failed attempts in a row before a step gives up (`FmuScenario::MAX_CUTBACKS_IN_ROW`).
+    pub max_cutbacks_in_row: usize,
     /// Default K_over_H [1/Pa] (from the resource file).
     pub k_over_h: f64,
     /// The rig runs strokes on worn tools (`FmuScenario::STROKES`).
@@ -360,7 +362,7 @@ pub fn fmu_reference_html<B: Clone>(info: &ReferenceInfo<'_>, vars: &VariableTab
     }
 
     h.el("h2", &[("id", "stepping")], "What a step does")?;
-    h.paragraphs(&common(info.work_per_increment))?;
+    h.paragraphs(&common(info.evaluations_per_increment, info.max_cutbacks_in_row))?;
 
     page_end(h, vars)
 }
@@ -400,10 +402,8 @@ one simulated stroke well below a micrometre (docs/conventions.md), or the worn 
 and the wear map oscillates.";
 
 /// What every wearsim FMU does in a step (the scenario FMU layer, `scenario_fmu`).
-fn common(work_per_increment: usize) -> String {
-    use super::scenario_fmu::MAX_CUTBACKS_IN_ROW;
-    let newton_limit = crate::solver::NewtonSettings::default().max_iterations;
-    let smallest = 1u64 << (MAX_CUTBACKS_IN_ROW - 1);
+fn common(evaluations_per_increment: usize, max_cutbacks_in_row: usize) -> String {
+    let smallest = 1u64 << (max_cutbacks_in_row - 1);
     format!("
 Units at the FMU boundary are SI (m, N, Pa, J, s); lengths display in mm. Inside, the solver works in mm, N and MPa per unit
 out-of-plane thickness, and the parameter width (default 1 mm) turns those forces into newtons, so with the default the forces
@@ -414,9 +414,9 @@ values set before this call (a master such as fmpy sets inputs at the start of a
 communication step). The step is solved by Newton's method over adaptive internal increments (at most max_increment of time each,
 and within max_travel_increment of every displacement input's change where that is set, so that communication steps coarser than
 that give the answers of steps of that size; halved on failure). A step that cannot be completed returns fmi2Discard, logs why, and leaves the instance exactly as before the
-step, so the master may retry with a smaller step. It gives up after a bounded amount of work: when one increment fails {MAX_CUTBACKS_IN_ROW} times
-in a row (the last attempt at 1/{smallest} of its size), when it has spent {work_per_increment} times the Newton iteration limit ({newton_limit}) per largest internal increment it spans,
-failed attempts included, or when it would need more than max_increments_per_step increments. newton_iterations, increments and
+step, so the master may retry with a smaller step. It gives up after a bounded amount of work: when one increment fails {max_cutbacks_in_row} times
+in a row (the last attempt at 1/{smallest} of its size), when it has spent {evaluations_per_increment} residual evaluations (each an assembly of the model, the line search's trials included)
+per largest internal increment it spans, failed attempts included, or when it would need more than max_increments_per_step increments. newton_iterations, increments and
 converged report on the last step.
 
 Parameters are fixed: set them before fmi2ExitInitializationMode. The model is built from resources/ and the parameters at

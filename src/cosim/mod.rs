@@ -152,7 +152,8 @@ fn scenario_reference<S: scenario_fmu::FmuScenario>(kind: &FmuKind, resource_jso
     let info = fmu_reference::ReferenceInfo {
         page: page_info(kind, &guid),
         notes: S::NOTES,
-        work_per_increment: S::WORK_PER_INCREMENT,
+        evaluations_per_increment: S::EVALUATIONS_PER_INCREMENT,
+        max_cutbacks_in_row: S::MAX_CUTBACKS_IN_ROW,
         k_over_h: scenario_fmu::Parameters::from_config::<S>(&config).k_over_h,
         strokes: S::STROKES,
     };

@@ -22,14 +22,16 @@ use crate::model::{Model, ModelState};
 use crate::solver::{NewtonSettings, NewtonSolver, StepControl, Stepper};
 
 /// Failed attempts in a row (the increment halved after each, the last at 1/32768 of the first)
-/// before a step gives up. The sliding block's first increment of sliding needs more than 10
-/// (measured: with 10 that run fails, with 12 it passes).
+/// before a step gives up, unless the rig sets its own (`FmuScenario::MAX_CUTBACKS_IN_ROW`). The
+/// sliding block's first increment of sliding needs more than 10 (measured: with 10 that run
+/// fails, with 12 it passes; 11 cutbacks in a row in `wearsim run sliding-block`).
 pub const MAX_CUTBACKS_IN_ROW: usize = 16;
-/// Newton iterations a step may spend per increment of max_increment it spans, in units of the
-/// Newton iteration limit, failed attempts included: a normal increment takes 5 to 15 (BUT), so
-/// a step gives up after about 16 attempts' worth instead of running on (a 1e21 Pa/m penalty
-/// converged in ever smaller increments for 730 s before this bound).
-pub const WORK_PER_INCREMENT: usize = 16;
+/// Residual evaluations (assemblies, the line search's included) a step may spend per
+/// increment of max_increment it spans, failed attempts included: a step gives up after a
+/// bounded multiple of a normal step's work instead of running on (a 1e21 Pa/m penalty
+/// converged in ever smaller increments for 730 s before there was a bound). The sliding
+/// block's first step of sliding takes 1062 (222 iterations, 11 cutbacks in a row, measured).
+pub const EVALUATIONS_PER_INCREMENT: usize = 2000;
 
 /// What an input is, which sets its unit and its conversion to solver units.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -85,9 +87,11 @@ pub trait FmuScenario: 'static {
     const NOTES: &'static super::fmu_reference::RigNotes;
     /// The rig's inputs, in value-reference order.
     const INPUTS: &'static [InputDecl];
-    /// Newton iterations a step may spend per increment of max_increment it spans, in units of
-    /// the Newton iteration limit (see `WORK_PER_INCREMENT`, the default).
-    const WORK_PER_INCREMENT: usize = WORK_PER_INCREMENT;
+    /// Residual evaluations a step may spend per increment of max_increment it spans (see
+    /// `EVALUATIONS_PER_INCREMENT`, the default).
+    const EVALUATIONS_PER_INCREMENT: usize = EVALUATIONS_PER_INCREMENT;
+    /// Failed attempts in a row before a step gives up (see `MAX_CUTBACKS_IN_ROW`, the default).
+    const MAX_CUTBACKS_IN_ROW: usize = MAX_CUTBACKS_IN_ROW;
     /// Default of the parameter `max_travel_increment` [m]: the largest change of a displacement
     /// input per internal increment (0: none). Friction, wear and plasticity are path
     /// dependent, so a bound in the tool's travel makes communication steps coarser than it give
@@ -539,6 +543,11 @@ impl<S: FmuScenario> ScenarioFmu<S> {
         self.sim.as_ref().map(S::model)
     }
 
+    /// The solver's work so far (iterations, residual evaluations, time), for the benchmark.
+    pub fn solver_timings(&self) -> crate::solver::SolverTimings {
+        self.solver.timings
+    }
+
     fn build(&mut self) -> Result<(), String> {
         (self.sim, self.solver) = self.fresh_sim().map(|(sim, solver)| (Some(sim), solver))?;
         self.lines = self.sim.as_ref().filter(|_| S::STROKES).map(|sim| ThicknessLines::new(S::model(sim), S::workpiece_elements(sim)));
@@ -678,14 +687,14 @@ impl<S: FmuScenario> Slave for ScenarioFmu<S> {
         // those too, not only after the default 4.
         // A step that cannot succeed gives up after a bounded multiple of a normal step's work.
         let nominal = (h / max).ceil().min(1e9) as usize;
-        let max_iterations = nominal.max(1).saturating_mul(S::WORK_PER_INCREMENT * self.solver.settings.max_iterations);
+        let max_evaluations = nominal.max(1).saturating_mul(S::EVALUATIONS_PER_INCREMENT);
         let control = StepControl {
             initial_increment: last.min(max),
             max_increment: max,
             min_increment: h * 1e-7,
             max_increments,
-            max_iterations,
-            max_cutbacks_in_row: MAX_CUTBACKS_IN_ROW,
+            max_evaluations,
+            max_cutbacks_in_row: S::MAX_CUTBACKS_IN_ROW,
             easy_iterations: 10,
             ..Default::default()
         };

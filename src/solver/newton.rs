@@ -78,8 +78,8 @@ pub enum SolverError {
     StepTooSmall { time: f64, dt: f64, last: Box<SolverError> },
     #[error("increment at time {time} failed {cutbacks} times in a row, down to {dt:e} (last failure: {last})")]
     TooManyCutbacks { time: f64, cutbacks: usize, dt: f64, last: Box<SolverError> },
-    #[error("gave up at time {time} on the way to {target} after {iterations} Newton iterations, failed attempts included ({})", last_failure(.last))]
-    WorkLimit { time: f64, target: f64, iterations: usize, last: Option<Box<SolverError>> },
+    #[error("gave up at time {time} on the way to {target} after {evaluations} residual evaluations ({iterations} Newton iterations), failed attempts included ({})", last_failure(.last))]
+    WorkLimit { time: f64, target: f64, evaluations: usize, iterations: usize, last: Option<Box<SolverError>> },
     #[error("more than {limit} increments needed (stopped at time {time}); use smaller steps")]
     TooManyIncrements { time: f64, limit: usize },
     #[error("invalid solver settings: {0}")]

@@ -18,16 +18,19 @@ pub struct StepControl {
     pub cutback: f64,
     /// Bound on the committed increments of one `advance` call (work per call is bounded).
     pub max_increments: usize,
-    /// Bound on the Newton iterations of one `advance` call, failed attempts included: what
-    /// makes a call that cannot succeed give up after a bounded amount of work.
-    pub max_iterations: usize,
+    /// Bound on the residual evaluations of one `advance` call (each an assembly; the line
+    /// search's trials and failed attempts included): what makes a call that cannot succeed give
+    /// up after a bounded amount of work. Evaluations, not Newton iterations, because a failing
+    /// attempt backtracks in most of its iterations (measured on the BUT with a 1e21 Pa/m
+    /// penalty: 4.3 evaluations per iteration, against 1.1 in a converging one).
+    pub max_evaluations: usize,
     /// Failed attempts in a row (each halving the increment) before the increment is given up.
     pub max_cutbacks_in_row: usize,
 }
 
 impl Default for StepControl {
     fn default() -> Self {
-        StepControl { initial_increment: 0.1, min_increment: 1e-6, max_increment: 0.1, growth: 1.5, easy_iterations: 4, cutback: 0.5, max_increments: usize::MAX, max_iterations: usize::MAX, max_cutbacks_in_row: usize::MAX }
+        StepControl { initial_increment: 0.1, min_increment: 1e-6, max_increment: 0.1, growth: 1.5, easy_iterations: 4, cutback: 0.5, max_increments: usize::MAX, max_evaluations: usize::MAX, max_cutbacks_in_row: usize::MAX }
     }
 }
 
@@ -41,7 +44,7 @@ impl StepControl {
             && self.cutback > 0.0
             && self.cutback < 1.0
             && self.max_increments >= 1
-            && self.max_iterations >= 1
+            && self.max_evaluations >= 1
             && self.max_cutbacks_in_row >= 1;
         if ok {
             Ok(())
@@ -86,7 +89,7 @@ impl Stepper {
         let mut records = Vec::new();
         let mut x = Vec::new();
         let mut cutbacks = 0;
-        let iterations_before = newton.timings.iterations;
+        let (iterations_before, evaluations_before) = (newton.timings.iterations, newton.timings.evaluations);
         // Relative slack so that round-off does not leave a sliver increment at the end.
         let eps = 1e-12 * t_end.abs().max(1.0);
         while problem.time() < t_end - eps {
@@ -111,7 +114,6 @@ impl Stepper {
             match attempt {
                 Ok(report) => {
                     problem.commit(&x);
-                    let spent = newton.timings.iterations - iterations_before;
                     let rec = IncrementRecord { time: t1, increment: t1 - t0, newton: report, cutbacks };
                     on_increment(problem, &rec);
                     if rec.newton.iterations <= self.control.easy_iterations && cutbacks == 0 {
@@ -119,8 +121,9 @@ impl Stepper {
                     }
                     cutbacks = 0;
                     records.push(rec);
-                    if spent >= self.control.max_iterations && problem.time() < t_end - eps {
-                        return Err(SolverError::WorkLimit { time: problem.time(), target: t_end, iterations: spent, last: None });
+                    let (evaluations, iterations) = (newton.timings.evaluations - evaluations_before, newton.timings.iterations - iterations_before);
+                    if evaluations >= self.control.max_evaluations && problem.time() < t_end - eps {
+                        return Err(SolverError::WorkLimit { time: problem.time(), target: t_end, evaluations, iterations, last: None });
                     }
                 }
                 Err(e) => {
@@ -131,9 +134,9 @@ impl Stepper {
                     if cutbacks + 1 >= self.control.max_cutbacks_in_row {
                         return Err(SolverError::TooManyCutbacks { time: t0, cutbacks: cutbacks + 1, dt, last: Box::new(e) });
                     }
-                    let spent = newton.timings.iterations - iterations_before;
-                    if spent >= self.control.max_iterations {
-                        return Err(SolverError::WorkLimit { time: t0, target: t_end, iterations: spent, last: Some(Box::new(e)) });
+                    let (evaluations, iterations) = (newton.timings.evaluations - evaluations_before, newton.timings.iterations - iterations_before);
+                    if evaluations >= self.control.max_evaluations {
+                        return Err(SolverError::WorkLimit { time: t0, target: t_end, evaluations, iterations, last: Some(Box::new(e)) });
                     }
                     self.increment = next;
                     cutbacks += 1;
@@ -214,19 +217,20 @@ mod tests {
     }
 
     #[test]
-    fn the_iteration_budget_bounds_a_call_that_cannot_succeed() {
+    fn the_evaluation_budget_bounds_a_call_that_cannot_succeed() {
         let (mut p, mut n) = (Scalar::new(true), newton());
-        let control = StepControl { max_iterations: 12, ..Default::default() };
+        let control = StepControl { max_evaluations: 14, ..Default::default() };
         let e = Stepper::new(control).advance(&mut p, &mut n, 1.0, |_, _| {}).unwrap_err();
-        assert!(matches!(e, SolverError::WorkLimit { last: Some(_), .. }), "{e}");
-        // The budget is checked after each attempt: at most one attempt beyond it.
-        assert_eq!(n.timings.iterations, 15);
+        assert!(matches!(e, SolverError::WorkLimit { last: Some(_), evaluations: 18, iterations: 15, .. }), "{e}");
+        // Each attempt evaluates at its start and after each of its 5 iterations; the budget is
+        // checked after each attempt: at most one attempt (6 evaluations) beyond it.
+        assert_eq!(n.timings.evaluations, 18);
     }
 
     #[test]
     fn the_budget_leaves_a_call_within_it_alone() {
         let (mut p, mut n) = (Scalar::new(false), newton());
-        let control = StepControl { initial_increment: 0.25, max_increment: 0.25, max_iterations: 8, max_cutbacks_in_row: 1, ..Default::default() };
+        let control = StepControl { initial_increment: 0.25, max_increment: 0.25, max_evaluations: 8, max_cutbacks_in_row: 1, ..Default::default() };
         let records = Stepper::new(control).advance(&mut p, &mut n, 1.0, |_, _| {}).unwrap();
         assert_eq!(records.len(), 4);
         assert!((p.x - 1.0).abs() < 1e-12);

@@ -223,7 +223,7 @@ def test_bending_under_tension_hopeless_step_returns_discard_and_keeps_the_state
         t += h
     else:
         pytest.fail("every step converged")
-    assert any(status == 2 and ("times in a row" in m or "Newton iterations, failed attempts included" in m) for status, m in messages), messages[-3:]
+    assert any(status == 2 and ("times in a row" in m or "failed attempts included" in m) for status, m in messages), messages[-3:]
     assert fmu.serializeFMUstate(fmu.getFMUstate()) == before
     fmu.terminate()
     fmu.freeInstance()
