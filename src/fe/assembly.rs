@@ -103,8 +103,75 @@ impl SparsityPattern {
         SparsityPattern { symbolic, positions, offsets }
     }
 
+    /// The pattern of the blocks it was built from followed by `added`, as `from_blocks` of
+    /// all of them gives it, bit for bit: the added blocks' rows missing from a column are merged
+    /// into its sorted rows, and the old blocks' positions are moved by the entries inserted
+    /// before them. Neither the old blocks nor their entries are sorted again, which is what a
+    /// contact coupling that grows the pattern within a Newton iteration costs otherwise (BUT,
+    /// mortar: `from_blocks` and its sorts 7 % of the run).
+    pub fn with_blocks_added(&self, added: &[Block]) -> Self {
+        let (cp, ri) = (self.symbolic.col_ptr(), self.symbolic.row_idx());
+        let n = self.size();
+        let mut new_entries: Vec<(usize, usize)> = Vec::new();
+        for b in added {
+            for c in &b.cols {
+                new_entries.extend(b.rows.iter().flatten().filter(|r| self.position(**r, *c).is_none()).map(|r| (*c, *r)));
+            }
+        }
+        new_entries.sort_unstable();
+        new_entries.dedup();
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        let mut row_idx = Vec::with_capacity(ri.len() + new_entries.len());
+        // old position -> new position
+        let mut moved = Vec::with_capacity(ri.len());
+        col_ptr.push(0);
+        let mut next = new_entries.iter().peekable();
+        for col in 0..n {
+            for &r in &ri[cp[col]..cp[col + 1]] {
+                while let Some(&&(c, nr)) = next.peek() {
+                    if c != col || nr > r {
+                        break;
+                    }
+                    row_idx.push(nr);
+                    next.next();
+                }
+                moved.push(row_idx.len());
+                row_idx.push(r);
+            }
+            while let Some(&&(c, nr)) = next.peek() {
+                if c != col {
+                    break;
+                }
+                row_idx.push(nr);
+                next.next();
+            }
+            col_ptr.push(row_idx.len());
+        }
+        let mut positions: Vec<usize> = self.positions.iter().map(|p| if *p == usize::MAX { usize::MAX } else { moved[*p] }).collect();
+        let mut offsets = self.offsets.clone();
+        let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+        let (cp, ri) = (symbolic.col_ptr(), symbolic.row_idx());
+        for b in added {
+            for r in &b.rows {
+                for c in &b.cols {
+                    positions.push(match r {
+                        Some(r) => cp[*c] + ri[cp[*c]..cp[*c + 1]].binary_search(r).expect("entry in pattern"),
+                        None => usize::MAX,
+                    });
+                }
+            }
+            offsets.push(positions.len());
+        }
+        SparsityPattern { symbolic, positions, offsets }
+    }
+
     pub fn nnz(&self) -> usize {
         self.symbolic.row_idx().len()
+    }
+
+    /// The number of blocks the pattern holds the positions of.
+    pub fn blocks(&self) -> usize {
+        self.offsets.len() - 1
     }
 
     pub fn size(&self) -> usize {
@@ -177,6 +244,42 @@ mod tests {
         assert_eq!(pat.get(&vals, 1, 1), 2.0);
         assert_eq!(pat.get(&vals, 2, 1), -1.0);
         assert_eq!(pat.nnz(), 6);
+    }
+
+    /// The pattern's arrays, to compare two patterns entry for entry.
+    fn arrays(p: &SparsityPattern) -> (Vec<usize>, Vec<usize>, Vec<usize>, Vec<usize>) {
+        (p.symbolic.col_ptr().to_vec(), p.symbolic.row_idx().to_vec(), p.positions.clone(), p.offsets.clone())
+    }
+
+    #[test]
+    fn blocks_added_to_a_pattern_give_the_pattern_of_all_the_blocks() {
+        // Pseudo-random blocks over 40 dofs (a linear congruential sequence), a few rows
+        // constrained, added in three batches: the merged pattern equals the one built from
+        // all blocks at once, positions included; a batch whose entries are all there already
+        // changes only the positions.
+        let mut state = 12345u64;
+        let mut next = |m: usize| {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((state >> 33) as usize) % m
+        };
+        let block = |next: &mut dyn FnMut(usize) -> usize| {
+            let cols: Vec<usize> = (0..1 + next(6)).map(|_| next(40)).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
+            let rows = cols.iter().map(|c| (c % 7 != 3).then_some(*c)).collect();
+            Block { rows, cols }
+        };
+        let mut blocks: Vec<Block> = (0..30).map(|_| block(&mut next)).collect();
+        let mut pattern = SparsityPattern::from_blocks(40, &blocks);
+        for batch in [5, 1, 12] {
+            let added: Vec<Block> = (0..batch).map(|_| block(&mut next)).collect();
+            pattern = pattern.with_blocks_added(&added);
+            blocks.extend(added);
+            assert_eq!(arrays(&pattern), arrays(&SparsityPattern::from_blocks(40, &blocks)), "after a batch of {batch}");
+        }
+        let nnz = pattern.nnz();
+        let again = pattern.with_blocks_added(&blocks[..3]);
+        blocks.extend(blocks[..3].to_vec());
+        assert_eq!(again.nnz(), nnz);
+        assert_eq!(arrays(&again), arrays(&SparsityPattern::from_blocks(40, &blocks)));
     }
 
     #[test]

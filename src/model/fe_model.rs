@@ -432,6 +432,15 @@ impl Model {
         self.pattern_version += 1;
     }
 
+    /// `rebuild_pattern` for blocks appended since the pattern was built: their entries are
+    /// merged into it (the same pattern, bit for bit, without sorting the others again).
+    fn grow_pattern(&mut self) {
+        let built = self.pattern.blocks();
+        self.pattern = self.pattern.with_blocks_added(&self.blocks[built..]);
+        self.tangent_values.resize(self.pattern.nnz(), 0.0);
+        self.pattern_version += 1;
+    }
+
     pub fn contacts(&self) -> &[ContactPair] {
         &self.contacts
     }
@@ -857,7 +866,7 @@ impl Model {
             }
         }
         if grow {
-            self.rebuild_pattern();
+            self.grow_pattern();
             // Every position moved: find them again in the new pattern (all there now).
             self.contact_positions.clear();
             self.contact_position_offsets.clear();
