@@ -130,6 +130,46 @@ fn wearsim_run_bending_under_tension_writes_history_wear_profiles_vtu_and_plots(
 }
 
 #[test]
+fn wearsim_run_cutting_writes_history_wear_maps_plots_and_a_vtu_with_the_plastic_ratio() {
+    let out = std::env::temp_dir().join(format!("wearsim-cli-cutting-{}", std::process::id()));
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_wearsim"))
+        .args(["run", "cutting", "--out"])
+        .arg(&out)
+        .args(["--set", "punch_travel=0.01", "--set", "steps=10"])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let dir = out.join("cutting");
+    let csv = std::fs::read_to_string(dir.join("history.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(&header[..3], &["time", "punch_travel_mm", "punch_force_N_per_mm"]);
+    let last: Vec<f64> = csv.lines().last().unwrap().split(',').map(|v| v.parse().unwrap()).collect();
+    assert!((last[1] - 0.01).abs() < 1e-12 && last[2] > 0.0, "{last:?}");
+    let wear = std::fs::read_to_string(dir.join("wear_maps.csv")).unwrap();
+    assert_eq!(wear.lines().count(), 1 + 2 * 121, "every node of both tools");
+    let blank = blank_png_size();
+    for png in ["punch_force.png", "wear.png", "deformed_mesh.png"] {
+        let (_, _, size) = png_info(&dir.join(png));
+        assert!(size > 2 * blank, "{png} looks blank");
+    }
+    // The report's plastic ratio (figure 3.4.5): von Mises over sigma_y(eps_p). The return
+    // mapping puts the Kirchhoff stress on the yield surface at a flowing point, and the Cauchy
+    // stress is it over J (within 1 % of 1 here), so no cell exceeds 1 by more than that and the
+    // cells of the shear zone, all four points flowing, reach it.
+    let vtu = vtkio::Vtk::import(dir.join("cutting_00000.vtu")).expect("VTU reads back");
+    let vtkio::model::DataSet::UnstructuredGrid { pieces, .. } = vtu.data else { panic!("not a grid") };
+    let vtkio::model::Piece::Inline(piece) = &pieces[0] else { panic!("not inline") };
+    let ratio: Vec<f64> = piece.data.cell.iter().find_map(|a| match a {
+        vtkio::model::Attribute::DataArray(d) if d.name == "plastic_ratio" => d.data.clone().cast_into::<f64>(),
+        _ => None,
+    }).expect("a plastic_ratio cell field");
+    let largest = ratio.iter().cloned().fold(0.0, f64::max);
+    assert!(largest > 0.99 && largest < 1.01, "largest plastic ratio {largest}");
+    assert!(ratio.iter().all(|r| *r >= 0.0));
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
 fn wearsim_version_prints_the_crate_version() {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_wearsim")).arg("--version").output().unwrap();
     assert!(out.status.success());

@@ -72,7 +72,7 @@ fn page_rows(html: &str) -> HashMap<String, Vec<String>> {
 }
 
 /// The FE rigs; the other FMUs are the press line's system models.
-const RIGS: [&str; 3] = ["SlidingBlock", "BendingUnderTension", "DrawBead"];
+const RIGS: [&str; 4] = ["SlidingBlock", "BendingUnderTension", "DrawBead", "Cutting"];
 
 #[test]
 fn checked_in_fmu_references_are_not_stale() {

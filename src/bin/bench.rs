@@ -588,6 +588,103 @@ fn debug_failed_increment(dbs: &mut wearsim::scenarios::draw_bead::DrawBead, sta
     }
 }
 
+/// `cutting [layers=n] [h=mm] [zone=mm] [coarse=n] [radius=mm] [eps_n=N/mm³] [cap=mm]
+/// [steps=n] [travel=mm] [seg=mm] [mortar]`: the report's cutting test (§3.4) with the defaults of
+/// resources/cutting.json: wall time, increments, Newton iterations, punch force at a quarter,
+/// half, three quarters and the end of the travel against the shear estimate k·(t − travel),
+/// k = sigma_y(eps_p)/sqrt 3 at the mean eps_p of the Gauss points between the two edges, the
+/// smallest det F, the largest penetration and each tool's largest wear.
+fn cutting(args: &[String]) {
+    use wearsim::scenarios::cutting::{build, shear_zone_plastic_strain, CuttingConfig};
+    let mut config = CuttingConfig::default();
+    for a in args {
+        if let Some(v) = keyed(a, "layers", "n") {
+            config.sheet_layers = v;
+        } else if let Some(v) = keyed(a, "h", "fine element length, mm") {
+            config.fine_element_length = v;
+        } else if let Some(v) = keyed(a, "zone", "fine zone width, mm") {
+            config.fine_zone_width = v;
+        } else if let Some(v) = keyed(a, "coarse", "n") {
+            config.coarse_elements = v;
+        } else if let Some(v) = keyed(a, "radius", "edge radius, mm") {
+            config.edge_radius = v;
+        } else if let Some(v) = keyed::<f64>(a, "eps_n", "normal penalty, N/mm³ (tangential: 1/100)") {
+            config.contact.penalty_normal = v;
+            config.contact.penalty_tangential = 0.01 * v;
+        } else if let Some(v) = keyed::<f64>(a, "cap", "largest Newton step, mm; 0: none") {
+            config.newton.max_step = Some(v).filter(|c| *c > 0.0);
+        } else if let Some(v) = keyed(a, "steps", "n") {
+            config.steps = v;
+        } else if let Some(v) = keyed(a, "travel", "mm") {
+            config.punch_travel = v;
+        } else if let Some(v) = keyed(a, "seg", "tool edge segment, mm") {
+            config.tool_edge_segment = v;
+        } else if a == "mortar" {
+            config.contact.discretization = wearsim::contact::ContactDiscretization::Mortar;
+        }
+    }
+    let mut cut = build(&config).expect("model");
+    let n_dofs = cut.model.dofs().n_dofs();
+    let n_el = cut.model.mesh.elements.len();
+    let mut solver = NewtonSolver::new(config.newton.clone());
+    let t0 = Instant::now();
+    let mut marks: Vec<(f64, f64, f64, f64)> = Vec::new();
+    let mut next_mark = 1;
+    let (mut min_j, mut max_pen, mut worst) = (f64::INFINITY, 0.0f64, 0.0f64);
+    let trace = std::env::var_os("CUT_TRACE").is_some();
+    let mut count = 0;
+    let (mut sheet_pen, mut sheet_ratio) = (0.0f64, 0.0f64);
+    let cut_layout = cut.layout.clone();
+    let result = cut.run_with(&mut solver, |m, o, rec| {
+        count += 1;
+        min_j = min_j.min(o.min_jacobian_ratio);
+        max_pen = max_pen.max(o.max_penetration);
+        worst = worst.max((o.tool_forces[0].y + o.tool_forces[1].y).abs() / o.punch_force.abs().max(1e-12));
+        let sheet = wearsim::scenarios::cutting::max_sheet_penetration(m, &cut_layout);
+        sheet_ratio = sheet_ratio.max(sheet / (o.max_normal_traction / config.contact.penalty_normal).max(1e-300));
+        sheet_pen = sheet_pen.max(sheet);
+        if trace {
+            eprintln!("  inc {count}: travel {:.5} its {} cutbacks {} F {:.3} lateral {:.3} min det F {:.4} pen {:.2e} {}", o.punch_travel, rec.newton.iterations, rec.cutbacks, o.punch_force, o.punch_lateral_force, o.min_jacobian_ratio, o.max_penetration, rec.newton.relative_residuals.iter().map(|r| format!("{r:.0e}")).collect::<Vec<_>>().join(" "));
+        }
+        while next_mark <= 4 && o.time >= 0.25 * next_mark as f64 - 1e-9 {
+            let eps = shear_zone_plastic_strain(m, &config);
+            let k = config.material.hardening.evaluate(eps).0 / 3f64.sqrt();
+            let estimate = k * (config.sheet_thickness - o.punch_travel);
+            marks.push((o.punch_travel, o.punch_force, eps, estimate));
+            eprintln!("  travel {:.4} mm: F {:.2} N/mm, {:.0} s", o.punch_travel, o.punch_force, t0.elapsed().as_secs_f64());
+            next_mark += 1;
+        }
+    });
+    let wall = t0.elapsed().as_secs_f64();
+    let o = cut.outputs();
+    match &result {
+        Ok(records) => {
+            let iterations: usize = records.iter().map(|r| r.newton.iterations).sum();
+            let cutbacks: usize = records.iter().map(|r| r.cutbacks).sum();
+            println!("cutting ({n_el} elements, {n_dofs} dofs, eps_N {:.0e} N/mm³, edge radius {} mm): {} increments ({cutbacks} cutbacks), {:.2} Newton iterations per increment, wall {wall:.2} s", config.contact.penalty_normal, config.edge_radius, records.len(), iterations as f64 / records.len() as f64);
+        }
+        Err(e) => println!("cutting: stopped at travel {:.5} mm after {count} increments, {wall:.1} s: {e}", o.punch_travel),
+    }
+    for (travel, force, eps, estimate) in &marks {
+        println!("  travel {travel:.4} mm: punch force {force:.2} N/mm; shear zone mean eps_p {eps:.4}, k·(t − travel) {estimate:.2} N/mm, ratio {:.3}", force / estimate);
+    }
+    println!("  lateral force on the punch {:.2} N/mm, mu_avg {:.4}, largest normal traction {:.0} MPa; punch + die vertical imbalance {worst:.2e} of the punch force", o.punch_lateral_force, o.mu_avg, o.max_normal_traction);
+    println!("  smallest det F (Gauss points, whole run) {min_j:.4}; largest penetration {max_pen:.3e} mm (t_N/eps_N at 1000 MPa: {:.1e} mm)", 1000.0 / config.contact.penalty_normal);
+    println!("  largest depth of a sheet node inside a tool {sheet_pen:.3e} mm; at its worst step {sheet_ratio:.3} x the largest t_N/eps_N of the tools' nodes");
+    for (k, name) in wearsim::scenarios::cutting::TOOLS.iter().enumerate() {
+        let (w, d) = o.max_wear_measure[k];
+        let (z, _) = o.max_wear[k];
+        println!("  {name}: largest wear measure {w:.4e} N/mm (depth {z:.3e} mm at K/H {:.2e} 1/MPa), {d:+.4} mm from the edge ({})", config.contact.wear_coefficient, if d < 0.0 { "face" } else if d > 0.0 { "flank" } else { "edge node" });
+        if std::env::var_os("CUT_PROFILE").is_some() {
+            for (st, d) in o.tools_states[k].iter().zip(&cut.layout.edge_distance[k]) {
+                if d.abs() < 0.4 {
+                    println!("    {name} {d:+.4} mm: wear measure {:.4e} t_N {:.1} t_T {:.1} status {:?}", st.wear_measure, st.t_n, st.t_t, st.status);
+                }
+            }
+        }
+    }
+}
+
 /// `dbs-fmu [steps]`: the DrawBead slave (the FMU's Rust layer) on the report's load program
 /// (h = 0.005 s: 20 steps of bead, then the draw), increments and iterations per step.
 fn draw_bead_fmu(args: &[String]) {
@@ -746,6 +843,9 @@ fn main() {
     }
     if let Some(k) = which.iter().position(|w| w == "dbs") {
         draw_bead(&which[k + 1..]);
+    }
+    if let Some(k) = which.iter().position(|w| w == "cutting") {
+        cutting(&which[k + 1..]);
     }
     if all || which.iter().any(|w| w == "fmu") {
         fmu();

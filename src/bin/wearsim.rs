@@ -11,6 +11,7 @@ use wearsim::output::plot::{line_plot, mesh_plot, Series};
 use wearsim::output::{CsvHistory, PvdSeries};
 use wearsim::output::NodalField;
 use wearsim::scenarios::bending_under_tension::{self, BendingUnderTensionConfig};
+use wearsim::scenarios::cutting::{self, CuttingConfig, TOOLS};
 use wearsim::scenarios::draw_bead::{self, DrawBeadConfig, ROLLERS};
 use wearsim::scenarios::sliding_block::{self, SlidingBlockConfig};
 use wearsim::scenarios::strip_bending::{self, StripBending};
@@ -44,6 +45,7 @@ const SCENARIOS: &[(&str, &str)] = &[
     ("sliding-block", "report 3.1: block pressed on a rigid plane and pulled 90 mm (resources/sliding_block.json)"),
     ("bending-under-tension", "report 3.2: strip pulled 30 mm over a die corner under a blank holder (resources/bending_under_tension.json)"),
     ("draw-bead", "report 3.3: strip bent by three fixed rollers 6.35 mm deep, then drawn 20 mm (resources/draw_bead.json)"),
+    ("cutting", "report 3.4: sheet 0.5 mm thick sheared 0.1 mm deep between a punch and a die 0.05 mm apart (resources/cutting.json)"),
     ("strip-bending", "cantilever strip 100 x 10 mm in plastic bending (solid solver demo)"),
 ];
 
@@ -62,6 +64,7 @@ fn main() -> ExitCode {
             "sliding-block" => run_sliding_block(&out.join("sliding-block"), &set),
             "bending-under-tension" => run_bending_under_tension(&out.join("bending-under-tension"), &set),
             "draw-bead" => run_draw_bead(&out.join("draw-bead"), &set),
+            "cutting" => run_cutting(&out.join("cutting"), &set),
             other => Err(format!("unknown scenario '{other}' (see `wearsim list`)")),
         },
     };
@@ -394,5 +397,67 @@ fn run_draw_bead(dir: &std::path::Path, overrides: &[String]) -> Result<(), Stri
     mesh_plot(&dir.join("deformed_mesh.png"), "Draw bead: equivalent plastic strain", &quads, &eps_p, &tools, (-half - 3.0 * r, half + 3.0 * r, -2.5 * r, 2.5 * r), (900, 500)).map_err(|e| e.to_string())?;
     println!("{increments} increments, {iterations} Newton iterations; final F_D {:.2} N/mm, F_C {:.2} N/mm", o.pulling_reaction, o.clamping_force());
     println!("wrote {}, {}, wear_maps.csv and PNGs (forces, wear of each roller, deformed mesh) in {}", dir.join("history.csv").display(), pvd.pvd_path().display(), dir.display());
+    Ok(())
+}
+
+/// Report §3.4: history CSV (punch force against travel, the shear estimate beside it), the
+/// sheet's VTU series (equivalent plastic strain and plastic ratio among its cell fields), the
+/// tools' wear maps at the end, plots and the deformed mesh in the cutting zone.
+fn run_cutting(dir: &std::path::Path, overrides: &[String]) -> Result<(), String> {
+    let doc = scenario_json("cutting.json", overrides)?;
+    let config: CuttingConfig = serde_json::from_value(doc).map_err(|e| format!("cutting.json: {e}"))?;
+    let mut cut = cutting::build(&config).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let header = ["time", "punch_travel_mm", "punch_force_N_per_mm", "punch_lateral_force_N_per_mm", "shear_zone_eps_p", "shear_estimate_N_per_mm", "mu_avg", "max_penetration_mm", "min_jacobian_ratio", "newton_iterations"];
+    let mut csv = CsvHistory::create(&dir.join("history.csv"), &header).map_err(|e| e.to_string())?;
+    let mut pvd = PvdSeries::new(dir, "cutting").map_err(|e| e.to_string())?;
+    let bar = progress();
+    let (mut increments, mut iterations) = (0usize, 0usize);
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    let mut failure = None;
+    let result = cut.run(|m, o, rec| {
+        increments += 1;
+        iterations += rec.newton.iterations;
+        tick(&bar, 1.0, o.time, format!("increment {increments}, {iterations} Newton iterations, travel {:.4} mm, punch force {:.1} N/mm", o.punch_travel, o.punch_force));
+        // Shear estimate k (t - travel), k = sigma_y(eps_p) / sqrt 3 at the shear zone's strain.
+        let eps = cutting::shear_zone_plastic_strain(m, &config);
+        let estimate = config.material.hardening.evaluate(eps).0 / 3f64.sqrt() * (config.sheet_thickness - o.punch_travel);
+        let row = vec![o.time, o.punch_travel, o.punch_force, o.punch_lateral_force, eps, estimate, o.mu_avg, o.max_penetration, o.min_jacobian_ratio, rec.newton.iterations as f64];
+        if let Err(e) = csv.push(&row) {
+            failure.get_or_insert(e.to_string());
+        }
+        rows.push(row);
+        if increments % 10 == 0 {
+            if let Err(e) = pvd.write_step(o.time, m, &[]) {
+                failure.get_or_insert(e.to_string());
+            }
+        }
+    });
+    bar.finish();
+    result.map_err(|e| e.to_string())?;
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    let o = cut.outputs();
+    let curve = |col: usize| rows.iter().map(|r| (r[1], r[col])).collect::<Vec<_>>();
+    line_plot(&dir.join("punch_force.png"), "Cutting: punch force", "punch travel [mm]", "force [N/mm]", &[Series { label: "punch force", points: &curve(2) }, Series { label: "shear estimate k (t - travel)", points: &curve(5) }, Series { label: "lateral force on the punch", points: &curve(3) }], (800, 600)).map_err(|e| e.to_string())?;
+    let mut wear_csv = CsvHistory::create(&dir.join("wear_maps.csv"), &["tool_0_punch_1_die", "distance_from_edge_mm", "wear_mm", "wear_measure_N_per_mm"]).map_err(|e| e.to_string())?;
+    let mut maps = Vec::new();
+    for (k, states) in o.tools_states.iter().enumerate() {
+        let d = &cut.layout.edge_distance[k];
+        for (s, st) in d.iter().zip(states) {
+            wear_csv.push(&[k as f64, *s, st.wear, st.wear_measure]).map_err(|e| e.to_string())?;
+        }
+        // The zone the sheet touches: 0.4 mm of face, the flank.
+        maps.push(d.iter().zip(states).filter(|(s, _)| **s > -0.4).map(|(s, st)| (*s, st.wear)).collect::<Vec<_>>());
+    }
+    let series: Vec<Series> = TOOLS.iter().zip(&maps).map(|(name, p)| Series { label: name, points: p }).collect();
+    line_plot(&dir.join("wear.png"), "Cutting: tool wear at the end (negative: face, positive: flank)", "distance from the cutting edge along the tool [mm]", "wear [mm]", &series, (800, 600)).map_err(|e| e.to_string())?;
+    let DeformedMesh { quads, eps_p, tools } = deformed_mesh(&cut.model);
+    let xc = 0.5 * config.sheet_length;
+    let t = config.sheet_thickness;
+    mesh_plot(&dir.join("deformed_mesh.png"), "Cutting zone: equivalent plastic strain", &quads, &eps_p, &tools, (xc - 1.2 * t, xc + 1.2 * t, -0.5 * t, 1.5 * t), (900, 750)).map_err(|e| e.to_string())?;
+    println!("{increments} increments, {iterations} Newton iterations; punch force {:.2} N/mm at {:.3} mm of travel, lateral {:.2} N/mm, smallest det F {:.3}", o.punch_force, o.punch_travel, o.punch_lateral_force, o.min_jacobian_ratio);
+    println!("wrote {}, {}, wear_maps.csv and PNGs (punch force, wear, deformed mesh) in {}", dir.join("history.csv").display(), pvd.pvd_path().display(), dir.display());
     Ok(())
 }

@@ -6,6 +6,7 @@
 pub mod bending_under_tension_fmu;
 pub mod block_fmu;
 pub mod crank_press_fmu;
+pub mod cutting_fmu;
 pub mod draw_bead_fmu;
 pub mod fmu_reference;
 pub mod instance;
@@ -95,6 +96,12 @@ pub const FMUS: &[FmuKind] = &[
         "wearsim draw bead simulator",
         "Report 3.3: a strip bent by three fixed rigid rollers and drawn through them, with mu(alpha) friction and Archard wear on the rollers",
         (0.0, 1.1, 0.005),
+    ),
+    // The report's program: 0.1 mm of punch travel on [0, 1] s in 100 steps.
+    rig::<cutting_fmu::CuttingScenario>(
+        "wearsim cutting test",
+        "Report 3.4: a sheet sheared between a fixed die and a punch moving down, both rigid with sharp edges 0.05 mm apart, with mu(alpha) friction and Archard wear on both tools",
+        (0.0, 1.0, 0.01),
     ),
     // Six revolutions at 60 strokes per minute, 128 communication steps each (the press line's
     // step: a power of two, exact in every master's clock).

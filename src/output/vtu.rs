@@ -58,6 +58,9 @@ pub fn write_vtu(path: &Path, model: &Model, extra: &[NodalField<'_>]) -> Result
     let cell = vec![
         array("equivalent_plastic_strain", ElementType::Scalars { num_comp: 1, lookup_table: None }, mean(&|p| p.eps_p)),
         array("von_mises", ElementType::Scalars { num_comp: 1, lookup_table: None }, mean(&|p| p.von_mises)),
+        // The report's "plastic ratio" (its figure 3.4.5): the von Mises stress over the current
+        // yield stress sigma_y(eps_p), 1 where the material flows, below 1 where it is elastic.
+        array("plastic_ratio", ElementType::Scalars { num_comp: 1, lookup_table: None }, mean(&|p| p.von_mises / model.material.hardening.evaluate(p.eps_p).0)),
         // [xx, yy, zz, xy]
         array("stress", ElementType::Generic(4), stress),
     ];

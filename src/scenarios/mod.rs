@@ -1,6 +1,7 @@
 //! Scenario builders: parameters -> models with their loads and outputs.
 
 pub mod bending_under_tension;
+pub mod cutting;
 pub mod draw_bead;
 pub mod sliding_block;
 pub mod strip_bending;

@@ -22,6 +22,7 @@ CLI_RUNS = {
     "SlidingBlock.fmu": ("sliding_block_load_program.csv", "2", "0.1"),
     "BendingUnderTension.fmu": ("bending_under_tension_load_program.csv", "0.1", "0.0033333333333333335"),
     "DrawBead.fmu": ("draw_bead_load_program.csv", "0.03", "0.001"),
+    "Cutting.fmu": ("cutting_load_program.csv", "0.05", "0.002"),
     # The press line's system models run on their default inputs; their first output is named.
     "CrankPress.fmu": (None, "2", "0.01"),
     "ToolLife.fmu": (None, "1", "0.01"),
@@ -154,6 +155,32 @@ def test_draw_bead_report_run_converges_through_fmpy_and_balances_the_strip(tmp_
     final = np.array([result[n][-1] for n in wear])
     assert all(final[roller == r].max() > 0 for r in (1, 2, 3))
     assert len(dbs.snapshot_rows(result)) == 5
+
+
+def test_cutting_report_run_converges_through_fmpy_without_inverting_an_element(tmp_path):
+    # The report's whole cutting run with the FMU's defaults (0.1 mm of punch travel in 100 steps),
+    # through the example script. Every step converged and no element inverted (det F > 0 at every
+    # Gauss point); the symmetry planes carry x forces only, so the punch's force comes out at the
+    # die within the 0.1 % (Newton stops at 1e-6 of the force scale).
+    import cutting_fmpy as cut
+    result = cut.simulate()
+    assert result["converged"].all()
+    assert abs(result["punch_travel"][-1] - 1e-4) < 1e-12 and len(result) == 102
+    f = result["pulling_reaction"]
+    assert np.all(np.abs(f + result["lower_tool_force_y"])[1:] <= 1e-3 * f[1:])
+    assert np.all(result["min_jacobian_ratio"] > 0.0)
+    # Strain hardening: the force grows with the travel although the ligament thins.
+    assert np.all(np.diff(f[1:]) > 0.0)
+    # Against the shear estimate k (t - travel): at 0.1 mm the model gives 16 % more (bench -- cutting,
+    # docs/cutting.md: the shear band is not pure shear, the tools also bend and compress the sheet).
+    # 1.0 to 1.3 is the bracket of that explanation, not a fit.
+    ratio = f[-1] / cut.shear_estimate(result)[-1]
+    assert 1.0 < ratio < 1.3, ratio
+    # Both tools wear, the same by the rig's point symmetry.
+    tools = cut.stations()
+    punch = np.array([result[n][-1] for n in tools["punch"][0]])
+    die = np.array([result[n][-1] for n in tools["die"][0]])
+    assert punch.max() > 0.0 and np.allclose(punch, die, rtol=0.0, atol=1e-6 * punch.max())
 
 
 def test_tool_life_sweep_on_a_local_cluster_matches_the_cases_run_one_by_one():

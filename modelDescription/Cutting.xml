@@ -1,0 +1,2955 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="wearsim cutting test" guid="{ab0d3edd-40ac-30a1-5edc-5d39ce4ba670}" description="Report 3.4: a sheet sheared between a fixed die and a punch moving down, both rigid with sharp edges 0.05 mm apart, with mu(alpha) friction and Archard wear on both tools" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Cutting" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1/Pa">
+      <BaseUnit kg="-1" m="1" s="2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="MPa" factor="1e-06"/>
+    </Unit>
+    <Unit name="Pa/m">
+      <BaseUnit kg="1" m="-2" s="-2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="tool_displacement" valueReference="0" description="travel of the punch (the upper tool) downward into the sheet" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pulling_reaction" valueReference="1" description="punch force: the force of the sheet on the punch, upward positive (what the press pushes down with)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="punch_lateral_force" valueReference="2" description="force of the sheet on the punch along x (toward the die positive): what pushes the tools apart" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_avg" valueReference="3" description="sum |t_T| A / sum t_N A over the tool nodes in contact" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[1]" valueReference="4" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[2]" valueReference="5" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[3]" valueReference="6" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[4]" valueReference="7" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[5]" valueReference="8" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[6]" valueReference="9" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[7]" valueReference="10" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[8]" valueReference="11" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[9]" valueReference="12" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[10]" valueReference="13" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[11]" valueReference="14" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[12]" valueReference="15" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[13]" valueReference="16" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[14]" valueReference="17" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[15]" valueReference="18" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[16]" valueReference="19" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[17]" valueReference="20" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[18]" valueReference="21" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[19]" valueReference="22" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[20]" valueReference="23" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[21]" valueReference="24" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[22]" valueReference="25" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[23]" valueReference="26" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[24]" valueReference="27" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[25]" valueReference="28" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[26]" valueReference="29" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[27]" valueReference="30" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[28]" valueReference="31" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[29]" valueReference="32" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[30]" valueReference="33" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[31]" valueReference="34" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[32]" valueReference="35" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[33]" valueReference="36" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[34]" valueReference="37" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[35]" valueReference="38" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[36]" valueReference="39" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[37]" valueReference="40" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[38]" valueReference="41" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[39]" valueReference="42" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[40]" valueReference="43" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[41]" valueReference="44" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[42]" valueReference="45" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[43]" valueReference="46" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[44]" valueReference="47" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[45]" valueReference="48" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[46]" valueReference="49" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[47]" valueReference="50" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[48]" valueReference="51" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[49]" valueReference="52" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[50]" valueReference="53" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[51]" valueReference="54" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[52]" valueReference="55" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[53]" valueReference="56" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[54]" valueReference="57" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[55]" valueReference="58" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[56]" valueReference="59" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[57]" valueReference="60" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[58]" valueReference="61" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[59]" valueReference="62" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[60]" valueReference="63" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[61]" valueReference="64" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[62]" valueReference="65" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[63]" valueReference="66" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[64]" valueReference="67" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[65]" valueReference="68" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[66]" valueReference="69" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[67]" valueReference="70" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[68]" valueReference="71" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[69]" valueReference="72" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[70]" valueReference="73" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[71]" valueReference="74" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[72]" valueReference="75" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[73]" valueReference="76" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[74]" valueReference="77" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[75]" valueReference="78" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[76]" valueReference="79" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[77]" valueReference="80" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[78]" valueReference="81" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[79]" valueReference="82" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[80]" valueReference="83" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[81]" valueReference="84" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[82]" valueReference="85" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[83]" valueReference="86" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[84]" valueReference="87" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[85]" valueReference="88" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[86]" valueReference="89" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[87]" valueReference="90" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[88]" valueReference="91" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[89]" valueReference="92" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[90]" valueReference="93" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[91]" valueReference="94" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[92]" valueReference="95" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[93]" valueReference="96" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[94]" valueReference="97" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[95]" valueReference="98" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[96]" valueReference="99" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[97]" valueReference="100" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[98]" valueReference="101" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[99]" valueReference="102" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[100]" valueReference="103" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[101]" valueReference="104" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[102]" valueReference="105" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[103]" valueReference="106" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[104]" valueReference="107" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[105]" valueReference="108" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[106]" valueReference="109" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[107]" valueReference="110" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[108]" valueReference="111" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[109]" valueReference="112" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[110]" valueReference="113" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[111]" valueReference="114" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[112]" valueReference="115" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[113]" valueReference="116" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[114]" valueReference="117" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[115]" valueReference="118" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[116]" valueReference="119" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[117]" valueReference="120" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[118]" valueReference="121" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[119]" valueReference="122" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[120]" valueReference="123" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[121]" valueReference="124" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[1]" valueReference="125" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[2]" valueReference="126" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[3]" valueReference="127" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[4]" valueReference="128" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[5]" valueReference="129" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[6]" valueReference="130" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[7]" valueReference="131" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[8]" valueReference="132" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[9]" valueReference="133" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[10]" valueReference="134" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[11]" valueReference="135" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[12]" valueReference="136" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[13]" valueReference="137" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[14]" valueReference="138" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[15]" valueReference="139" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[16]" valueReference="140" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[17]" valueReference="141" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[18]" valueReference="142" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[19]" valueReference="143" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[20]" valueReference="144" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[21]" valueReference="145" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[22]" valueReference="146" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[23]" valueReference="147" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[24]" valueReference="148" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[25]" valueReference="149" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[26]" valueReference="150" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[27]" valueReference="151" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[28]" valueReference="152" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[29]" valueReference="153" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[30]" valueReference="154" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[31]" valueReference="155" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[32]" valueReference="156" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[33]" valueReference="157" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[34]" valueReference="158" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[35]" valueReference="159" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[36]" valueReference="160" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[37]" valueReference="161" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[38]" valueReference="162" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[39]" valueReference="163" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[40]" valueReference="164" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[41]" valueReference="165" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[42]" valueReference="166" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[43]" valueReference="167" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[44]" valueReference="168" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[45]" valueReference="169" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[46]" valueReference="170" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[47]" valueReference="171" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[48]" valueReference="172" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[49]" valueReference="173" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[50]" valueReference="174" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[51]" valueReference="175" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[52]" valueReference="176" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[53]" valueReference="177" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[54]" valueReference="178" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[55]" valueReference="179" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[56]" valueReference="180" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[57]" valueReference="181" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[58]" valueReference="182" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[59]" valueReference="183" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[60]" valueReference="184" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[61]" valueReference="185" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[62]" valueReference="186" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[63]" valueReference="187" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[64]" valueReference="188" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[65]" valueReference="189" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[66]" valueReference="190" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[67]" valueReference="191" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[68]" valueReference="192" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[69]" valueReference="193" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[70]" valueReference="194" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[71]" valueReference="195" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[72]" valueReference="196" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[73]" valueReference="197" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[74]" valueReference="198" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[75]" valueReference="199" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[76]" valueReference="200" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[77]" valueReference="201" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[78]" valueReference="202" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[79]" valueReference="203" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[80]" valueReference="204" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[81]" valueReference="205" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[82]" valueReference="206" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[83]" valueReference="207" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[84]" valueReference="208" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[85]" valueReference="209" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[86]" valueReference="210" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[87]" valueReference="211" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[88]" valueReference="212" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[89]" valueReference="213" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[90]" valueReference="214" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[91]" valueReference="215" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[92]" valueReference="216" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[93]" valueReference="217" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[94]" valueReference="218" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[95]" valueReference="219" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[96]" valueReference="220" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[97]" valueReference="221" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[98]" valueReference="222" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[99]" valueReference="223" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[100]" valueReference="224" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[101]" valueReference="225" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[102]" valueReference="226" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[103]" valueReference="227" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[104]" valueReference="228" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[105]" valueReference="229" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[106]" valueReference="230" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[107]" valueReference="231" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[108]" valueReference="232" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[109]" valueReference="233" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[110]" valueReference="234" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[111]" valueReference="235" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[112]" valueReference="236" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[113]" valueReference="237" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[114]" valueReference="238" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[115]" valueReference="239" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[116]" valueReference="240" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[117]" valueReference="241" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[118]" valueReference="242" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[119]" valueReference="243" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[120]" valueReference="244" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[121]" valueReference="245" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[1]" valueReference="246" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0034750000000000002"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[2]" valueReference="247" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.003313654590730463"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[3]" valueReference="248" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0031596897365564424"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[4]" valueReference="249" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.003012767822706223"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[5]" valueReference="250" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0028725666781968815"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[6]" valueReference="251" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0027387788693764223"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[7]" valueReference="252" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0026111110257819848"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[8]" valueReference="253" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.002489283196835875"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[9]" valueReference="254" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0023730282379687763"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[10]" valueReference="255" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.002262091224824026"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[11]" valueReference="256" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0021562288942584317"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[12]" valueReference="257" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0020552091109138364"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[13]" valueReference="258" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0019588103581897427"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[14]" valueReference="259" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0018668212525007912"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[15]" valueReference="260" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0017790400797539564"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[16]" valueReference="261" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0016952743530290458"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[17]" valueReference="262" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.001615340390492581"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[18]" valueReference="263" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0015390629126195115"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[19]" valueReference="264" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0014662746578395435"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[20]" valueReference="265" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.001396816015765275"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[21]" valueReference="266" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0013305346771978726"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[22]" valueReference="267" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0012672853001428305"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[23]" valueReference="268" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0012069291911034404"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[24]" valueReference="269" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.001149334000953116"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[25]" valueReference="270" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0010943734347196763"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[26]" valueReference="271" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0010419269746452106"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[27]" valueReference="272" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0009918796159142343"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[28]" valueReference="273" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.000944121614470654"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[29]" valueReference="274" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0008985482463705434"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[30]" valueReference="275" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0008550595781430475"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[31]" valueReference="276" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.000813560247655849"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[32]" valueReference="277" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0007739592550046917"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[33]" valueReference="278" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0007361697629684088"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[34]" valueReference="279" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0007001089065919071"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[35]" valueReference="280" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0006656976114795486"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[36]" valueReference="281" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0006328604204004851"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[37]" valueReference="282" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0006015253278257315"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[38]" valueReference="283" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0005716236220341413"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[39]" valueReference="284" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0005430897344410601"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[40]" valueReference="285" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0005158610958192602"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[41]" valueReference="286" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0004898779990968789"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[42]" valueReference="287" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0004650834684315046"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[43]" valueReference="288" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00044142313427331196"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[44]" valueReference="289" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.000418845114143287"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[45]" valueReference="290" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.000397299898865112"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[46]" valueReference="291" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0003767402440012386"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[47]" valueReference="292" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0003571210662550879"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[48]" valueReference="293" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00033839934461221157"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[49]" valueReference="294" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0003205340260036307"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[50]" valueReference="295" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.000303485935284499"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[51]" valueReference="296" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00028721768933067884"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[52]" valueReference="297" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00027169361506487364"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[53]" valueReference="298" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00025687967123255495"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[54]" valueReference="299" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00024274337375615885"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[55]" valueReference="300" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00022925372450386484"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[56]" valueReference="301" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00021638114331676395"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[57]" valueReference="302" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0002040974031453633"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[58]" valueReference="303" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00019237556815319623"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[59]" valueReference="304" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00018118993465180512"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[60]" valueReference="305" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00017051597473758973"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[61]" valueReference="306" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0001603302825069166"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[62]" valueReference="307" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00015061052273155663"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[63]" valueReference="308" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00014133538188190365"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[64]" valueReference="309" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00013248452139057943"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[65]" valueReference="310" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0001240385330539371"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[66]" valueReference="311" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00011597889647367144"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[67]" valueReference="312" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00010828793844521467"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[68]" valueReference="313" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00010094879420385806"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[69]" valueReference="314" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-9.394537044362662e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[70]" valueReference="315" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-8.726231002781004e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[71]" valueReference="316" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-8.088495831377163e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[72]" valueReference="317" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-7.479933101818447e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[73]" valueReference="318" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-6.899208355223862e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[74]" valueReference="319" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-6.345048175957047e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[75]" valueReference="320" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-5.8162373992753036e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[76]" valueReference="321" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-5.311616446711032e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[77]" valueReference="322" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-4.83007878334365e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[78]" valueReference="323" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-4.370568491384885e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[79]" valueReference="324" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-3.932077954757896e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[80]" valueReference="325" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-3.513645649592778e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[81]" valueReference="326" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-3.114354035792832e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[82]" valueReference="327" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-2.7333275450488692e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[83]" valueReference="328" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-2.3697306608894575e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[84]" valueReference="329" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-2.022766086556782e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[85]" valueReference="330" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-1.6916729966911958e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[86]" valueReference="331" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-1.3757253689900217e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[87]" valueReference="332" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-1.0742303921830399e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[88]" valueReference="333" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-7.865269468327885e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[89]" valueReference="334" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-5.119841556294081e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[90]" valueReference="335" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-2.499999999999947e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[91]" valueReference="336" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[92]" valueReference="337" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="2.499999999999947e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[93]" valueReference="338" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="5.2078286826451325e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[94]" valueReference="339" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="8.14076315246748e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[95]" valueReference="340" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.1317516785148918e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[96]" valueReference="341" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.4758358626857593e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[97]" valueReference="342" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.8485242719427307e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[98]" valueReference="343" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="2.2521948176529083e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[99]" valueReference="344" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="2.689423090458121e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[100]" valueReference="345" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="3.162998793644212e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[101]" valueReference="346" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="3.675943542640692e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[102]" valueReference="347" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="4.2315301442186646e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[103]" valueReference="348" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="4.833303478397122e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[104]" valueReference="349" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="5.485103116292889e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[105]" valueReference="350" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="6.191087818225637e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[106]" valueReference="351" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="6.955762068386484e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[107]" valueReference="352" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="7.78400481537278e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[108]" valueReference="353" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="8.681100601965674e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[109]" valueReference="354" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="9.652773282772254e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[110]" valueReference="355" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00010705222544864501"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[111]" valueReference="356" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00011845163464433339"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[112]" valueReference="357" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00013079869351845109"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[113]" valueReference="358" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0001441721815847088"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[114]" valueReference="359" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00015865742741383881"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[115]" valueReference="360" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00017434685306635212"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[116]" valueReference="361" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0001913405637847938"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[117]" valueReference="362" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00020974698670798197"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[118]" valueReference="363" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00022968356268250424"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[119]" valueReference="364" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0002512774955855224"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[120]" valueReference="365" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0002746665639398853"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[121]" valueReference="366" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0003000000000000016"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[1]" valueReference="367" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[2]" valueReference="368" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[3]" valueReference="369" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[4]" valueReference="370" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[5]" valueReference="371" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[6]" valueReference="372" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[7]" valueReference="373" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[8]" valueReference="374" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[9]" valueReference="375" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[10]" valueReference="376" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[11]" valueReference="377" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[12]" valueReference="378" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[13]" valueReference="379" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[14]" valueReference="380" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[15]" valueReference="381" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[16]" valueReference="382" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[17]" valueReference="383" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[18]" valueReference="384" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[19]" valueReference="385" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[20]" valueReference="386" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[21]" valueReference="387" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[22]" valueReference="388" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[23]" valueReference="389" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[24]" valueReference="390" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[25]" valueReference="391" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[26]" valueReference="392" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[27]" valueReference="393" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[28]" valueReference="394" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[29]" valueReference="395" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[30]" valueReference="396" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[31]" valueReference="397" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[32]" valueReference="398" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[33]" valueReference="399" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[34]" valueReference="400" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[35]" valueReference="401" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[36]" valueReference="402" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[37]" valueReference="403" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[38]" valueReference="404" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[39]" valueReference="405" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[40]" valueReference="406" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[41]" valueReference="407" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[42]" valueReference="408" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[43]" valueReference="409" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[44]" valueReference="410" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[45]" valueReference="411" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[46]" valueReference="412" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[47]" valueReference="413" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[48]" valueReference="414" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[49]" valueReference="415" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[50]" valueReference="416" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[51]" valueReference="417" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[52]" valueReference="418" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[53]" valueReference="419" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[54]" valueReference="420" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[55]" valueReference="421" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[56]" valueReference="422" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[57]" valueReference="423" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[58]" valueReference="424" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[59]" valueReference="425" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[60]" valueReference="426" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[61]" valueReference="427" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[62]" valueReference="428" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[63]" valueReference="429" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[64]" valueReference="430" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[65]" valueReference="431" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[66]" valueReference="432" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[67]" valueReference="433" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[68]" valueReference="434" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[69]" valueReference="435" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[70]" valueReference="436" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[71]" valueReference="437" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[72]" valueReference="438" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[73]" valueReference="439" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[74]" valueReference="440" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[75]" valueReference="441" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[76]" valueReference="442" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[77]" valueReference="443" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[78]" valueReference="444" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[79]" valueReference="445" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[80]" valueReference="446" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[81]" valueReference="447" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[82]" valueReference="448" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[83]" valueReference="449" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[84]" valueReference="450" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[85]" valueReference="451" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[86]" valueReference="452" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[87]" valueReference="453" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[88]" valueReference="454" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[89]" valueReference="455" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[90]" valueReference="456" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[91]" valueReference="457" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[92]" valueReference="458" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[93]" valueReference="459" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[94]" valueReference="460" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[95]" valueReference="461" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[96]" valueReference="462" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[97]" valueReference="463" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[98]" valueReference="464" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[99]" valueReference="465" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[100]" valueReference="466" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[101]" valueReference="467" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[102]" valueReference="468" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[103]" valueReference="469" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[104]" valueReference="470" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[105]" valueReference="471" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[106]" valueReference="472" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[107]" valueReference="473" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[108]" valueReference="474" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[109]" valueReference="475" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[110]" valueReference="476" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[111]" valueReference="477" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[112]" valueReference="478" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[113]" valueReference="479" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[114]" valueReference="480" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[115]" valueReference="481" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[116]" valueReference="482" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[117]" valueReference="483" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[118]" valueReference="484" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[119]" valueReference="485" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[120]" valueReference="486" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[121]" valueReference="487" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[1]" valueReference="488" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0034750000000000002"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[2]" valueReference="489" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.003313654590730463"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[3]" valueReference="490" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0031596897365564424"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[4]" valueReference="491" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.003012767822706223"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[5]" valueReference="492" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0028725666781968815"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[6]" valueReference="493" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.002738778869376422"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[7]" valueReference="494" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0026111110257819843"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[8]" valueReference="495" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0024892831968358745"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[9]" valueReference="496" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0023730282379687763"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[10]" valueReference="497" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0022620912248240265"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[11]" valueReference="498" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0021562288942584317"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[12]" valueReference="499" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0020552091109138364"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[13]" valueReference="500" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.001958810358189743"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[14]" valueReference="501" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0018668212525007912"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[15]" valueReference="502" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.001779040079753957"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[16]" valueReference="503" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.001695274353029046"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[17]" valueReference="504" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0016153403904925808"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[18]" valueReference="505" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0015390629126195115"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[19]" valueReference="506" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0014662746578395435"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[20]" valueReference="507" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.001396816015765275"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[21]" valueReference="508" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0013305346771978726"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[22]" valueReference="509" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0012672853001428305"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[23]" valueReference="510" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00120692919110344"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[24]" valueReference="511" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.001149334000953116"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[25]" valueReference="512" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0010943734347196768"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[26]" valueReference="513" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0010419269746452106"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[27]" valueReference="514" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0009918796159142347"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[28]" valueReference="515" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0009441216144706535"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[29]" valueReference="516" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0008985482463705439"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[30]" valueReference="517" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0008550595781430475"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[31]" valueReference="518" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.000813560247655849"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[32]" valueReference="519" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0007739592550046913"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[33]" valueReference="520" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0007361697629684083"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[34]" valueReference="521" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0007001089065919071"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[35]" valueReference="522" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.000665697611479549"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[36]" valueReference="523" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0006328604204004855"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[37]" valueReference="524" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0006015253278257311"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[38]" valueReference="525" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0005716236220341408"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[39]" valueReference="526" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0005430897344410597"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[40]" valueReference="527" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0005158610958192598"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[41]" valueReference="528" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0004898779990968793"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[42]" valueReference="529" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0004650834684315046"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[43]" valueReference="530" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00044142313427331196"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[44]" valueReference="531" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.000418845114143287"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[45]" valueReference="532" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.000397299898865112"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[46]" valueReference="533" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0003767402440012386"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[47]" valueReference="534" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0003571210662550879"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[48]" valueReference="535" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00033839934461221157"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[49]" valueReference="536" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0003205340260036307"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[50]" valueReference="537" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.000303485935284499"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[51]" valueReference="538" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00028721768933067884"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[52]" valueReference="539" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00027169361506487364"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[53]" valueReference="540" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00025687967123255495"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[54]" valueReference="541" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00024274337375615885"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[55]" valueReference="542" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00022925372450386484"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[56]" valueReference="543" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00021638114331676395"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[57]" valueReference="544" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0002040974031453633"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[58]" valueReference="545" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00019237556815319623"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[59]" valueReference="546" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00018118993465180512"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[60]" valueReference="547" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00017051597473758973"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[61]" valueReference="548" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0001603302825069166"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[62]" valueReference="549" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00015061052273155663"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[63]" valueReference="550" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00014133538188190365"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[64]" valueReference="551" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00013248452139057943"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[65]" valueReference="552" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0001240385330539371"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[66]" valueReference="553" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00011597889647367144"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[67]" valueReference="554" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00010828793844521467"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[68]" valueReference="555" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00010094879420385806"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[69]" valueReference="556" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-9.394537044362662e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[70]" valueReference="557" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-8.726231002781004e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[71]" valueReference="558" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-8.088495831377163e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[72]" valueReference="559" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-7.479933101818447e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[73]" valueReference="560" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-6.899208355223862e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[74]" valueReference="561" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-6.345048175957047e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[75]" valueReference="562" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-5.8162373992753036e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[76]" valueReference="563" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-5.311616446711032e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[77]" valueReference="564" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-4.83007878334365e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[78]" valueReference="565" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-4.370568491384885e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[79]" valueReference="566" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-3.932077954757896e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[80]" valueReference="567" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-3.513645649592778e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[81]" valueReference="568" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-3.114354035792832e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[82]" valueReference="569" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-2.7333275450488692e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[83]" valueReference="570" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-2.3697306608894575e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[84]" valueReference="571" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-2.022766086556782e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[85]" valueReference="572" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-1.6916729966911958e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[86]" valueReference="573" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-1.3757253689900217e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[87]" valueReference="574" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-1.0742303921830399e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[88]" valueReference="575" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-7.865269468327885e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[89]" valueReference="576" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-5.119841556294081e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[90]" valueReference="577" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-2.499999999999947e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[91]" valueReference="578" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[92]" valueReference="579" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="2.499999999999947e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[93]" valueReference="580" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="5.2078286826451325e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[94]" valueReference="581" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="8.14076315246748e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[95]" valueReference="582" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.1317516785148918e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[96]" valueReference="583" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.4758358626857593e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[97]" valueReference="584" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.8485242719427307e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[98]" valueReference="585" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="2.2521948176529083e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[99]" valueReference="586" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="2.689423090458121e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[100]" valueReference="587" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="3.162998793644256e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[101]" valueReference="588" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="3.6759435426407365e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[102]" valueReference="589" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="4.231530144218709e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[103]" valueReference="590" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="4.833303478397166e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[104]" valueReference="591" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="5.4851031162929334e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[105]" valueReference="592" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="6.191087818225682e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[106]" valueReference="593" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="6.955762068386529e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[107]" valueReference="594" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="7.784004815372825e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[108]" valueReference="595" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="8.681100601965719e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[109]" valueReference="596" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="9.652773282772254e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[110]" valueReference="597" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00010705222544864501"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[111]" valueReference="598" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00011845163464433339"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[112]" valueReference="599" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00013079869351845109"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[113]" valueReference="600" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0001441721815847088"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[114]" valueReference="601" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00015865742741383881"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[115]" valueReference="602" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00017434685306635212"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[116]" valueReference="603" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0001913405637847938"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[117]" valueReference="604" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00020974698670798197"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[118]" valueReference="605" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00022968356268250424"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[119]" valueReference="606" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0002512774955855224"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[120]" valueReference="607" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0002746665639398853"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[121]" valueReference="608" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0003000000000000016"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_force_x" valueReference="609" description="force of the sheet on the die, x component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_force_y" valueReference="610" description="force of the sheet on the die, y component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="punch_travel" valueReference="611" description="travel of the punch downward (tool_displacement, as reached)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="min_jacobian_ratio" valueReference="612" description="smallest det F over the sheet&apos;s Gauss points (det J / det J0 of the bilinear elements): an element inverts at 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="shear_zone_plastic_strain" valueReference="613" description="mean equivalent plastic strain of the Gauss points between the two cutting edges" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="max_wear_depth" valueReference="614" description="largest wear depth over all tool nodes (punch and die), whatever the stations" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_penetration" valueReference="615" description="largest penetration of a tool node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="newton_iterations" valueReference="616" description="Newton iterations of the last step" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="increments" valueReference="617" description="internal increments of the last step" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="converged" valueReference="618" description="the last step converged" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="mu0" valueReference="619" description="friction coefficient of the virgin surface" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.144"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_a1" valueReference="620" description="mu(alpha) coefficient of alpha^1: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-6.66e-10"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_a2" valueReference="621" description="mu(alpha) coefficient of alpha^2: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_a3" valueReference="622" description="mu(alpha) coefficient of alpha^3: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_a4" valueReference="623" description="mu(alpha) coefficient of alpha^4: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_a5" valueReference="624" description="mu(alpha) coefficient of alpha^5: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega" valueReference="625" description="0: alpha = accumulated slip, 1: alpha = frictional work density" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_over_H" valueReference="626" description="Archard wear coefficient over hardness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/Pa" start="1.56e-14"/>
+    </ScalarVariable>
+    <ScalarVariable name="penalty_normal" valueReference="627" description="normal penalty" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa/m" start="1e16"/>
+    </ScalarVariable>
+    <ScalarVariable name="penalty_tangential" valueReference="628" description="tangential penalty" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa/m" start="100000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="E" valueReference="629" description="Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="210000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu" valueReference="630" description="Poisson&apos;s ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="hardening_k" valueReference="631" description="sigma_y = k (eps0 + eps_p)^n: k" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="536000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hardening_eps0" valueReference="632" description="sigma_y = k (eps0 + eps_p)^n: eps0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0033"/>
+    </ScalarVariable>
+    <ScalarVariable name="hardening_n" valueReference="633" description="sigma_y = k (eps0 + eps_p)^n: n" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.21"/>
+    </ScalarVariable>
+    <ScalarVariable name="width" valueReference="634" description="out-of-plane width that turns forces per unit thickness into newtons" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh_refinement" valueReference="635" description="element subdivision factor of the meshes" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="8" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_increment" valueReference="636" description="largest internal increment of the load parameter (time)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_travel_increment" valueReference="637" description="largest change of a displacement input per internal increment, 0 for none: a step that drives further is cut into equal increments within it, so coarser communication steps give the answers of steps of this size" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_increments_per_step" valueReference="638" description="a step needing more internal increments returns fmi2Discard (bounded work per doStep)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="newton_tolerance" valueReference="639" description="relative residual tolerance of Newton&apos;s method" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_discretization" valueReference="640" description="0: node-to-segment (the report&apos;s method), 1: segment-to-segment mortar" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
+      <Unknown index="486"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="493"/>
+      <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
+      <Unknown index="498"/>
+      <Unknown index="499"/>
+      <Unknown index="500"/>
+      <Unknown index="501"/>
+      <Unknown index="502"/>
+      <Unknown index="503"/>
+      <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
+      <Unknown index="508"/>
+      <Unknown index="509"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
+      <Unknown index="512"/>
+      <Unknown index="513"/>
+      <Unknown index="514"/>
+      <Unknown index="515"/>
+      <Unknown index="516"/>
+      <Unknown index="517"/>
+      <Unknown index="518"/>
+      <Unknown index="519"/>
+      <Unknown index="520"/>
+      <Unknown index="521"/>
+      <Unknown index="522"/>
+      <Unknown index="523"/>
+      <Unknown index="524"/>
+      <Unknown index="525"/>
+      <Unknown index="526"/>
+      <Unknown index="527"/>
+      <Unknown index="528"/>
+      <Unknown index="529"/>
+      <Unknown index="530"/>
+      <Unknown index="531"/>
+      <Unknown index="532"/>
+      <Unknown index="533"/>
+      <Unknown index="534"/>
+      <Unknown index="535"/>
+      <Unknown index="536"/>
+      <Unknown index="537"/>
+      <Unknown index="538"/>
+      <Unknown index="539"/>
+      <Unknown index="540"/>
+      <Unknown index="541"/>
+      <Unknown index="542"/>
+      <Unknown index="543"/>
+      <Unknown index="544"/>
+      <Unknown index="545"/>
+      <Unknown index="546"/>
+      <Unknown index="547"/>
+      <Unknown index="548"/>
+      <Unknown index="549"/>
+      <Unknown index="550"/>
+      <Unknown index="551"/>
+      <Unknown index="552"/>
+      <Unknown index="553"/>
+      <Unknown index="554"/>
+      <Unknown index="555"/>
+      <Unknown index="556"/>
+      <Unknown index="557"/>
+      <Unknown index="558"/>
+      <Unknown index="559"/>
+      <Unknown index="560"/>
+      <Unknown index="561"/>
+      <Unknown index="562"/>
+      <Unknown index="563"/>
+      <Unknown index="564"/>
+      <Unknown index="565"/>
+      <Unknown index="566"/>
+      <Unknown index="567"/>
+      <Unknown index="568"/>
+      <Unknown index="569"/>
+      <Unknown index="570"/>
+      <Unknown index="571"/>
+      <Unknown index="572"/>
+      <Unknown index="573"/>
+      <Unknown index="574"/>
+      <Unknown index="575"/>
+      <Unknown index="576"/>
+      <Unknown index="577"/>
+      <Unknown index="578"/>
+      <Unknown index="579"/>
+      <Unknown index="580"/>
+      <Unknown index="581"/>
+      <Unknown index="582"/>
+      <Unknown index="583"/>
+      <Unknown index="584"/>
+      <Unknown index="585"/>
+      <Unknown index="586"/>
+      <Unknown index="587"/>
+      <Unknown index="588"/>
+      <Unknown index="589"/>
+      <Unknown index="590"/>
+      <Unknown index="591"/>
+      <Unknown index="592"/>
+      <Unknown index="593"/>
+      <Unknown index="594"/>
+      <Unknown index="595"/>
+      <Unknown index="596"/>
+      <Unknown index="597"/>
+      <Unknown index="598"/>
+      <Unknown index="599"/>
+      <Unknown index="600"/>
+      <Unknown index="601"/>
+      <Unknown index="602"/>
+      <Unknown index="603"/>
+      <Unknown index="604"/>
+      <Unknown index="605"/>
+      <Unknown index="606"/>
+      <Unknown index="607"/>
+      <Unknown index="608"/>
+      <Unknown index="609"/>
+      <Unknown index="610"/>
+      <Unknown index="611"/>
+      <Unknown index="612"/>
+      <Unknown index="613"/>
+      <Unknown index="614"/>
+      <Unknown index="615"/>
+      <Unknown index="616"/>
+      <Unknown index="617"/>
+      <Unknown index="618"/>
+      <Unknown index="619"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
+      <Unknown index="486"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="610"/>
+      <Unknown index="611"/>
+      <Unknown index="612"/>
+      <Unknown index="613"/>
+      <Unknown index="614"/>
+      <Unknown index="615"/>
+      <Unknown index="616"/>
+      <Unknown index="617"/>
+      <Unknown index="618"/>
+      <Unknown index="619"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
