@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wearsim cutting test" guid="{ab0d3edd-40ac-30a1-5edc-5d39ce4ba670}" description="Report 3.4: a sheet sheared between a fixed die and a punch moving down, both rigid with sharp edges 0.05 mm apart, with mu(alpha) friction and Archard wear on both tools" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wearsim cutting test" guid="{846b0ccc-f6a9-fc51-1941-3880439a86dc}" description="Report 3.4: a sheet sheared between a fixed die and a punch moving down, both rigid with sharp edges 0.05 mm apart, with mu(alpha) friction and Archard wear on both tools" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Cutting" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/Pa">
@@ -403,1552 +403,1612 @@
     <ScalarVariable name="wear_depth[121]" valueReference="124" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[1]" valueReference="125" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[122]" valueReference="125" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[123]" valueReference="126" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[124]" valueReference="127" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth[125]" valueReference="128" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[1]" valueReference="129" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[2]" valueReference="130" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[3]" valueReference="131" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[4]" valueReference="132" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[2]" valueReference="126" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[5]" valueReference="133" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[3]" valueReference="127" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[6]" valueReference="134" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[4]" valueReference="128" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[7]" valueReference="135" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[5]" valueReference="129" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[8]" valueReference="136" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[6]" valueReference="130" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[9]" valueReference="137" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[7]" valueReference="131" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[10]" valueReference="138" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[8]" valueReference="132" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[11]" valueReference="139" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[9]" valueReference="133" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[12]" valueReference="140" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[10]" valueReference="134" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[13]" valueReference="141" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[11]" valueReference="135" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[14]" valueReference="142" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[12]" valueReference="136" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[15]" valueReference="143" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[13]" valueReference="137" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[16]" valueReference="144" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[14]" valueReference="138" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[17]" valueReference="145" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[15]" valueReference="139" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[18]" valueReference="146" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[16]" valueReference="140" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[19]" valueReference="147" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[17]" valueReference="141" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[20]" valueReference="148" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[18]" valueReference="142" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[21]" valueReference="149" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[19]" valueReference="143" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[22]" valueReference="150" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[20]" valueReference="144" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[23]" valueReference="151" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[21]" valueReference="145" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[24]" valueReference="152" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[22]" valueReference="146" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[25]" valueReference="153" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[23]" valueReference="147" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[26]" valueReference="154" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[24]" valueReference="148" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[27]" valueReference="155" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[25]" valueReference="149" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[28]" valueReference="156" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[26]" valueReference="150" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[29]" valueReference="157" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[27]" valueReference="151" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[30]" valueReference="158" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[28]" valueReference="152" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[31]" valueReference="159" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[29]" valueReference="153" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[32]" valueReference="160" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[30]" valueReference="154" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[33]" valueReference="161" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[31]" valueReference="155" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[34]" valueReference="162" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[32]" valueReference="156" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[35]" valueReference="163" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[33]" valueReference="157" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[36]" valueReference="164" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[34]" valueReference="158" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[37]" valueReference="165" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[35]" valueReference="159" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[38]" valueReference="166" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[36]" valueReference="160" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[39]" valueReference="167" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[37]" valueReference="161" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[40]" valueReference="168" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[38]" valueReference="162" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[41]" valueReference="169" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[39]" valueReference="163" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[42]" valueReference="170" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[40]" valueReference="164" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[43]" valueReference="171" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[41]" valueReference="165" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[44]" valueReference="172" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[42]" valueReference="166" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[45]" valueReference="173" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[43]" valueReference="167" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[46]" valueReference="174" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[44]" valueReference="168" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[47]" valueReference="175" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[45]" valueReference="169" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[48]" valueReference="176" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[46]" valueReference="170" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[49]" valueReference="177" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[47]" valueReference="171" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[50]" valueReference="178" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[48]" valueReference="172" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[51]" valueReference="179" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[49]" valueReference="173" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[52]" valueReference="180" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[50]" valueReference="174" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[53]" valueReference="181" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[51]" valueReference="175" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[54]" valueReference="182" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[52]" valueReference="176" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[55]" valueReference="183" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[53]" valueReference="177" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[56]" valueReference="184" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[54]" valueReference="178" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[57]" valueReference="185" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[55]" valueReference="179" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[58]" valueReference="186" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[56]" valueReference="180" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[59]" valueReference="187" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[57]" valueReference="181" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[60]" valueReference="188" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[58]" valueReference="182" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[61]" valueReference="189" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[59]" valueReference="183" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[62]" valueReference="190" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[60]" valueReference="184" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[63]" valueReference="191" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[61]" valueReference="185" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[64]" valueReference="192" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[62]" valueReference="186" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[65]" valueReference="193" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[63]" valueReference="187" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[66]" valueReference="194" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[64]" valueReference="188" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[67]" valueReference="195" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[65]" valueReference="189" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[68]" valueReference="196" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[66]" valueReference="190" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[69]" valueReference="197" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[67]" valueReference="191" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[70]" valueReference="198" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[68]" valueReference="192" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[71]" valueReference="199" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[69]" valueReference="193" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[72]" valueReference="200" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[70]" valueReference="194" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[73]" valueReference="201" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[71]" valueReference="195" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[74]" valueReference="202" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[72]" valueReference="196" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[75]" valueReference="203" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[73]" valueReference="197" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[76]" valueReference="204" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[74]" valueReference="198" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[77]" valueReference="205" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[75]" valueReference="199" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[78]" valueReference="206" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[76]" valueReference="200" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[79]" valueReference="207" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[77]" valueReference="201" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[80]" valueReference="208" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[78]" valueReference="202" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[81]" valueReference="209" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[79]" valueReference="203" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[82]" valueReference="210" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[80]" valueReference="204" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[83]" valueReference="211" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[81]" valueReference="205" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[84]" valueReference="212" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[82]" valueReference="206" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[85]" valueReference="213" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[83]" valueReference="207" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[86]" valueReference="214" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[84]" valueReference="208" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[87]" valueReference="215" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[85]" valueReference="209" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[88]" valueReference="216" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[86]" valueReference="210" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[89]" valueReference="217" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[87]" valueReference="211" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[90]" valueReference="218" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[88]" valueReference="212" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[91]" valueReference="219" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[89]" valueReference="213" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[92]" valueReference="220" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[90]" valueReference="214" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[93]" valueReference="221" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[91]" valueReference="215" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[94]" valueReference="222" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[92]" valueReference="216" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[95]" valueReference="223" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[93]" valueReference="217" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[96]" valueReference="224" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[94]" valueReference="218" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[97]" valueReference="225" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[95]" valueReference="219" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[98]" valueReference="226" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[96]" valueReference="220" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[99]" valueReference="227" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[97]" valueReference="221" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[100]" valueReference="228" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[98]" valueReference="222" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[101]" valueReference="229" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[99]" valueReference="223" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[102]" valueReference="230" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[100]" valueReference="224" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[103]" valueReference="231" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[101]" valueReference="225" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[104]" valueReference="232" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[102]" valueReference="226" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[105]" valueReference="233" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[103]" valueReference="227" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[106]" valueReference="234" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[104]" valueReference="228" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[107]" valueReference="235" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[105]" valueReference="229" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[108]" valueReference="236" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[106]" valueReference="230" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[109]" valueReference="237" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[107]" valueReference="231" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[110]" valueReference="238" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[108]" valueReference="232" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[111]" valueReference="239" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[109]" valueReference="233" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[112]" valueReference="240" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[110]" valueReference="234" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[113]" valueReference="241" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[111]" valueReference="235" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[114]" valueReference="242" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[112]" valueReference="236" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[115]" valueReference="243" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[113]" valueReference="237" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[116]" valueReference="244" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[114]" valueReference="238" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[117]" valueReference="245" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[115]" valueReference="239" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[118]" valueReference="246" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[116]" valueReference="240" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[119]" valueReference="247" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[117]" valueReference="241" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[120]" valueReference="248" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[118]" valueReference="242" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[121]" valueReference="249" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[119]" valueReference="243" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[122]" valueReference="250" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[120]" valueReference="244" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[123]" valueReference="251" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[121]" valueReference="245" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[124]" valueReference="252" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_measure[125]" valueReference="253" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[1]" valueReference="254" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0034739018064403227"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[2]" valueReference="255" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0033128536830955516"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[1]" valueReference="246" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0034750000000000002"/>
+    <ScalarVariable name="wear_station_s[3]" valueReference="256" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0031591693312646987"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[2]" valueReference="247" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.003313654590730463"/>
+    <ScalarVariable name="wear_station_s[4]" valueReference="257" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00301251204953341"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[3]" valueReference="248" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0031596897365564424"/>
+    <ScalarVariable name="wear_station_s[5]" valueReference="258" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.002872560531837692"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[4]" valueReference="249" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.003012767822706223"/>
+    <ScalarVariable name="wear_station_s[6]" valueReference="259" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0027390081635262306"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[5]" valueReference="250" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0028725666781968815"/>
+    <ScalarVariable name="wear_station_s[7]" valueReference="260" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.002611562349609587"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[6]" valueReference="251" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0027387788693764223"/>
+    <ScalarVariable name="wear_station_s[8]" valueReference="261" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00248994387372456"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[7]" valueReference="252" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0026111110257819848"/>
+    <ScalarVariable name="wear_station_s[9]" valueReference="262" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0023738862864092873"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[8]" valueReference="253" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.002489283196835875"/>
+    <ScalarVariable name="wear_station_s[10]" valueReference="263" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0022631353213488836"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[9]" valueReference="254" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0023730282379687763"/>
+    <ScalarVariable name="wear_station_s[11]" valueReference="264" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00215744833831269"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[10]" valueReference="255" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.002262091224824026"/>
+    <ScalarVariable name="wear_station_s[12]" valueReference="265" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.002056593791562685"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[11]" valueReference="256" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0021562288942584317"/>
+    <ScalarVariable name="wear_station_s[13]" valueReference="266" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0019603507225684127"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[12]" valueReference="257" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0020552091109138364"/>
+    <ScalarVariable name="wear_station_s[14]" valueReference="267" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.001868508275917033"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[13]" valueReference="258" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0019588103581897427"/>
+    <ScalarVariable name="wear_station_s[15]" valueReference="268" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0017808652373579304"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[14]" valueReference="259" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0018668212525007912"/>
+    <ScalarVariable name="wear_station_s[16]" valueReference="269" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0016972295929697802"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[15]" valueReference="260" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0017790400797539564"/>
+    <ScalarVariable name="wear_station_s[17]" valueReference="270" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0016174181084842895"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[16]" valueReference="261" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0016952743530290458"/>
+    <ScalarVariable name="wear_station_s[18]" valueReference="271" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0015412559278449518"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[17]" valueReference="262" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.001615340390492581"/>
+    <ScalarVariable name="wear_station_s[19]" valueReference="272" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0014685761901213207"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[18]" valueReference="263" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0015390629126195115"/>
+    <ScalarVariable name="wear_station_s[20]" valueReference="273" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0013992196639395127"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[19]" valueReference="264" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0014662746578395435"/>
+    <ScalarVariable name="wear_station_s[21]" valueReference="274" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0013330343986280259"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[20]" valueReference="265" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.001396816015765275"/>
+    <ScalarVariable name="wear_station_s[22]" valueReference="275" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0012698753913145812"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[21]" valueReference="266" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0013305346771978726"/>
+    <ScalarVariable name="wear_station_s[23]" valueReference="276" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.001209604269244645"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[22]" valueReference="267" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0012672853001428305"/>
+    <ScalarVariable name="wear_station_s[24]" valueReference="277" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0011520889866256305"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[23]" valueReference="268" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0012069291911034404"/>
+    <ScalarVariable name="wear_station_s[25]" valueReference="278" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.001097203535332612"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[24]" valueReference="269" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.001149334000953116"/>
+    <ScalarVariable name="wear_station_s[26]" valueReference="279" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0010448276688417382"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[25]" valueReference="270" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0010943734347196763"/>
+    <ScalarVariable name="wear_station_s[27]" valueReference="280" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0009948466387865343"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[26]" valueReference="271" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0010419269746452106"/>
+    <ScalarVariable name="wear_station_s[28]" valueReference="281" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0009471509435599077"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[27]" valueReference="272" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0009918796159142343"/>
+    <ScalarVariable name="wear_station_s[29]" valueReference="282" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0009016360884110903"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[28]" valueReference="273" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.000944121614470654"/>
+    <ScalarVariable name="wear_station_s[30]" valueReference="283" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0008582023565119217"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[29]" valueReference="274" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0008985482463705434"/>
+    <ScalarVariable name="wear_station_s[31]" valueReference="284" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0008167545904908993"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[30]" valueReference="275" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0008550595781430475"/>
+    <ScalarVariable name="wear_station_s[32]" valueReference="285" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0007772019839563846"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[31]" valueReference="276" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.000813560247655849"/>
+    <ScalarVariable name="wear_station_s[33]" valueReference="286" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0007394578825522062"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[32]" valueReference="277" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0007739592550046917"/>
+    <ScalarVariable name="wear_station_s[34]" valueReference="287" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0007034395941098066"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[33]" valueReference="278" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0007361697629684088"/>
+    <ScalarVariable name="wear_station_s[35]" valueReference="288" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0006690682074810001"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[34]" valueReference="279" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0007001089065919071"/>
+    <ScalarVariable name="wear_station_s[36]" valueReference="289" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0006362684196544293"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[35]" valueReference="280" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0006656976114795486"/>
+    <ScalarVariable name="wear_station_s[37]" valueReference="290" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0006049683707769607"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[36]" valueReference="281" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0006328604204004851"/>
+    <ScalarVariable name="wear_station_s[38]" valueReference="291" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0005750994867185608"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[37]" valueReference="282" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0006015253278257315"/>
+    <ScalarVariable name="wear_station_s[39]" valueReference="292" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.000546596328835752"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[38]" valueReference="283" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0005716236220341413"/>
+    <ScalarVariable name="wear_station_s[40]" valueReference="293" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0005193964506044848"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[39]" valueReference="284" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0005430897344410601"/>
+    <ScalarVariable name="wear_station_s[41]" valueReference="294" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0004934402608083359"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[40]" valueReference="285" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0005158610958192602"/>
+    <ScalarVariable name="wear_station_s[42]" valueReference="295" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00046867089298229783"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[41]" valueReference="286" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0004898779990968789"/>
+    <ScalarVariable name="wear_station_s[43]" valueReference="296" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0004450340808261242"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[42]" valueReference="287" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0004650834684315046"/>
+    <ScalarVariable name="wear_station_s[44]" valueReference="297" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0004224780393142806"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[43]" valueReference="288" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00044142313427331196"/>
+    <ScalarVariable name="wear_station_s[45]" valueReference="298" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0004009533512420305"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[44]" valueReference="289" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.000418845114143287"/>
+    <ScalarVariable name="wear_station_s[46]" valueReference="299" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00038041285895909163"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[45]" valueReference="290" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.000397299898865112"/>
+    <ScalarVariable name="wear_station_s[47]" valueReference="300" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00036081156105366885"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[46]" valueReference="291" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0003767402440012386"/>
+    <ScalarVariable name="wear_station_s[48]" valueReference="301" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0003421065137605104"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[47]" valueReference="292" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0003571210662550879"/>
+    <ScalarVariable name="wear_station_s[49]" valueReference="302" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00032425673687698573"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[48]" valueReference="293" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00033839934461221157"/>
+    <ScalarVariable name="wear_station_s[50]" valueReference="303" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0003072231239810623"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[49]" valueReference="294" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0003205340260036307"/>
+    <ScalarVariable name="wear_station_s[51]" valueReference="304" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0002909683567544765"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[50]" valueReference="295" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.000303485935284499"/>
+    <ScalarVariable name="wear_station_s[52]" valueReference="305" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00027545682322340116"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[51]" valueReference="296" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00028721768933067884"/>
+    <ScalarVariable name="wear_station_s[53]" valueReference="306" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00026065453973747355"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[52]" valueReference="297" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00027169361506487364"/>
+    <ScalarVariable name="wear_station_s[54]" valueReference="307" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0002465290765162647"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[53]" valueReference="298" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00025687967123255495"/>
+    <ScalarVariable name="wear_station_s[55]" valueReference="308" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0002330494866000592"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[54]" valueReference="299" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00024274337375615885"/>
+    <ScalarVariable name="wear_station_s[56]" valueReference="309" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00022018623804929583"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[55]" valueReference="300" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00022925372450386484"/>
+    <ScalarVariable name="wear_station_s[57]" valueReference="310" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00020791114924412435"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[56]" valueReference="301" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00021638114331676395"/>
+    <ScalarVariable name="wear_station_s[58]" valueReference="311" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00019619732714232764"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[57]" valueReference="302" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0002040974031453633"/>
+    <ScalarVariable name="wear_station_s[59]" valueReference="312" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00018501910836033852"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[58]" valueReference="303" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00019237556815319623"/>
+    <ScalarVariable name="wear_station_s[60]" valueReference="313" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00017435200294827657"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[59]" valueReference="304" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00018118993465180512"/>
+    <ScalarVariable name="wear_station_s[61]" valueReference="314" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00016417264073581174"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[60]" valueReference="305" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00017051597473758973"/>
+    <ScalarVariable name="wear_station_s[62]" valueReference="315" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00015445872013131634"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[61]" valueReference="306" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0001603302825069166"/>
+    <ScalarVariable name="wear_station_s[63]" valueReference="316" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0001451889592621236"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[62]" valueReference="307" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00015061052273155663"/>
+    <ScalarVariable name="wear_station_s[64]" valueReference="317" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00013634304934885444"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[63]" valueReference="308" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00014133538188190365"/>
+    <ScalarVariable name="wear_station_s[65]" valueReference="318" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00012790161021165636"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[64]" valueReference="309" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00013248452139057943"/>
+    <ScalarVariable name="wear_station_s[66]" valueReference="319" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00011984614781087677"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[65]" valueReference="310" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0001240385330539371"/>
+    <ScalarVariable name="wear_station_s[67]" valueReference="320" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00011215901372915083"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[66]" valueReference="311" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00011597889647367144"/>
+    <ScalarVariable name="wear_station_s[68]" valueReference="321" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00010482336650612911"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[67]" valueReference="312" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00010828793844521467"/>
+    <ScalarVariable name="wear_station_s[69]" valueReference="322" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-9.782313474114046e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[68]" valueReference="313" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00010094879420385806"/>
+    <ScalarVariable name="wear_station_s[70]" valueReference="323" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-9.114298188294834e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[69]" valueReference="314" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-9.394537044362662e-5"/>
+    <ScalarVariable name="wear_station_s[71]" valueReference="324" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-8.476827262946384e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[70]" valueReference="315" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-8.726231002781004e-5"/>
+    <ScalarVariable name="wear_station_s[72]" valueReference="325" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-7.868504086379691e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[71]" valueReference="316" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-8.088495831377163e-5"/>
+    <ScalarVariable name="wear_station_s[73]" valueReference="326" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-7.287995905640488e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[72]" valueReference="317" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-7.479933101818447e-5"/>
+    <ScalarVariable name="wear_station_s[74]" valueReference="327" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-6.734030906629452e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[73]" valueReference="318" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-6.899208355223862e-5"/>
+    <ScalarVariable name="wear_station_s[75]" valueReference="328" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-6.205395427731464e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[74]" valueReference="319" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-6.345048175957047e-5"/>
+    <ScalarVariable name="wear_station_s[76]" valueReference="329" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-5.700931300848655e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[75]" valueReference="320" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-5.8162373992753036e-5"/>
+    <ScalarVariable name="wear_station_s[77]" valueReference="330" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-5.219533314012592e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[76]" valueReference="321" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-5.311616446711032e-5"/>
+    <ScalarVariable name="wear_station_s[78]" valueReference="331" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-4.760146790015707e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[77]" valueReference="322" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-4.83007878334365e-5"/>
+    <ScalarVariable name="wear_station_s[79]" valueReference="332" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-4.321765275757716e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[78]" valueReference="323" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-4.370568491384885e-5"/>
+    <ScalarVariable name="wear_station_s[80]" valueReference="333" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-3.903428337244375e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[79]" valueReference="324" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-3.932077954757896e-5"/>
+    <ScalarVariable name="wear_station_s[81]" valueReference="334" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-3.504219455407886e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[80]" valueReference="325" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-3.513645649592778e-5"/>
+    <ScalarVariable name="wear_station_s[82]" valueReference="335" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-3.123264018138894e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[81]" valueReference="326" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-3.114354035792832e-5"/>
+    <ScalarVariable name="wear_station_s[83]" valueReference="336" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-2.7597274041307964e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[82]" valueReference="327" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-2.7333275450488692e-5"/>
+    <ScalarVariable name="wear_station_s[84]" valueReference="337" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-2.4128131543383892e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[83]" valueReference="328" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-2.3697306608894575e-5"/>
+    <ScalarVariable name="wear_station_s[85]" valueReference="338" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-2.0817612270452644e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[84]" valueReference="329" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-2.022766086556782e-5"/>
+    <ScalarVariable name="wear_station_s[86]" valueReference="339" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-1.765846332715926e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[85]" valueReference="330" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-1.6916729966911958e-5"/>
+    <ScalarVariable name="wear_station_s[87]" valueReference="340" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-1.4643763449857517e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[86]" valueReference="331" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-1.3757253689900217e-5"/>
+    <ScalarVariable name="wear_station_s[88]" valueReference="341" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-1.1766907843065777e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[87]" valueReference="332" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-1.0742303921830399e-5"/>
+    <ScalarVariable name="wear_station_s[89]" valueReference="342" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-9.021593709263698e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[88]" valueReference="333" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-7.865269468327885e-6"/>
+    <ScalarVariable name="wear_station_s[90]" valueReference="343" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-6.401806440322399e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[89]" valueReference="334" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-5.119841556294081e-6"/>
+    <ScalarVariable name="wear_station_s[91]" valueReference="344" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-3.901806440322453e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[90]" valueReference="335" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-2.499999999999947e-6"/>
+    <ScalarVariable name="wear_station_s[92]" valueReference="345" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-1.9509032201612264e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[91]" valueReference="336" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[93]" valueReference="346" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[92]" valueReference="337" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="2.499999999999947e-6"/>
+    <ScalarVariable name="wear_station_s[94]" valueReference="347" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.9509032201612264e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[93]" valueReference="338" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="5.2078286826451325e-6"/>
+    <ScalarVariable name="wear_station_s[95]" valueReference="348" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="3.901806440322453e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[94]" valueReference="339" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="8.14076315246748e-6"/>
+    <ScalarVariable name="wear_station_s[96]" valueReference="349" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="6.401806440322399e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[95]" valueReference="340" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="1.1317516785148918e-5"/>
+    <ScalarVariable name="wear_station_s[97]" valueReference="350" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="9.107355286430697e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[96]" valueReference="341" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="1.4758358626857593e-5"/>
+    <ScalarVariable name="wear_station_s[98]" valueReference="351" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.2035353109901337e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[97]" valueReference="342" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="1.8485242719427307e-5"/>
+    <ScalarVariable name="wear_station_s[99]" valueReference="352" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.5204089562980361e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[98]" valueReference="343" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="2.2521948176529083e-5"/>
+    <ScalarVariable name="wear_station_s[100]" valueReference="353" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.8633358064680027e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[99]" valueReference="344" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="2.689423090458121e-5"/>
+    <ScalarVariable name="wear_station_s[101]" valueReference="354" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="2.2344579439787626e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[100]" valueReference="345" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="3.162998793644212e-5"/>
+    <ScalarVariable name="wear_station_s[102]" valueReference="355" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="2.636093572341691e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[101]" valueReference="346" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="3.675943542640692e-5"/>
+    <ScalarVariable name="wear_station_s[103]" valueReference="356" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="3.0707514966910046e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[102]" valueReference="347" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="4.2315301442186646e-5"/>
+    <ScalarVariable name="wear_station_s[104]" valueReference="357" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="3.5411467949610034e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[103]" valueReference="348" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="4.833303478397122e-5"/>
+    <ScalarVariable name="wear_station_s[105]" valueReference="358" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="4.050217777540599e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[104]" valueReference="349" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="5.485103116292889e-5"/>
+    <ScalarVariable name="wear_station_s[106]" valueReference="359" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="4.601144341342733e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[105]" valueReference="350" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="6.191087818225637e-5"/>
+    <ScalarVariable name="wear_station_s[107]" valueReference="360" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="5.197367832936806e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[106]" valueReference="351" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="6.955762068386484e-5"/>
+    <ScalarVariable name="wear_station_s[108]" valueReference="361" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="5.8426125448187265e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[107]" valueReference="352" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="7.78400481537278e-5"/>
+    <ScalarVariable name="wear_station_s[109]" valueReference="362" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="6.540908979094562e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[108]" valueReference="353" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="8.681100601965674e-5"/>
+    <ScalarVariable name="wear_station_s[110]" valueReference="363" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="7.296619023893092e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[109]" valueReference="354" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="9.652773282772254e-5"/>
+    <ScalarVariable name="wear_station_s[111]" valueReference="364" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="8.11446319977187e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[110]" valueReference="355" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00010705222544864501"/>
+    <ScalarVariable name="wear_station_s[112]" valueReference="365" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="8.99955014630991e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[111]" valueReference="356" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00011845163464433339"/>
+    <ScalarVariable name="wear_station_s[113]" valueReference="366" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="9.957408533074431e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[112]" valueReference="357" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00013079869351845109"/>
+    <ScalarVariable name="wear_station_s[114]" valueReference="367" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00010994021594292703"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[113]" valueReference="358" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0001441721815847088"/>
+    <ScalarVariable name="wear_station_s[115]" valueReference="368" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00012115864502948526"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[114]" valueReference="359" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00015865742741383881"/>
+    <ScalarVariable name="wear_station_s[116]" valueReference="369" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00013329944817759866"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[115]" valueReference="360" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00017434685306635212"/>
+    <ScalarVariable name="wear_station_s[117]" valueReference="370" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0001464384625568802"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[116]" valueReference="361" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0001913405637847938"/>
+    <ScalarVariable name="wear_station_s[118]" valueReference="371" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00016065776063402514"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[117]" valueReference="362" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00020974698670798197"/>
+    <ScalarVariable name="wear_station_s[119]" valueReference="372" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00017604616283605967"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[118]" valueReference="363" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00022968356268250424"/>
+    <ScalarVariable name="wear_station_s[120]" valueReference="373" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0001926997923645244"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[119]" valueReference="364" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0002512774955855224"/>
+    <ScalarVariable name="wear_station_s[121]" valueReference="374" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00021072267562622393"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[120]" valueReference="365" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0002746665639398853"/>
+    <ScalarVariable name="wear_station_s[122]" valueReference="375" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00023022739203111664"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[121]" valueReference="366" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0003000000000000016"/>
+    <ScalarVariable name="wear_station_s[123]" valueReference="376" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0002513357772162856"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[1]" valueReference="367" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_station_s[124]" valueReference="377" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00027417968408866147"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_station_s[125]" valueReference="378" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0002989018064403237"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[1]" valueReference="379" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[2]" valueReference="380" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[3]" valueReference="381" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[2]" valueReference="368" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[4]" valueReference="382" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[3]" valueReference="369" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[5]" valueReference="383" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[4]" valueReference="370" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[6]" valueReference="384" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[5]" valueReference="371" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[7]" valueReference="385" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[6]" valueReference="372" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[8]" valueReference="386" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[7]" valueReference="373" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[9]" valueReference="387" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[8]" valueReference="374" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[10]" valueReference="388" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[9]" valueReference="375" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[11]" valueReference="389" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[10]" valueReference="376" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[12]" valueReference="390" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[11]" valueReference="377" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[13]" valueReference="391" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[12]" valueReference="378" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[14]" valueReference="392" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[13]" valueReference="379" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[15]" valueReference="393" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[14]" valueReference="380" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[16]" valueReference="394" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[15]" valueReference="381" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[17]" valueReference="395" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[16]" valueReference="382" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[18]" valueReference="396" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[17]" valueReference="383" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[19]" valueReference="397" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[18]" valueReference="384" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[20]" valueReference="398" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[19]" valueReference="385" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[21]" valueReference="399" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[20]" valueReference="386" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[22]" valueReference="400" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[21]" valueReference="387" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[23]" valueReference="401" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[22]" valueReference="388" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[24]" valueReference="402" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[23]" valueReference="389" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[25]" valueReference="403" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[24]" valueReference="390" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[26]" valueReference="404" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[25]" valueReference="391" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[27]" valueReference="405" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[26]" valueReference="392" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[28]" valueReference="406" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[27]" valueReference="393" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[29]" valueReference="407" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[28]" valueReference="394" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[30]" valueReference="408" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[29]" valueReference="395" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[31]" valueReference="409" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[30]" valueReference="396" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[32]" valueReference="410" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[31]" valueReference="397" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[33]" valueReference="411" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[32]" valueReference="398" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[34]" valueReference="412" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[33]" valueReference="399" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[35]" valueReference="413" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[34]" valueReference="400" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[36]" valueReference="414" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[35]" valueReference="401" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[37]" valueReference="415" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[36]" valueReference="402" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[38]" valueReference="416" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[37]" valueReference="403" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[39]" valueReference="417" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[38]" valueReference="404" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[40]" valueReference="418" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[39]" valueReference="405" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[41]" valueReference="419" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[40]" valueReference="406" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[42]" valueReference="420" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[41]" valueReference="407" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[43]" valueReference="421" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[42]" valueReference="408" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[44]" valueReference="422" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[43]" valueReference="409" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[45]" valueReference="423" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[44]" valueReference="410" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[46]" valueReference="424" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[45]" valueReference="411" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[47]" valueReference="425" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[46]" valueReference="412" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[48]" valueReference="426" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[47]" valueReference="413" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[49]" valueReference="427" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[48]" valueReference="414" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[50]" valueReference="428" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[49]" valueReference="415" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[51]" valueReference="429" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[50]" valueReference="416" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[52]" valueReference="430" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[51]" valueReference="417" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[53]" valueReference="431" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[52]" valueReference="418" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[54]" valueReference="432" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[53]" valueReference="419" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[55]" valueReference="433" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[54]" valueReference="420" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[56]" valueReference="434" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[55]" valueReference="421" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[57]" valueReference="435" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[56]" valueReference="422" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[58]" valueReference="436" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[57]" valueReference="423" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[59]" valueReference="437" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[58]" valueReference="424" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[60]" valueReference="438" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[59]" valueReference="425" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[61]" valueReference="439" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[60]" valueReference="426" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[62]" valueReference="440" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[61]" valueReference="427" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[63]" valueReference="441" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[62]" valueReference="428" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[64]" valueReference="442" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[63]" valueReference="429" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[65]" valueReference="443" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[64]" valueReference="430" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[66]" valueReference="444" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[65]" valueReference="431" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[67]" valueReference="445" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[66]" valueReference="432" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[68]" valueReference="446" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[67]" valueReference="433" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[69]" valueReference="447" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[68]" valueReference="434" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[70]" valueReference="448" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[69]" valueReference="435" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[71]" valueReference="449" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[70]" valueReference="436" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[72]" valueReference="450" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[71]" valueReference="437" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[73]" valueReference="451" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[72]" valueReference="438" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[74]" valueReference="452" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[73]" valueReference="439" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[75]" valueReference="453" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[74]" valueReference="440" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[76]" valueReference="454" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[75]" valueReference="441" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[77]" valueReference="455" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[76]" valueReference="442" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[78]" valueReference="456" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[77]" valueReference="443" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[79]" valueReference="457" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[78]" valueReference="444" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[80]" valueReference="458" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[79]" valueReference="445" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[81]" valueReference="459" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[80]" valueReference="446" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[82]" valueReference="460" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[81]" valueReference="447" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[83]" valueReference="461" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[82]" valueReference="448" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[84]" valueReference="462" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[83]" valueReference="449" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[85]" valueReference="463" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[84]" valueReference="450" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[86]" valueReference="464" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[85]" valueReference="451" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[87]" valueReference="465" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[86]" valueReference="452" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[88]" valueReference="466" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[87]" valueReference="453" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[89]" valueReference="467" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[88]" valueReference="454" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[90]" valueReference="468" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[89]" valueReference="455" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[91]" valueReference="469" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[90]" valueReference="456" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[92]" valueReference="470" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[91]" valueReference="457" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[93]" valueReference="471" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[92]" valueReference="458" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[94]" valueReference="472" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[93]" valueReference="459" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[95]" valueReference="473" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[94]" valueReference="460" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[96]" valueReference="474" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[95]" valueReference="461" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[97]" valueReference="475" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[96]" valueReference="462" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[98]" valueReference="476" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[97]" valueReference="463" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[99]" valueReference="477" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[98]" valueReference="464" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[100]" valueReference="478" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[99]" valueReference="465" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[101]" valueReference="479" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[100]" valueReference="466" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[102]" valueReference="480" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[101]" valueReference="467" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[103]" valueReference="481" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[102]" valueReference="468" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[104]" valueReference="482" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[103]" valueReference="469" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[105]" valueReference="483" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[104]" valueReference="470" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[106]" valueReference="484" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[105]" valueReference="471" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[107]" valueReference="485" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[106]" valueReference="472" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[108]" valueReference="486" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[107]" valueReference="473" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[109]" valueReference="487" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[108]" valueReference="474" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[110]" valueReference="488" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[109]" valueReference="475" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[111]" valueReference="489" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[110]" valueReference="476" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[112]" valueReference="490" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[111]" valueReference="477" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[113]" valueReference="491" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[112]" valueReference="478" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[114]" valueReference="492" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[113]" valueReference="479" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[115]" valueReference="493" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[114]" valueReference="480" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[116]" valueReference="494" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[115]" valueReference="481" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[117]" valueReference="495" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[116]" valueReference="482" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[118]" valueReference="496" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[117]" valueReference="483" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[119]" valueReference="497" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[118]" valueReference="484" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[120]" valueReference="498" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[119]" valueReference="485" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[121]" valueReference="499" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[120]" valueReference="486" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[122]" valueReference="500" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[121]" valueReference="487" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[123]" valueReference="501" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[124]" valueReference="502" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_wear_depth[125]" valueReference="503" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[1]" valueReference="504" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0034739018064403227"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[2]" valueReference="505" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0033128536830955516"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[1]" valueReference="488" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0034750000000000002"/>
+    <ScalarVariable name="lower_tool_station_s[3]" valueReference="506" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0031591693312646983"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[2]" valueReference="489" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.003313654590730463"/>
+    <ScalarVariable name="lower_tool_station_s[4]" valueReference="507" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00301251204953341"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[3]" valueReference="490" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0031596897365564424"/>
+    <ScalarVariable name="lower_tool_station_s[5]" valueReference="508" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0028725605318376925"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[4]" valueReference="491" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.003012767822706223"/>
+    <ScalarVariable name="lower_tool_station_s[6]" valueReference="509" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0027390081635262306"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[5]" valueReference="492" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0028725666781968815"/>
+    <ScalarVariable name="lower_tool_station_s[7]" valueReference="510" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0026115623496095874"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[6]" valueReference="493" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.002738778869376422"/>
+    <ScalarVariable name="lower_tool_station_s[8]" valueReference="511" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0024899438737245603"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[7]" valueReference="494" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0026111110257819843"/>
+    <ScalarVariable name="lower_tool_station_s[9]" valueReference="512" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.002373886286409287"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[8]" valueReference="495" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0024892831968358745"/>
+    <ScalarVariable name="lower_tool_station_s[10]" valueReference="513" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.002263135321348884"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[9]" valueReference="496" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0023730282379687763"/>
+    <ScalarVariable name="lower_tool_station_s[11]" valueReference="514" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00215744833831269"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[10]" valueReference="497" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0022620912248240265"/>
+    <ScalarVariable name="lower_tool_station_s[12]" valueReference="515" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0020565937915626854"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[11]" valueReference="498" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0021562288942584317"/>
+    <ScalarVariable name="lower_tool_station_s[13]" valueReference="516" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0019603507225684127"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[12]" valueReference="499" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0020552091109138364"/>
+    <ScalarVariable name="lower_tool_station_s[14]" valueReference="517" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.001868508275917033"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[13]" valueReference="500" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.001958810358189743"/>
+    <ScalarVariable name="lower_tool_station_s[15]" valueReference="518" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0017808652373579306"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[14]" valueReference="501" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0018668212525007912"/>
+    <ScalarVariable name="lower_tool_station_s[16]" valueReference="519" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0016972295929697805"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[15]" valueReference="502" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.001779040079753957"/>
+    <ScalarVariable name="lower_tool_station_s[17]" valueReference="520" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0016174181084842893"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[16]" valueReference="503" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.001695274353029046"/>
+    <ScalarVariable name="lower_tool_station_s[18]" valueReference="521" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.001541255927844952"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[17]" valueReference="504" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0016153403904925808"/>
+    <ScalarVariable name="lower_tool_station_s[19]" valueReference="522" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0014685761901213207"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[18]" valueReference="505" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0015390629126195115"/>
+    <ScalarVariable name="lower_tool_station_s[20]" valueReference="523" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0013992196639395122"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[19]" valueReference="506" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0014662746578395435"/>
+    <ScalarVariable name="lower_tool_station_s[21]" valueReference="524" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0013330343986280259"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[20]" valueReference="507" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.001396816015765275"/>
+    <ScalarVariable name="lower_tool_station_s[22]" valueReference="525" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0012698753913145812"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[21]" valueReference="508" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0013305346771978726"/>
+    <ScalarVariable name="lower_tool_station_s[23]" valueReference="526" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0012096042692446454"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[22]" valueReference="509" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0012672853001428305"/>
+    <ScalarVariable name="lower_tool_station_s[24]" valueReference="527" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0011520889866256305"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[23]" valueReference="510" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00120692919110344"/>
+    <ScalarVariable name="lower_tool_station_s[25]" valueReference="528" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.001097203535332612"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[24]" valueReference="511" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.001149334000953116"/>
+    <ScalarVariable name="lower_tool_station_s[26]" valueReference="529" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0010448276688417378"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[25]" valueReference="512" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0010943734347196768"/>
+    <ScalarVariable name="lower_tool_station_s[27]" valueReference="530" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0009948466387865343"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[26]" valueReference="513" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0010419269746452106"/>
+    <ScalarVariable name="lower_tool_station_s[28]" valueReference="531" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0009471509435599077"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[27]" valueReference="514" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0009918796159142347"/>
+    <ScalarVariable name="lower_tool_station_s[29]" valueReference="532" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0009016360884110903"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[28]" valueReference="515" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0009441216144706535"/>
+    <ScalarVariable name="lower_tool_station_s[30]" valueReference="533" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0008582023565119213"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[29]" valueReference="516" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0008985482463705439"/>
+    <ScalarVariable name="lower_tool_station_s[31]" valueReference="534" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0008167545904908988"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[30]" valueReference="517" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0008550595781430475"/>
+    <ScalarVariable name="lower_tool_station_s[32]" valueReference="535" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0007772019839563842"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[31]" valueReference="518" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.000813560247655849"/>
+    <ScalarVariable name="lower_tool_station_s[33]" valueReference="536" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0007394578825522067"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[32]" valueReference="519" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0007739592550046913"/>
+    <ScalarVariable name="lower_tool_station_s[34]" valueReference="537" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0007034395941098066"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[33]" valueReference="520" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0007361697629684083"/>
+    <ScalarVariable name="lower_tool_station_s[35]" valueReference="538" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0006690682074810001"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[34]" valueReference="521" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0007001089065919071"/>
+    <ScalarVariable name="lower_tool_station_s[36]" valueReference="539" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0006362684196544293"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[35]" valueReference="522" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.000665697611479549"/>
+    <ScalarVariable name="lower_tool_station_s[37]" valueReference="540" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0006049683707769611"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[36]" valueReference="523" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0006328604204004855"/>
+    <ScalarVariable name="lower_tool_station_s[38]" valueReference="541" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0005750994867185608"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[37]" valueReference="524" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0006015253278257311"/>
+    <ScalarVariable name="lower_tool_station_s[39]" valueReference="542" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.000546596328835752"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[38]" valueReference="525" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0005716236220341408"/>
+    <ScalarVariable name="lower_tool_station_s[40]" valueReference="543" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0005193964506044844"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[39]" valueReference="526" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0005430897344410597"/>
+    <ScalarVariable name="lower_tool_station_s[41]" valueReference="544" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0004934402608083359"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[40]" valueReference="527" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0005158610958192598"/>
+    <ScalarVariable name="lower_tool_station_s[42]" valueReference="545" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00046867089298229783"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[41]" valueReference="528" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0004898779990968793"/>
+    <ScalarVariable name="lower_tool_station_s[43]" valueReference="546" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0004450340808261242"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[42]" valueReference="529" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0004650834684315046"/>
+    <ScalarVariable name="lower_tool_station_s[44]" valueReference="547" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0004224780393142806"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[43]" valueReference="530" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00044142313427331196"/>
+    <ScalarVariable name="lower_tool_station_s[45]" valueReference="548" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0004009533512420305"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[44]" valueReference="531" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.000418845114143287"/>
+    <ScalarVariable name="lower_tool_station_s[46]" valueReference="549" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00038041285895909163"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[45]" valueReference="532" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.000397299898865112"/>
+    <ScalarVariable name="lower_tool_station_s[47]" valueReference="550" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00036081156105366885"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[46]" valueReference="533" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0003767402440012386"/>
+    <ScalarVariable name="lower_tool_station_s[48]" valueReference="551" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0003421065137605104"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[47]" valueReference="534" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0003571210662550879"/>
+    <ScalarVariable name="lower_tool_station_s[49]" valueReference="552" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00032425673687698573"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[48]" valueReference="535" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00033839934461221157"/>
+    <ScalarVariable name="lower_tool_station_s[50]" valueReference="553" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0003072231239810623"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[49]" valueReference="536" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0003205340260036307"/>
+    <ScalarVariable name="lower_tool_station_s[51]" valueReference="554" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0002909683567544765"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[50]" valueReference="537" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.000303485935284499"/>
+    <ScalarVariable name="lower_tool_station_s[52]" valueReference="555" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00027545682322340116"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[51]" valueReference="538" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00028721768933067884"/>
+    <ScalarVariable name="lower_tool_station_s[53]" valueReference="556" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00026065453973747355"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[52]" valueReference="539" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00027169361506487364"/>
+    <ScalarVariable name="lower_tool_station_s[54]" valueReference="557" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0002465290765162647"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[53]" valueReference="540" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00025687967123255495"/>
+    <ScalarVariable name="lower_tool_station_s[55]" valueReference="558" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0002330494866000592"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[54]" valueReference="541" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00024274337375615885"/>
+    <ScalarVariable name="lower_tool_station_s[56]" valueReference="559" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00022018623804929583"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[55]" valueReference="542" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00022925372450386484"/>
+    <ScalarVariable name="lower_tool_station_s[57]" valueReference="560" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00020791114924412435"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[56]" valueReference="543" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00021638114331676395"/>
+    <ScalarVariable name="lower_tool_station_s[58]" valueReference="561" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00019619732714232764"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[57]" valueReference="544" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0002040974031453633"/>
+    <ScalarVariable name="lower_tool_station_s[59]" valueReference="562" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00018501910836033852"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[58]" valueReference="545" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00019237556815319623"/>
+    <ScalarVariable name="lower_tool_station_s[60]" valueReference="563" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00017435200294827657"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[59]" valueReference="546" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00018118993465180512"/>
+    <ScalarVariable name="lower_tool_station_s[61]" valueReference="564" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00016417264073581174"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[60]" valueReference="547" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00017051597473758973"/>
+    <ScalarVariable name="lower_tool_station_s[62]" valueReference="565" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00015445872013131634"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[61]" valueReference="548" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0001603302825069166"/>
+    <ScalarVariable name="lower_tool_station_s[63]" valueReference="566" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0001451889592621236"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[62]" valueReference="549" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00015061052273155663"/>
+    <ScalarVariable name="lower_tool_station_s[64]" valueReference="567" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00013634304934885444"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[63]" valueReference="550" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00014133538188190365"/>
+    <ScalarVariable name="lower_tool_station_s[65]" valueReference="568" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00012790161021165636"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[64]" valueReference="551" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00013248452139057943"/>
+    <ScalarVariable name="lower_tool_station_s[66]" valueReference="569" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00011984614781087677"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[65]" valueReference="552" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0001240385330539371"/>
+    <ScalarVariable name="lower_tool_station_s[67]" valueReference="570" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00011215901372915083"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[66]" valueReference="553" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00011597889647367144"/>
+    <ScalarVariable name="lower_tool_station_s[68]" valueReference="571" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00010482336650612911"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[67]" valueReference="554" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00010828793844521467"/>
+    <ScalarVariable name="lower_tool_station_s[69]" valueReference="572" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-9.782313474114046e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[68]" valueReference="555" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00010094879420385806"/>
+    <ScalarVariable name="lower_tool_station_s[70]" valueReference="573" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-9.114298188294834e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[69]" valueReference="556" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-9.394537044362662e-5"/>
+    <ScalarVariable name="lower_tool_station_s[71]" valueReference="574" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-8.476827262946384e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[70]" valueReference="557" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-8.726231002781004e-5"/>
+    <ScalarVariable name="lower_tool_station_s[72]" valueReference="575" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-7.868504086379691e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[71]" valueReference="558" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-8.088495831377163e-5"/>
+    <ScalarVariable name="lower_tool_station_s[73]" valueReference="576" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-7.287995905640488e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[72]" valueReference="559" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-7.479933101818447e-5"/>
+    <ScalarVariable name="lower_tool_station_s[74]" valueReference="577" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-6.734030906629452e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[73]" valueReference="560" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-6.899208355223862e-5"/>
+    <ScalarVariable name="lower_tool_station_s[75]" valueReference="578" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-6.205395427731464e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[74]" valueReference="561" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-6.345048175957047e-5"/>
+    <ScalarVariable name="lower_tool_station_s[76]" valueReference="579" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-5.700931300848655e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[75]" valueReference="562" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-5.8162373992753036e-5"/>
+    <ScalarVariable name="lower_tool_station_s[77]" valueReference="580" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-5.219533314012592e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[76]" valueReference="563" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-5.311616446711032e-5"/>
+    <ScalarVariable name="lower_tool_station_s[78]" valueReference="581" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-4.760146790015707e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[77]" valueReference="564" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-4.83007878334365e-5"/>
+    <ScalarVariable name="lower_tool_station_s[79]" valueReference="582" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-4.321765275757716e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[78]" valueReference="565" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-4.370568491384885e-5"/>
+    <ScalarVariable name="lower_tool_station_s[80]" valueReference="583" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-3.903428337244375e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[79]" valueReference="566" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-3.932077954757896e-5"/>
+    <ScalarVariable name="lower_tool_station_s[81]" valueReference="584" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-3.504219455407886e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[80]" valueReference="567" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-3.513645649592778e-5"/>
+    <ScalarVariable name="lower_tool_station_s[82]" valueReference="585" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-3.123264018138894e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[81]" valueReference="568" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-3.114354035792832e-5"/>
+    <ScalarVariable name="lower_tool_station_s[83]" valueReference="586" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-2.7597274041307964e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[82]" valueReference="569" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-2.7333275450488692e-5"/>
+    <ScalarVariable name="lower_tool_station_s[84]" valueReference="587" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-2.4128131543383892e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[83]" valueReference="570" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-2.3697306608894575e-5"/>
+    <ScalarVariable name="lower_tool_station_s[85]" valueReference="588" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-2.0817612270452644e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[84]" valueReference="571" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-2.022766086556782e-5"/>
+    <ScalarVariable name="lower_tool_station_s[86]" valueReference="589" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-1.765846332715926e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[85]" valueReference="572" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-1.6916729966911958e-5"/>
+    <ScalarVariable name="lower_tool_station_s[87]" valueReference="590" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-1.4643763449857517e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[86]" valueReference="573" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-1.3757253689900217e-5"/>
+    <ScalarVariable name="lower_tool_station_s[88]" valueReference="591" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-1.1766907843065777e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[87]" valueReference="574" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-1.0742303921830399e-5"/>
+    <ScalarVariable name="lower_tool_station_s[89]" valueReference="592" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-9.021593709263698e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[88]" valueReference="575" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-7.865269468327885e-6"/>
+    <ScalarVariable name="lower_tool_station_s[90]" valueReference="593" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-6.401806440322399e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[89]" valueReference="576" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-5.119841556294081e-6"/>
+    <ScalarVariable name="lower_tool_station_s[91]" valueReference="594" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-3.901806440322453e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[90]" valueReference="577" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-2.499999999999947e-6"/>
+    <ScalarVariable name="lower_tool_station_s[92]" valueReference="595" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-1.9509032201612264e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[91]" valueReference="578" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[93]" valueReference="596" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[92]" valueReference="579" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="2.499999999999947e-6"/>
+    <ScalarVariable name="lower_tool_station_s[94]" valueReference="597" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.9509032201612264e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[93]" valueReference="580" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="5.2078286826451325e-6"/>
+    <ScalarVariable name="lower_tool_station_s[95]" valueReference="598" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="3.901806440322453e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[94]" valueReference="581" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="8.14076315246748e-6"/>
+    <ScalarVariable name="lower_tool_station_s[96]" valueReference="599" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="6.401806440322399e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[95]" valueReference="582" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="1.1317516785148918e-5"/>
+    <ScalarVariable name="lower_tool_station_s[97]" valueReference="600" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="9.107355286430697e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[96]" valueReference="583" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="1.4758358626857593e-5"/>
+    <ScalarVariable name="lower_tool_station_s[98]" valueReference="601" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.2035353109901337e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[97]" valueReference="584" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="1.8485242719427307e-5"/>
+    <ScalarVariable name="lower_tool_station_s[99]" valueReference="602" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.5204089562980805e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[98]" valueReference="585" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="2.2521948176529083e-5"/>
+    <ScalarVariable name="lower_tool_station_s[100]" valueReference="603" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.863335806468047e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[99]" valueReference="586" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="2.689423090458121e-5"/>
+    <ScalarVariable name="lower_tool_station_s[101]" valueReference="604" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="2.2344579439787626e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[100]" valueReference="587" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="3.162998793644256e-5"/>
+    <ScalarVariable name="lower_tool_station_s[102]" valueReference="605" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="2.636093572341691e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[101]" valueReference="588" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="3.6759435426407365e-5"/>
+    <ScalarVariable name="lower_tool_station_s[103]" valueReference="606" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="3.07075149669096e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[102]" valueReference="589" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="4.231530144218709e-5"/>
+    <ScalarVariable name="lower_tool_station_s[104]" valueReference="607" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="3.541146794960959e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[103]" valueReference="590" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="4.833303478397166e-5"/>
+    <ScalarVariable name="lower_tool_station_s[105]" valueReference="608" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="4.050217777540555e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[104]" valueReference="591" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="5.4851031162929334e-5"/>
+    <ScalarVariable name="lower_tool_station_s[106]" valueReference="609" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="4.601144341342689e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[105]" valueReference="592" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="6.191087818225682e-5"/>
+    <ScalarVariable name="lower_tool_station_s[107]" valueReference="610" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="5.1973678329367616e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[106]" valueReference="593" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="6.955762068386529e-5"/>
+    <ScalarVariable name="lower_tool_station_s[108]" valueReference="611" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="5.8426125448187265e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[107]" valueReference="594" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="7.784004815372825e-5"/>
+    <ScalarVariable name="lower_tool_station_s[109]" valueReference="612" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="6.540908979094562e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[108]" valueReference="595" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="8.681100601965719e-5"/>
+    <ScalarVariable name="lower_tool_station_s[110]" valueReference="613" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="7.296619023893092e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[109]" valueReference="596" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="9.652773282772254e-5"/>
+    <ScalarVariable name="lower_tool_station_s[111]" valueReference="614" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="8.11446319977187e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[110]" valueReference="597" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00010705222544864501"/>
+    <ScalarVariable name="lower_tool_station_s[112]" valueReference="615" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="8.999550146309865e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[111]" valueReference="598" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00011845163464433339"/>
+    <ScalarVariable name="lower_tool_station_s[113]" valueReference="616" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="9.957408533074341e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[112]" valueReference="599" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00013079869351845109"/>
+    <ScalarVariable name="lower_tool_station_s[114]" valueReference="617" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00010994021594292613"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[113]" valueReference="600" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0001441721815847088"/>
+    <ScalarVariable name="lower_tool_station_s[115]" valueReference="618" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00012115864502948437"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[114]" valueReference="601" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00015865742741383881"/>
+    <ScalarVariable name="lower_tool_station_s[116]" valueReference="619" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00013329944817759776"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[115]" valueReference="602" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00017434685306635212"/>
+    <ScalarVariable name="lower_tool_station_s[117]" valueReference="620" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0001464384625568793"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[116]" valueReference="603" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0001913405637847938"/>
+    <ScalarVariable name="lower_tool_station_s[118]" valueReference="621" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00016065776063402428"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[117]" valueReference="604" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00020974698670798197"/>
+    <ScalarVariable name="lower_tool_station_s[119]" valueReference="622" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00017604616283605878"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[118]" valueReference="605" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00022968356268250424"/>
+    <ScalarVariable name="lower_tool_station_s[120]" valueReference="623" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0001926997923645235"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[119]" valueReference="606" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0002512774955855224"/>
+    <ScalarVariable name="lower_tool_station_s[121]" valueReference="624" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00021072267562622304"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[120]" valueReference="607" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0002746665639398853"/>
+    <ScalarVariable name="lower_tool_station_s[122]" valueReference="625" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00023022739203111574"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[121]" valueReference="608" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0003000000000000016"/>
+    <ScalarVariable name="lower_tool_station_s[123]" valueReference="626" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00025133577721628476"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_force_x" valueReference="609" description="force of the sheet on the die, x component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_station_s[124]" valueReference="627" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00027417968408866055"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_station_s[125]" valueReference="628" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00029890180644032285"/>
+    </ScalarVariable>
+    <ScalarVariable name="lower_tool_force_x" valueReference="629" description="force of the sheet on the die, x component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_force_y" valueReference="610" description="force of the sheet on the die, y component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_force_y" valueReference="630" description="force of the sheet on the die, y component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="punch_travel" valueReference="611" description="travel of the punch downward (tool_displacement, as reached)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="punch_travel" valueReference="631" description="travel of the punch downward (tool_displacement, as reached)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="min_jacobian_ratio" valueReference="612" description="smallest det F over the sheet&apos;s Gauss points (det J / det J0 of the bilinear elements): an element inverts at 0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="min_jacobian_ratio" valueReference="632" description="smallest det F over the sheet&apos;s Gauss points (det J / det J0 of the bilinear elements): an element inverts at 0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="shear_zone_plastic_strain" valueReference="613" description="mean equivalent plastic strain of the Gauss points between the two cutting edges" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="shear_zone_plastic_strain" valueReference="633" description="mean equivalent plastic strain of the Gauss points between the two cutting edges" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="max_wear_depth" valueReference="614" description="largest wear depth over all tool nodes (punch and die), whatever the stations" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_wear_depth" valueReference="634" description="largest wear depth over all tool nodes (punch and die), whatever the stations" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="max_penetration" valueReference="615" description="largest penetration of a tool node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_penetration" valueReference="635" description="largest penetration of a tool node" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="newton_iterations" valueReference="616" description="Newton iterations of the last step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="newton_iterations" valueReference="636" description="Newton iterations of the last step" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="increments" valueReference="617" description="internal increments of the last step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="increments" valueReference="637" description="internal increments of the last step" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="converged" valueReference="618" description="the last step converged" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="converged" valueReference="638" description="the last step converged" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="mu0" valueReference="619" description="friction coefficient of the virgin surface" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu0" valueReference="639" description="friction coefficient of the virgin surface" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.144"/>
     </ScalarVariable>
-    <ScalarVariable name="mu_a1" valueReference="620" description="mu(alpha) coefficient of alpha^1: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_a1" valueReference="640" description="mu(alpha) coefficient of alpha^1: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
       <Real start="-6.66e-10"/>
     </ScalarVariable>
-    <ScalarVariable name="mu_a2" valueReference="621" description="mu(alpha) coefficient of alpha^2: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_a2" valueReference="641" description="mu(alpha) coefficient of alpha^2: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="mu_a3" valueReference="622" description="mu(alpha) coefficient of alpha^3: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_a3" valueReference="642" description="mu(alpha) coefficient of alpha^3: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="mu_a4" valueReference="623" description="mu(alpha) coefficient of alpha^4: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_a4" valueReference="643" description="mu(alpha) coefficient of alpha^4: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="mu_a5" valueReference="624" description="mu(alpha) coefficient of alpha^5: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_a5" valueReference="644" description="mu(alpha) coefficient of alpha^5: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega" valueReference="625" description="0: alpha = accumulated slip, 1: alpha = frictional work density" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="omega" valueReference="645" description="0: alpha = accumulated slip, 1: alpha = frictional work density" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="K_over_H" valueReference="626" description="Archard wear coefficient over hardness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="K_over_H" valueReference="646" description="Archard wear coefficient over hardness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/Pa" start="1.56e-14"/>
     </ScalarVariable>
-    <ScalarVariable name="penalty_normal" valueReference="627" description="normal penalty" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="penalty_normal" valueReference="647" description="normal penalty" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa/m" start="1e16"/>
     </ScalarVariable>
-    <ScalarVariable name="penalty_tangential" valueReference="628" description="tangential penalty" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="penalty_tangential" valueReference="648" description="tangential penalty" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa/m" start="100000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="E" valueReference="629" description="Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="E" valueReference="649" description="Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" start="210000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="nu" valueReference="630" description="Poisson&apos;s ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nu" valueReference="650" description="Poisson&apos;s ratio" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="hardening_k" valueReference="631" description="sigma_y = k (eps0 + eps_p)^n: k" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hardening_k" valueReference="651" description="sigma_y = k (eps0 + eps_p)^n: k" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" start="536000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="hardening_eps0" valueReference="632" description="sigma_y = k (eps0 + eps_p)^n: eps0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hardening_eps0" valueReference="652" description="sigma_y = k (eps0 + eps_p)^n: eps0" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0033"/>
     </ScalarVariable>
-    <ScalarVariable name="hardening_n" valueReference="633" description="sigma_y = k (eps0 + eps_p)^n: n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hardening_n" valueReference="653" description="sigma_y = k (eps0 + eps_p)^n: n" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.21"/>
     </ScalarVariable>
-    <ScalarVariable name="width" valueReference="634" description="out-of-plane width that turns forces per unit thickness into newtons" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="width" valueReference="654" description="out-of-plane width that turns forces per unit thickness into newtons" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh_refinement" valueReference="635" description="element subdivision factor of the meshes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh_refinement" valueReference="655" description="element subdivision factor of the meshes" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="8" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="max_increment" valueReference="636" description="largest internal increment of the load parameter (time)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_increment" valueReference="656" description="largest internal increment of the load parameter (time)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="max_travel_increment" valueReference="637" description="largest change of a displacement input per internal increment, 0 for none: a step that drives further is cut into equal increments within it, so coarser communication steps give the answers of steps of this size" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_travel_increment" valueReference="657" description="largest change of a displacement input per internal increment, 0 for none: a step that drives further is cut into equal increments within it, so coarser communication steps give the answers of steps of this size" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="max_increments_per_step" valueReference="638" description="a step needing more internal increments returns fmi2Discard (bounded work per doStep)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_increments_per_step" valueReference="658" description="a step needing more internal increments returns fmi2Discard (bounded work per doStep)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" start="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="newton_tolerance" valueReference="639" description="relative residual tolerance of Newton&apos;s method" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="newton_tolerance" valueReference="659" description="relative residual tolerance of Newton&apos;s method" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="contact_discretization" valueReference="640" description="0: node-to-segment (the report&apos;s method), 1: segment-to-segment mortar" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact_discretization" valueReference="660" description="0: node-to-segment (the report&apos;s method), 1: segment-to-segment mortar" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -2572,6 +2632,26 @@
       <Unknown index="617"/>
       <Unknown index="618"/>
       <Unknown index="619"/>
+      <Unknown index="620"/>
+      <Unknown index="621"/>
+      <Unknown index="622"/>
+      <Unknown index="623"/>
+      <Unknown index="624"/>
+      <Unknown index="625"/>
+      <Unknown index="626"/>
+      <Unknown index="627"/>
+      <Unknown index="628"/>
+      <Unknown index="629"/>
+      <Unknown index="630"/>
+      <Unknown index="631"/>
+      <Unknown index="632"/>
+      <Unknown index="633"/>
+      <Unknown index="634"/>
+      <Unknown index="635"/>
+      <Unknown index="636"/>
+      <Unknown index="637"/>
+      <Unknown index="638"/>
+      <Unknown index="639"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -2819,18 +2899,14 @@
       <Unknown index="244"/>
       <Unknown index="245"/>
       <Unknown index="246"/>
-      <Unknown index="368"/>
-      <Unknown index="369"/>
-      <Unknown index="370"/>
-      <Unknown index="371"/>
-      <Unknown index="372"/>
-      <Unknown index="373"/>
-      <Unknown index="374"/>
-      <Unknown index="375"/>
-      <Unknown index="376"/>
-      <Unknown index="377"/>
-      <Unknown index="378"/>
-      <Unknown index="379"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
       <Unknown index="380"/>
       <Unknown index="381"/>
       <Unknown index="382"/>
@@ -2940,16 +3016,32 @@
       <Unknown index="486"/>
       <Unknown index="487"/>
       <Unknown index="488"/>
-      <Unknown index="610"/>
-      <Unknown index="611"/>
-      <Unknown index="612"/>
-      <Unknown index="613"/>
-      <Unknown index="614"/>
-      <Unknown index="615"/>
-      <Unknown index="616"/>
-      <Unknown index="617"/>
-      <Unknown index="618"/>
-      <Unknown index="619"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="493"/>
+      <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
+      <Unknown index="498"/>
+      <Unknown index="499"/>
+      <Unknown index="500"/>
+      <Unknown index="501"/>
+      <Unknown index="502"/>
+      <Unknown index="503"/>
+      <Unknown index="504"/>
+      <Unknown index="630"/>
+      <Unknown index="631"/>
+      <Unknown index="632"/>
+      <Unknown index="633"/>
+      <Unknown index="634"/>
+      <Unknown index="635"/>
+      <Unknown index="636"/>
+      <Unknown index="637"/>
+      <Unknown index="638"/>
+      <Unknown index="639"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

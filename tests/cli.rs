@@ -146,7 +146,9 @@ fn wearsim_run_cutting_writes_history_wear_maps_plots_and_a_vtu_with_the_plastic
     let last: Vec<f64> = csv.lines().last().unwrap().split(',').map(|v| v.parse().unwrap()).collect();
     assert!((last[1] - 0.01).abs() < 1e-12 && last[2] > 0.0, "{last:?}");
     let wear = std::fs::read_to_string(dir.join("wear_maps.csv")).unwrap();
-    assert_eq!(wear.lines().count(), 1 + 2 * 121, "every node of both tools");
+    let config: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/cutting.json")).unwrap()).unwrap();
+    let segments: u64 = ["tool_face_segments", "tool_flank_segments", "edge_segments"].iter().map(|k| config[k].as_u64().unwrap()).sum();
+    assert_eq!(wear.lines().count() as u64, 1 + 2 * (segments + 1), "every node of both tools (a rounded edge)");
     let blank = blank_png_size();
     for png in ["punch_force.png", "wear.png", "deformed_mesh.png"] {
         let (_, _, size) = png_info(&dir.join(png));

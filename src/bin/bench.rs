@@ -589,7 +589,7 @@ fn debug_failed_increment(dbs: &mut wearsim::scenarios::draw_bead::DrawBead, sta
 }
 
 /// `cutting [layers=n] [h=mm] [zone=mm] [coarse=n] [radius=mm] [eps_n=N/mm³] [cap=mm]
-/// [steps=n] [travel=mm] [seg=mm] [mortar]`: the report's cutting test (§3.4) with the defaults of
+/// [steps=n] [travel=mm] [seg=mm] [edge=n] [mortar]`: the report's cutting test (§3.4) with the defaults of
 /// resources/cutting.json: wall time, increments, Newton iterations, punch force at a quarter,
 /// half, three quarters and the end of the travel against the shear estimate k·(t − travel),
 /// k = sigma_y(eps_p)/sqrt 3 at the mean eps_p of the Gauss points between the two edges, the
@@ -619,6 +619,8 @@ fn cutting(args: &[String]) {
             config.punch_travel = v;
         } else if let Some(v) = keyed(a, "seg", "tool edge segment, mm") {
             config.tool_edge_segment = v;
+        } else if let Some(v) = keyed(a, "edge", "segments of a rounded edge") {
+            config.edge_segments = v;
         } else if a == "mortar" {
             config.contact.discretization = wearsim::contact::ContactDiscretization::Mortar;
         }

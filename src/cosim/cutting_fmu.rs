@@ -192,15 +192,17 @@ impl FmuScenario for CuttingScenario {
 pub const REFERENCE_NOTES: RigNotes = RigNotes {
     rig: "Report §3.4, the cutting test. A sheet 7 mm x 0.5 mm of the report's steel (mixed Q1/P0 plane-strain elements: 25
 layers, elements of 10 µm along x over the 0.4 mm cutting zone, 8 elements graded to each end; 1400 in all) lies on y = 0...0.5
-mm, held in x at both ends (the report's symmetry conditions). Two rigid tools 3.475 mm long, with sharp cutting edges 0.05 mm
-apart (10 % of the thickness): the die under the sheet's right part is fixed, its edge at (3.525, 0) mm; the punch on its left
-part, edge at (3.475, 0.5) mm, moves down by tool_displacement.
+mm, held in x at both ends (the report's symmetry conditions). Two rigid tools 3.475 mm long, with cutting edges 0.05 mm apart
+(10 % of the thickness): the die under the sheet's right part is fixed, its edge at (3.525, 0) mm; the punch on its left part,
+edge at (3.475, 0.5) mm, moves down by tool_displacement. The report's edges are sharp; here each is rounded by 5 µm (1 % of the
+thickness), which puts the largest wear at the edge and makes it converge far better with the mesh than a sharp corner node
+(docs/cutting.md).
 
-The tools are the slave sides, as in the report, so the wear history lives on them: each is a polyline of 120 segments (90 on
-the face, 30 on a flank 0.3 mm long), graded from 2.5 µm at the edge, finer than the sheet's elements there. Contact is
-node-to-segment. Friction follows mu(alpha) = mu0 + a1 alpha, with mu0 = 0.144 and a1 = -6.66e-7 mm/N (the report's 0.666e-3 per
+The tools are the slave sides, as in the report, so the wear history lives on them: each is a polyline of 124 segments (90 on
+the face, 4 on the edge's arc, 30 on a flank 0.3 mm long), graded from 2.5 µm at the edge, finer than the sheet's elements
+there. Contact is node-to-segment. Friction follows mu(alpha) = mu0 + a1 alpha, with mu0 = 0.144 and a1 = -6.66e-7 mm/N (the report's 0.666e-3 per
 kN/mm). The penalties are 1e7 / 1e5 N/mm^3 (1e16 / 1e14 Pa/m), the report's ratio of 100: ten times those of the other rigs, since
-the sheet presses on the tools' edges with several GPa over elements of 10 µm.
+the sheet presses on the tools' edges with a few GPa over elements of 10 µm.
 
 pulling_reaction is the punch force, the force of the sheet on the punch (upward positive); punch_lateral_force is its x
 component, which pushes the tools apart. The sheet is not separated (there is no fracture in the model), so the punch's

@@ -75,7 +75,7 @@ impl Default for CuttingConfig {
             fine_zone_width: 0.4,
             fine_element_length: 0.01,
             coarse_elements: 8,
-            edge_radius: 0.0,
+            edge_radius: 0.005,
             tool_face_segments: 90,
             tool_flank_segments: 30,
             edge_segments: 4,
@@ -376,18 +376,23 @@ pub fn min_jacobian_ratio(m: &Model) -> f64 {
 /// contact's gaps, which are measured at the tools' nodes): the punch fills x <= x_edge,
 /// y >= y_edge, the die x >= x_edge, y <= 0, each with its sharp edge. The contact lets the
 /// tools' nodes into the sheet by t_N / eps_N; this says whether the sheet's nodes, which no gap
-/// watches, stay out of the tools as well. With `edge_radius` > 0 the tools are smaller than
-/// these regions near the edge, so the depth there is an upper bound.
+/// watches, stay out of the tools as well. A rounded edge is taken as the exact arc: its
+/// polyline's chords lie inside the arc by up to r (1 − cos(π/4n)) for n segments (1.9 % of r
+/// for 4), so there the depth is an upper bound by that much.
 pub fn max_sheet_penetration(m: &Model, layout: &CuttingLayout) -> f64 {
     let [xp, xd] = layout.config.edges_x();
+    let r = layout.config.edge_radius;
     let time = m.state().time;
     let y_punch = layout.config.sheet_thickness + m.rigid_tools[layout.tools[0]].displacement(time).y;
     let y_die = m.rigid_tools[layout.tools[1]].displacement(time).y;
+    // Depth inside a tool from a point's distances u to its flank and v to its face (both > 0
+    // inside): the nearer of the two, or, where the edge is rounded, into the arc.
+    let depth = |u: f64, v: f64| if u < r && v < r { r - ((r - u).powi(2) + (r - v).powi(2)).sqrt() } else { u.min(v) };
     (0..m.mesh.nodes.len())
         .map(|n| {
             let x = m.current_position(n);
-            let punch = (xp - x.x).min(x.y - y_punch);
-            let die = (x.x - xd).min(y_die - x.y);
+            let punch = depth(xp - x.x, x.y - y_punch);
+            let die = depth(x.x - xd, y_die - x.y);
             punch.max(die).max(0.0)
         })
         .fold(0.0, f64::max)
@@ -507,13 +512,17 @@ mod tests {
         }).count();
         println!("{elements} elements, {fine} in the cutting zone; tool nodes {} / {}", m.rigid_tools[0].nodes.len(), m.rigid_tools[1].nodes.len());
         for tool in &m.rigid_tools {
-            assert_eq!(tool.segments.len(), c.tool_face_segments + c.tool_flank_segments);
+            assert_eq!(tool.segments.len(), c.tool_face_segments + c.tool_flank_segments + c.edge_segments);
         }
-        // The punch's edge node is at (3.475, 0.5), the die's at (3.525, 0).
-        let i = cut.layout.edge_distance[0].iter().position(|d| *d == 0.0).unwrap();
-        assert!((m.rigid_tools[0].nodes[i] - Vector2::new(3.475, 0.5)).norm() < 1e-12);
-        let i = cut.layout.edge_distance[1].iter().position(|d| *d == 0.0).unwrap();
-        assert!((m.rigid_tools[1].nodes[i] - Vector2::new(3.525, 0.0)).norm() < 1e-12);
+        // The edge's arc is centred r inside the corner of the punch's face and flank at
+        // (3.475, 0.5) and of the die's at (3.525, 0); its middle node is the edge (s = 0).
+        let r = c.edge_radius;
+        for (k, corner, inward) in [(0, Vector2::new(3.475, 0.5), Vector2::new(-1.0, 1.0)), (1, Vector2::new(3.525, 0.0), Vector2::new(1.0, -1.0))] {
+            let i = cut.layout.edge_distance[k].iter().position(|d| *d == 0.0).unwrap();
+            let centre = corner + inward * r;
+            assert!(((m.rigid_tools[k].nodes[i] - centre).norm() - r).abs() < 1e-12, "edge node on the arc");
+            assert!(((m.rigid_tools[k].nodes[i] - centre).normalize() + inward.normalize()).norm() < 1e-9, "edge node in the arc's middle");
+        }
     }
 
     #[test]

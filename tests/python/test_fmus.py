@@ -169,18 +169,21 @@ def test_cutting_report_run_converges_through_fmpy_without_inverting_an_element(
     f = result["pulling_reaction"]
     assert np.all(np.abs(f + result["lower_tool_force_y"])[1:] <= 1e-3 * f[1:])
     assert np.all(result["min_jacobian_ratio"] > 0.0)
-    # Strain hardening: the force grows with the travel although the ligament thins.
-    assert np.all(np.diff(f[1:]) > 0.0)
-    # Against the shear estimate k (t - travel): at 0.1 mm the model gives 16 % more (bench -- cutting,
+    # Strain hardening outweighs the thinning ligament over most of the stroke: the force grows to
+    # 0.075 mm of travel (it peaks near 0.09 mm, measured).
+    assert np.all(np.diff(f[1:77]) > 0.0)
+    # Against the shear estimate k (t - travel): at 0.1 mm the model gives 15 % more (bench -- cutting,
     # docs/cutting.md: the shear band is not pure shear, the tools also bend and compress the sheet).
     # 1.0 to 1.3 is the bracket of that explanation, not a fit.
     ratio = f[-1] / cut.shear_estimate(result)[-1]
     assert 1.0 < ratio < 1.3, ratio
-    # Both tools wear, the same by the rig's point symmetry.
+    # Both tools wear, the same by the rig's point symmetry, most within 0.1 mm of the edge (the
+    # issue; measured: 2 µm from the edge's middle, on its arc).
     tools = cut.stations()
     punch = np.array([result[n][-1] for n in tools["punch"][0]])
     die = np.array([result[n][-1] for n in tools["die"][0]])
     assert punch.max() > 0.0 and np.allclose(punch, die, rtol=0.0, atol=1e-6 * punch.max())
+    assert abs(tools["punch"][1][np.argmax(punch)]) < 1e-4
 
 
 def test_tool_life_sweep_on_a_local_cluster_matches_the_cases_run_one_by_one():
