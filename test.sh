@@ -8,4 +8,6 @@ source ./scripts_env.sh
 # --all-targets: the packager's release build is the tests' build too (build_fmu.sh).
 ./build_fmu.sh --all-targets
 cargo test --release --all-targets 2>&1
-.venv/bin/python -m pytest -q tests/python
+# Two workers, each taking whole files (the press line's module fixture runs once): the fmpy
+# runs are single-threaded, and one after another they took 9 of CI's 30 minutes.
+.venv/bin/python -m pytest -q -n 2 --dist loadfile tests/python
