@@ -650,8 +650,7 @@ fn cutting(args: &[String]) {
         }
         while next_mark <= 4 && o.time >= 0.25 * next_mark as f64 - 1e-9 {
             let eps = shear_zone_plastic_strain(m, &config);
-            let k = config.material.hardening.evaluate(eps).0 / 3f64.sqrt();
-            let estimate = k * (config.sheet_thickness - o.punch_travel);
+            let estimate = wearsim::scenarios::cutting::shear_estimate(&config, eps, o.punch_travel);
             marks.push((o.punch_travel, o.punch_force, eps, estimate));
             eprintln!("  travel {:.4} mm: F {:.2} N/mm, {:.0} s", o.punch_travel, o.punch_force, t0.elapsed().as_secs_f64());
             next_mark += 1;

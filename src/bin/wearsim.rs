@@ -419,9 +419,8 @@ fn run_cutting(dir: &std::path::Path, overrides: &[String]) -> Result<(), String
         increments += 1;
         iterations += rec.newton.iterations;
         tick(&bar, 1.0, o.time, format!("increment {increments}, {iterations} Newton iterations, travel {:.4} mm, punch force {:.1} N/mm", o.punch_travel, o.punch_force));
-        // Shear estimate k (t - travel), k = sigma_y(eps_p) / sqrt 3 at the shear zone's strain.
         let eps = cutting::shear_zone_plastic_strain(m, &config);
-        let estimate = config.material.hardening.evaluate(eps).0 / 3f64.sqrt() * (config.sheet_thickness - o.punch_travel);
+        let estimate = cutting::shear_estimate(&config, eps, o.punch_travel);
         let row = vec![o.time, o.punch_travel, o.punch_force, o.punch_lateral_force, eps, estimate, o.mu_avg, o.max_penetration, o.min_jacobian_ratio, rec.newton.iterations as f64];
         if let Err(e) = csv.push(&row) {
             failure.get_or_insert(e.to_string());

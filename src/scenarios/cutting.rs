@@ -421,6 +421,13 @@ pub fn shear_zone_plastic_strain(m: &Model, config: &CuttingConfig) -> f64 {
     }
 }
 
+/// The shear estimate of the punch force [N/mm]: k (t − travel), the ligament left between the
+/// edges sheared at k = sigma_y(eps_p) / √3 (von Mises), with eps_p the shear zone's mean
+/// plastic strain (`shear_zone_plastic_strain`).
+pub fn shear_estimate(config: &CuttingConfig, eps_p: f64, punch_travel: f64) -> f64 {
+    config.material.hardening.evaluate(eps_p).0 / 3f64.sqrt() * (config.sheet_thickness - punch_travel)
+}
+
 impl CuttingLayout {
     pub fn outputs(&self, m: &Model) -> CuttingOutputs {
         let (mut num, mut den, mut max_tn) = (0.0, 0.0, 0.0f64);
