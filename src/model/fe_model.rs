@@ -59,6 +59,13 @@ pub struct ModelState {
     /// increment is solved.
     #[serde(default)]
     pub load_levels: Vec<f64>,
+    /// The last committed increment of `displacement` and of `load_levels`, which
+    /// `Predictor::Extrapolated` repeats. Empty in the initial state and in states of older
+    /// versions: nothing to extrapolate.
+    #[serde(default)]
+    pub last_increment: Vec<f64>,
+    #[serde(default)]
+    pub last_load_increment: Vec<f64>,
 }
 
 /// Stiffness of the spring that holds each free coordinate of a rigid tool to its committed
@@ -203,6 +210,8 @@ impl Model {
             tool_nodes: Vec::new(),
             // The initial state carries no load.
             load_levels: vec![0.0; dirichlet.len() + nodal_loads.len() + pressures.len()],
+            last_increment: Vec::new(),
+            last_load_increment: Vec::new(),
         };
         Ok(Model {
             tangent_values: vec![0.0; pattern.nnz()],
@@ -482,6 +491,10 @@ impl Model {
             || (state.tool_nodes.len() == self.rigid_tools.len() && state.tool_nodes.iter().zip(&self.rigid_tools).all(|(n, t)| n.len() == t.nodes.len() && n.iter().flatten().all(|v| v.is_finite())));
         if !tools_fit {
             return Err(ProblemError::Other("state does not fit this model (rigid tool nodes)".into()));
+        }
+        let history_fits = (state.last_increment.is_empty() || state.last_increment.len() == state.displacement.len()) && state.last_increment.iter().chain(&state.last_load_increment).all(|v| v.is_finite());
+        if !history_fits {
+            return Err(ProblemError::Other("state does not fit this model (last increment)".into()));
         }
         for (pair, (states, lengths)) in self.contacts.iter_mut().zip(&state.contact) {
             pair.set_states(states.clone(), lengths.clone()).map_err(ProblemError::Other)?;
@@ -903,8 +916,50 @@ impl IncrementalProblem for Model {
         Ok(())
     }
 
+    /// x += rho · (the last committed increment of the mesh's dofs), rho being the projection of this increment's
+    /// change of the loads and prescribed values on the last one's: the same rate goes on
+    /// (rho = 1 for equal increments), a reversal goes back (rho = -1), a hold or a change to other
+    /// drives (the draw bead's second phase) adds nothing (rho = 0). Bounded to |rho| <= 2, the
+    /// most the step control grows an increment by in one go.
+    fn extrapolate(&self, time: f64, x: &mut [f64]) {
+        let c = &self.committed;
+        let now = self.load_levels(time);
+        if c.last_increment.len() != x.len() || c.last_load_increment.len() != now.len() || c.load_levels.len() != now.len() {
+            return;
+        }
+        let (mut along, mut last) = (0.0, 0.0);
+        for ((l, l0), d) in now.iter().zip(&c.load_levels).zip(&c.last_load_increment) {
+            along += (l - l0) * d;
+            last += d * d;
+        }
+        if !(last > 0.0) {
+            return;
+        }
+        let rho = (along / last).clamp(-2.0, 2.0);
+        // The mesh's dofs, and the free translations that a force presses on the workpiece. Other
+        // free coordinates start where they were committed: out of contact nothing brings one
+        // back (its holding spring's force is far below the tolerance), so an extrapolated one
+        // would drift on at its last rate, an idle hold-down pad sinking away from the sheet
+        // increment by increment.
+        let n_mesh = 2 * self.mesh.nodes.len();
+        for (xi, d) in x[..n_mesh].iter_mut().zip(&c.last_increment) {
+            *xi += rho * d;
+        }
+        for (k, tool) in self.rigid_tools.iter().enumerate() {
+            for (j, free) in tool.free.iter().enumerate() {
+                if matches!(free, FreeCoordinate::Translation { .. }) && tool.applied_load(j, time) != 0.0 {
+                    let dof = self.tool_dof_start[k] + j;
+                    x[dof] += rho * c.last_increment[dof];
+                }
+            }
+        }
+    }
+
     fn commit(&mut self, x: &[f64]) {
         debug_assert_eq!(x, self.trial_u.as_slice());
+        let levels = self.load_levels(self.trial_time);
+        self.committed.last_increment = self.trial_u.iter().zip(&self.committed.displacement).map(|(a, b)| a - b).collect();
+        self.committed.last_load_increment = if levels.len() == self.committed.load_levels.len() { levels.iter().zip(&self.committed.load_levels).map(|(a, b)| a - b).collect() } else { Vec::new() };
         self.committed.time = self.trial_time;
         self.committed.displacement.clone_from(&self.trial_u);
         self.committed.history.clone_from(&self.trial_history);
@@ -917,7 +972,7 @@ impl IncrementalProblem for Model {
         }
         self.committed.tool_forces.clone_from(&self.trial_tool_forces);
         self.committed.max_penetration = self.trial_max_penetration;
-        self.committed.load_levels = self.load_levels(self.trial_time);
+        self.committed.load_levels = levels;
         self.prune_stale_couplings();
     }
 

@@ -28,6 +28,21 @@ pub struct NewtonSettings {
     /// Largest change of any unknown in one iteration (the step is scaled down to it): keeps a
     /// linearization taken across a contact status change from throwing a body [mm].
     pub max_step: Option<f64>,
+    /// Initial guess of each increment (`Predictor`).
+    pub predictor: Predictor,
+}
+
+/// Where Newton starts an increment from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Predictor {
+    /// The committed solution.
+    #[default]
+    Committed,
+    /// The committed solution plus the last committed increment, scaled by how much of the last
+    /// increment's load change the new one repeats (`IncrementalProblem::extrapolate`): on a
+    /// steady stroke Newton starts next to the answer instead of an increment behind it.
+    Extrapolated,
 }
 
 impl Default for NewtonSettings {
@@ -40,6 +55,7 @@ impl Default for NewtonSettings {
             line_search_ratio: 0.8,
             line_search_max_steps: 6,
             max_step: None,
+            predictor: Predictor::Committed,
         }
     }
 }

@@ -59,6 +59,10 @@ pub trait IncrementalProblem: NonlinearProblem {
     fn time(&self) -> f64;
     /// Sets up the increment to `time` (prescribed values, loads) and writes the initial guess.
     fn begin_increment(&mut self, time: f64, x: &mut Vec<f64>) -> Result<(), ProblemError>;
+    /// Moves the initial guess `x` that `begin_increment` wrote for the increment to `time`
+    /// toward the answer by extrapolating the committed history (`Predictor::Extrapolated`).
+    /// Any guess is allowed: the increment's answer does not depend on it. The default keeps it.
+    fn extrapolate(&self, _time: f64, _x: &mut [f64]) {}
     /// Makes the last evaluation, which the solver made at the converged `x`, the committed state.
     fn commit(&mut self, x: &[f64]);
     /// Whether some load or prescribed value differs anywhere on [committed time, `time`]. The

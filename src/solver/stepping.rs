@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::newton::{NewtonReport, NewtonSolver, SolverError};
+use super::newton::{NewtonReport, NewtonSolver, Predictor, SolverError};
 use super::problem::IncrementalProblem;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -110,7 +110,15 @@ impl Stepper {
             }
             let dt = self.increment.min(t_end - t0);
             let t1 = if t_end - (t0 + dt) <= eps { t_end } else { t0 + dt };
-            let attempt = problem.begin_increment(t1, &mut x).map_err(SolverError::from).and_then(|_| newton.solve(problem, &mut x));
+            let attempt = problem
+                .begin_increment(t1, &mut x)
+                .map_err(SolverError::from)
+                .and_then(|_| {
+                    if newton.settings.predictor == Predictor::Extrapolated {
+                        problem.extrapolate(t1, &mut x);
+                    }
+                    newton.solve(problem, &mut x)
+                });
             match attempt {
                 Ok(report) => {
                     problem.commit(&x);
