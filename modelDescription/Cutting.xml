@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wearsim cutting test" guid="{846b0ccc-f6a9-fc51-1941-3880439a86dc}" description="Report 3.4: a sheet sheared between a fixed die and a punch moving down, both rigid with sharp edges 0.05 mm apart, with mu(alpha) friction and Archard wear on both tools" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wearsim cutting test" guid="{d631072b-be43-5587-bfd1-752b65e306d2}" description="Report 3.4: a sheet sheared between a fixed die and a punch moving down, both rigid with sharp edges 0.05 mm apart, with mu(alpha) friction and Archard wear on both tools" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Cutting" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/Pa">
@@ -31,1990 +31,2001 @@
     <ScalarVariable name="tool_displacement" valueReference="0" description="travel of the punch (the upper tool) downward into the sheet" causality="input" variability="continuous">
       <Real unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pulling_reaction" valueReference="1" description="punch force: the force of the sheet on the punch, upward positive (what the press pushes down with)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blank_holder_force" valueReference="1" description="force of the hold-down pad under the sheet&apos;s left part, pressing it up against the punch (0: the report&apos;s free sheet)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pulling_reaction" valueReference="2" description="punch force: the force of the sheet on the punch, upward positive (what the press pushes down with)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="punch_lateral_force" valueReference="2" description="force of the sheet on the punch along x (toward the die positive): what pushes the tools apart" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="punch_lateral_force" valueReference="3" description="force of the sheet on the punch along x (toward the die positive): what pushes the tools apart" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="mu_avg" valueReference="3" description="sum |t_T| A / sum t_N A over the tool nodes in contact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mu_avg" valueReference="4" description="sum |t_T| A / sum t_N A over the tool nodes in contact" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[1]" valueReference="4" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[1]" valueReference="5" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[2]" valueReference="5" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[2]" valueReference="6" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[3]" valueReference="6" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[3]" valueReference="7" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[4]" valueReference="7" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[4]" valueReference="8" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[5]" valueReference="8" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[5]" valueReference="9" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[6]" valueReference="9" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[6]" valueReference="10" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[7]" valueReference="10" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[7]" valueReference="11" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[8]" valueReference="11" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[8]" valueReference="12" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[9]" valueReference="12" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[9]" valueReference="13" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[10]" valueReference="13" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[10]" valueReference="14" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[11]" valueReference="14" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[11]" valueReference="15" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[12]" valueReference="15" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[12]" valueReference="16" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[13]" valueReference="16" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[13]" valueReference="17" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[14]" valueReference="17" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[14]" valueReference="18" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[15]" valueReference="18" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[15]" valueReference="19" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[16]" valueReference="19" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[16]" valueReference="20" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[17]" valueReference="20" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[17]" valueReference="21" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[18]" valueReference="21" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[18]" valueReference="22" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[19]" valueReference="22" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[19]" valueReference="23" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[20]" valueReference="23" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[20]" valueReference="24" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[21]" valueReference="24" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[21]" valueReference="25" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[22]" valueReference="25" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[22]" valueReference="26" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[23]" valueReference="26" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[23]" valueReference="27" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[24]" valueReference="27" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[24]" valueReference="28" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[25]" valueReference="28" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[25]" valueReference="29" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[26]" valueReference="29" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[26]" valueReference="30" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[27]" valueReference="30" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[27]" valueReference="31" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[28]" valueReference="31" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[28]" valueReference="32" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[29]" valueReference="32" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[29]" valueReference="33" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[30]" valueReference="33" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[30]" valueReference="34" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[31]" valueReference="34" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[31]" valueReference="35" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[32]" valueReference="35" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[32]" valueReference="36" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[33]" valueReference="36" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[33]" valueReference="37" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[34]" valueReference="37" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[34]" valueReference="38" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[35]" valueReference="38" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[35]" valueReference="39" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[36]" valueReference="39" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[36]" valueReference="40" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[37]" valueReference="40" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[37]" valueReference="41" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[38]" valueReference="41" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[38]" valueReference="42" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[39]" valueReference="42" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[39]" valueReference="43" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[40]" valueReference="43" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[40]" valueReference="44" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[41]" valueReference="44" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[41]" valueReference="45" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[42]" valueReference="45" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[42]" valueReference="46" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[43]" valueReference="46" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[43]" valueReference="47" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[44]" valueReference="47" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[44]" valueReference="48" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[45]" valueReference="48" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[45]" valueReference="49" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[46]" valueReference="49" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[46]" valueReference="50" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[47]" valueReference="50" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[47]" valueReference="51" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[48]" valueReference="51" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[48]" valueReference="52" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[49]" valueReference="52" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[49]" valueReference="53" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[50]" valueReference="53" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[50]" valueReference="54" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[51]" valueReference="54" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[51]" valueReference="55" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[52]" valueReference="55" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[52]" valueReference="56" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[53]" valueReference="56" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[53]" valueReference="57" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[54]" valueReference="57" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[54]" valueReference="58" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[55]" valueReference="58" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[55]" valueReference="59" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[56]" valueReference="59" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[56]" valueReference="60" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[57]" valueReference="60" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[57]" valueReference="61" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[58]" valueReference="61" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[58]" valueReference="62" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[59]" valueReference="62" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[59]" valueReference="63" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[60]" valueReference="63" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[60]" valueReference="64" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[61]" valueReference="64" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[61]" valueReference="65" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[62]" valueReference="65" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[62]" valueReference="66" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[63]" valueReference="66" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[63]" valueReference="67" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[64]" valueReference="67" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[64]" valueReference="68" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[65]" valueReference="68" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[65]" valueReference="69" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[66]" valueReference="69" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[66]" valueReference="70" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[67]" valueReference="70" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[67]" valueReference="71" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[68]" valueReference="71" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[68]" valueReference="72" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[69]" valueReference="72" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[69]" valueReference="73" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[70]" valueReference="73" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[70]" valueReference="74" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[71]" valueReference="74" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[71]" valueReference="75" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[72]" valueReference="75" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[72]" valueReference="76" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[73]" valueReference="76" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[73]" valueReference="77" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[74]" valueReference="77" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[74]" valueReference="78" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[75]" valueReference="78" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[75]" valueReference="79" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[76]" valueReference="79" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[76]" valueReference="80" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[77]" valueReference="80" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[77]" valueReference="81" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[78]" valueReference="81" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[78]" valueReference="82" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[79]" valueReference="82" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[79]" valueReference="83" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[80]" valueReference="83" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[80]" valueReference="84" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[81]" valueReference="84" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[81]" valueReference="85" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[82]" valueReference="85" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[82]" valueReference="86" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[83]" valueReference="86" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[83]" valueReference="87" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[84]" valueReference="87" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[84]" valueReference="88" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[85]" valueReference="88" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[85]" valueReference="89" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[86]" valueReference="89" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[86]" valueReference="90" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[87]" valueReference="90" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[87]" valueReference="91" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[88]" valueReference="91" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[88]" valueReference="92" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[89]" valueReference="92" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[89]" valueReference="93" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[90]" valueReference="93" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[90]" valueReference="94" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[91]" valueReference="94" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[91]" valueReference="95" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[92]" valueReference="95" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[92]" valueReference="96" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[93]" valueReference="96" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[93]" valueReference="97" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[94]" valueReference="97" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[94]" valueReference="98" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[95]" valueReference="98" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[95]" valueReference="99" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[96]" valueReference="99" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[96]" valueReference="100" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[97]" valueReference="100" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[97]" valueReference="101" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[98]" valueReference="101" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[98]" valueReference="102" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[99]" valueReference="102" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[99]" valueReference="103" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[100]" valueReference="103" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[100]" valueReference="104" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[101]" valueReference="104" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[101]" valueReference="105" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[102]" valueReference="105" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[102]" valueReference="106" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[103]" valueReference="106" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[103]" valueReference="107" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[104]" valueReference="107" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[104]" valueReference="108" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[105]" valueReference="108" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[105]" valueReference="109" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[106]" valueReference="109" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[106]" valueReference="110" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[107]" valueReference="110" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[107]" valueReference="111" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[108]" valueReference="111" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[108]" valueReference="112" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[109]" valueReference="112" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[109]" valueReference="113" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[110]" valueReference="113" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[110]" valueReference="114" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[111]" valueReference="114" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[111]" valueReference="115" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[112]" valueReference="115" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[112]" valueReference="116" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[113]" valueReference="116" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[113]" valueReference="117" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[114]" valueReference="117" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[114]" valueReference="118" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[115]" valueReference="118" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[115]" valueReference="119" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[116]" valueReference="119" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[116]" valueReference="120" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[117]" valueReference="120" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[117]" valueReference="121" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[118]" valueReference="121" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[118]" valueReference="122" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[119]" valueReference="122" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[119]" valueReference="123" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[120]" valueReference="123" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[120]" valueReference="124" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[121]" valueReference="124" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[121]" valueReference="125" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[122]" valueReference="125" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[122]" valueReference="126" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[123]" valueReference="126" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[123]" valueReference="127" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[124]" valueReference="127" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[124]" valueReference="128" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_depth[125]" valueReference="128" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_depth[125]" valueReference="129" description="Archard wear depth (K/H) sum t_N gamma of the punch at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[1]" valueReference="129" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[1]" valueReference="130" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[2]" valueReference="130" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[2]" valueReference="131" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[3]" valueReference="131" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[3]" valueReference="132" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[4]" valueReference="132" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[4]" valueReference="133" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[5]" valueReference="133" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[5]" valueReference="134" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[6]" valueReference="134" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[6]" valueReference="135" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[7]" valueReference="135" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[7]" valueReference="136" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[8]" valueReference="136" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[8]" valueReference="137" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[9]" valueReference="137" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[9]" valueReference="138" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[10]" valueReference="138" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[10]" valueReference="139" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[11]" valueReference="139" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[11]" valueReference="140" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[12]" valueReference="140" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[12]" valueReference="141" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[13]" valueReference="141" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[13]" valueReference="142" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[14]" valueReference="142" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[14]" valueReference="143" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[15]" valueReference="143" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[15]" valueReference="144" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[16]" valueReference="144" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[16]" valueReference="145" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[17]" valueReference="145" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[17]" valueReference="146" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[18]" valueReference="146" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[18]" valueReference="147" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[19]" valueReference="147" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[19]" valueReference="148" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[20]" valueReference="148" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[20]" valueReference="149" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[21]" valueReference="149" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[21]" valueReference="150" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[22]" valueReference="150" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[22]" valueReference="151" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[23]" valueReference="151" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[23]" valueReference="152" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[24]" valueReference="152" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[24]" valueReference="153" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[25]" valueReference="153" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[25]" valueReference="154" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[26]" valueReference="154" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[26]" valueReference="155" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[27]" valueReference="155" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[27]" valueReference="156" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[28]" valueReference="156" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[28]" valueReference="157" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[29]" valueReference="157" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[29]" valueReference="158" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[30]" valueReference="158" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[30]" valueReference="159" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[31]" valueReference="159" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[31]" valueReference="160" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[32]" valueReference="160" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[32]" valueReference="161" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[33]" valueReference="161" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[33]" valueReference="162" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[34]" valueReference="162" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[34]" valueReference="163" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[35]" valueReference="163" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[35]" valueReference="164" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[36]" valueReference="164" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[36]" valueReference="165" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[37]" valueReference="165" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[37]" valueReference="166" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[38]" valueReference="166" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[38]" valueReference="167" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[39]" valueReference="167" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[39]" valueReference="168" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[40]" valueReference="168" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[40]" valueReference="169" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[41]" valueReference="169" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[41]" valueReference="170" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[42]" valueReference="170" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[42]" valueReference="171" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[43]" valueReference="171" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[43]" valueReference="172" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[44]" valueReference="172" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[44]" valueReference="173" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[45]" valueReference="173" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[45]" valueReference="174" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[46]" valueReference="174" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[46]" valueReference="175" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[47]" valueReference="175" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[47]" valueReference="176" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[48]" valueReference="176" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[48]" valueReference="177" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[49]" valueReference="177" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[49]" valueReference="178" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[50]" valueReference="178" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[50]" valueReference="179" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[51]" valueReference="179" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[51]" valueReference="180" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[52]" valueReference="180" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[52]" valueReference="181" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[53]" valueReference="181" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[53]" valueReference="182" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[54]" valueReference="182" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[54]" valueReference="183" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[55]" valueReference="183" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[55]" valueReference="184" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[56]" valueReference="184" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[56]" valueReference="185" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[57]" valueReference="185" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[57]" valueReference="186" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[58]" valueReference="186" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[58]" valueReference="187" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[59]" valueReference="187" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[59]" valueReference="188" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[60]" valueReference="188" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[60]" valueReference="189" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[61]" valueReference="189" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[61]" valueReference="190" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[62]" valueReference="190" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[62]" valueReference="191" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[63]" valueReference="191" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[63]" valueReference="192" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[64]" valueReference="192" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[64]" valueReference="193" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[65]" valueReference="193" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[65]" valueReference="194" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[66]" valueReference="194" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[66]" valueReference="195" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[67]" valueReference="195" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[67]" valueReference="196" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[68]" valueReference="196" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[68]" valueReference="197" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[69]" valueReference="197" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[69]" valueReference="198" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[70]" valueReference="198" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[70]" valueReference="199" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[71]" valueReference="199" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[71]" valueReference="200" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[72]" valueReference="200" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[72]" valueReference="201" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[73]" valueReference="201" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[73]" valueReference="202" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[74]" valueReference="202" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[74]" valueReference="203" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[75]" valueReference="203" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[75]" valueReference="204" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[76]" valueReference="204" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[76]" valueReference="205" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[77]" valueReference="205" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[77]" valueReference="206" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[78]" valueReference="206" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[78]" valueReference="207" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[79]" valueReference="207" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[79]" valueReference="208" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[80]" valueReference="208" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[80]" valueReference="209" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[81]" valueReference="209" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[81]" valueReference="210" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[82]" valueReference="210" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[82]" valueReference="211" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[83]" valueReference="211" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[83]" valueReference="212" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[84]" valueReference="212" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[84]" valueReference="213" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[85]" valueReference="213" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[85]" valueReference="214" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[86]" valueReference="214" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[86]" valueReference="215" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[87]" valueReference="215" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[87]" valueReference="216" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[88]" valueReference="216" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[88]" valueReference="217" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[89]" valueReference="217" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[89]" valueReference="218" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[90]" valueReference="218" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[90]" valueReference="219" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[91]" valueReference="219" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[91]" valueReference="220" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[92]" valueReference="220" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[92]" valueReference="221" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[93]" valueReference="221" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[93]" valueReference="222" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[94]" valueReference="222" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[94]" valueReference="223" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[95]" valueReference="223" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[95]" valueReference="224" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[96]" valueReference="224" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[96]" valueReference="225" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[97]" valueReference="225" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[97]" valueReference="226" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[98]" valueReference="226" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[98]" valueReference="227" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[99]" valueReference="227" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[99]" valueReference="228" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[100]" valueReference="228" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[100]" valueReference="229" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[101]" valueReference="229" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[101]" valueReference="230" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[102]" valueReference="230" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[102]" valueReference="231" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[103]" valueReference="231" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[103]" valueReference="232" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[104]" valueReference="232" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[104]" valueReference="233" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[105]" valueReference="233" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[105]" valueReference="234" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[106]" valueReference="234" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[106]" valueReference="235" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[107]" valueReference="235" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[107]" valueReference="236" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[108]" valueReference="236" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[108]" valueReference="237" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[109]" valueReference="237" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[109]" valueReference="238" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[110]" valueReference="238" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[110]" valueReference="239" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[111]" valueReference="239" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[111]" valueReference="240" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[112]" valueReference="240" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[112]" valueReference="241" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[113]" valueReference="241" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[113]" valueReference="242" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[114]" valueReference="242" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[114]" valueReference="243" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[115]" valueReference="243" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[115]" valueReference="244" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[116]" valueReference="244" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[116]" valueReference="245" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[117]" valueReference="245" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[117]" valueReference="246" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[118]" valueReference="246" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[118]" valueReference="247" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[119]" valueReference="247" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[119]" valueReference="248" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[120]" valueReference="248" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[120]" valueReference="249" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[121]" valueReference="249" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[121]" valueReference="250" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[122]" valueReference="250" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[122]" valueReference="251" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[123]" valueReference="251" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[123]" valueReference="252" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[124]" valueReference="252" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[124]" valueReference="253" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_measure[125]" valueReference="253" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wear_measure[125]" valueReference="254" description="the report&apos;s unscaled wear measure sum t_N gamma of the punch at the station (wear_depth = K_over_H x this)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[1]" valueReference="254" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[1]" valueReference="255" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0034739018064403227"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[2]" valueReference="255" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[2]" valueReference="256" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0033128536830955516"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[3]" valueReference="256" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[3]" valueReference="257" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0031591693312646987"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[4]" valueReference="257" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[4]" valueReference="258" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00301251204953341"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[5]" valueReference="258" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[5]" valueReference="259" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.002872560531837692"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[6]" valueReference="259" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[6]" valueReference="260" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0027390081635262306"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[7]" valueReference="260" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[7]" valueReference="261" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.002611562349609587"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[8]" valueReference="261" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[8]" valueReference="262" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00248994387372456"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[9]" valueReference="262" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[9]" valueReference="263" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0023738862864092873"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[10]" valueReference="263" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[10]" valueReference="264" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0022631353213488836"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[11]" valueReference="264" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[11]" valueReference="265" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00215744833831269"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[12]" valueReference="265" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[12]" valueReference="266" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.002056593791562685"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[13]" valueReference="266" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[13]" valueReference="267" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0019603507225684127"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[14]" valueReference="267" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[14]" valueReference="268" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.001868508275917033"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[15]" valueReference="268" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[15]" valueReference="269" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0017808652373579304"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[16]" valueReference="269" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[16]" valueReference="270" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0016972295929697802"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[17]" valueReference="270" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[17]" valueReference="271" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0016174181084842895"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[18]" valueReference="271" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[18]" valueReference="272" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0015412559278449518"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[19]" valueReference="272" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[19]" valueReference="273" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0014685761901213207"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[20]" valueReference="273" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[20]" valueReference="274" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0013992196639395127"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[21]" valueReference="274" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[21]" valueReference="275" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0013330343986280259"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[22]" valueReference="275" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[22]" valueReference="276" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0012698753913145812"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[23]" valueReference="276" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[23]" valueReference="277" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.001209604269244645"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[24]" valueReference="277" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[24]" valueReference="278" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0011520889866256305"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[25]" valueReference="278" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[25]" valueReference="279" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.001097203535332612"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[26]" valueReference="279" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[26]" valueReference="280" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0010448276688417382"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[27]" valueReference="280" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[27]" valueReference="281" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0009948466387865343"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[28]" valueReference="281" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[28]" valueReference="282" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0009471509435599077"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[29]" valueReference="282" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[29]" valueReference="283" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0009016360884110903"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[30]" valueReference="283" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[30]" valueReference="284" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0008582023565119217"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[31]" valueReference="284" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[31]" valueReference="285" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0008167545904908993"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[32]" valueReference="285" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[32]" valueReference="286" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0007772019839563846"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[33]" valueReference="286" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[33]" valueReference="287" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0007394578825522062"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[34]" valueReference="287" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[34]" valueReference="288" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0007034395941098066"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[35]" valueReference="288" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[35]" valueReference="289" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0006690682074810001"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[36]" valueReference="289" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[36]" valueReference="290" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0006362684196544293"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[37]" valueReference="290" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[37]" valueReference="291" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0006049683707769607"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[38]" valueReference="291" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[38]" valueReference="292" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0005750994867185608"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[39]" valueReference="292" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[39]" valueReference="293" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.000546596328835752"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[40]" valueReference="293" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[40]" valueReference="294" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0005193964506044848"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[41]" valueReference="294" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[41]" valueReference="295" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0004934402608083359"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[42]" valueReference="295" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[42]" valueReference="296" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00046867089298229783"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[43]" valueReference="296" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[43]" valueReference="297" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0004450340808261242"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[44]" valueReference="297" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[44]" valueReference="298" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0004224780393142806"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[45]" valueReference="298" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[45]" valueReference="299" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0004009533512420305"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[46]" valueReference="299" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[46]" valueReference="300" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00038041285895909163"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[47]" valueReference="300" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[47]" valueReference="301" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00036081156105366885"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[48]" valueReference="301" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[48]" valueReference="302" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0003421065137605104"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[49]" valueReference="302" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[49]" valueReference="303" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00032425673687698573"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[50]" valueReference="303" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[50]" valueReference="304" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0003072231239810623"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[51]" valueReference="304" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[51]" valueReference="305" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0002909683567544765"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[52]" valueReference="305" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[52]" valueReference="306" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00027545682322340116"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[53]" valueReference="306" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[53]" valueReference="307" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00026065453973747355"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[54]" valueReference="307" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[54]" valueReference="308" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0002465290765162647"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[55]" valueReference="308" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[55]" valueReference="309" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0002330494866000592"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[56]" valueReference="309" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[56]" valueReference="310" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00022018623804929583"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[57]" valueReference="310" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[57]" valueReference="311" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00020791114924412435"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[58]" valueReference="311" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[58]" valueReference="312" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00019619732714232764"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[59]" valueReference="312" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[59]" valueReference="313" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00018501910836033852"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[60]" valueReference="313" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[60]" valueReference="314" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00017435200294827657"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[61]" valueReference="314" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[61]" valueReference="315" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00016417264073581174"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[62]" valueReference="315" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[62]" valueReference="316" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00015445872013131634"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[63]" valueReference="316" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[63]" valueReference="317" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0001451889592621236"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[64]" valueReference="317" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[64]" valueReference="318" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00013634304934885444"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[65]" valueReference="318" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[65]" valueReference="319" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00012790161021165636"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[66]" valueReference="319" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[66]" valueReference="320" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00011984614781087677"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[67]" valueReference="320" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[67]" valueReference="321" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00011215901372915083"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[68]" valueReference="321" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[68]" valueReference="322" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00010482336650612911"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[69]" valueReference="322" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[69]" valueReference="323" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-9.782313474114046e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[70]" valueReference="323" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[70]" valueReference="324" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-9.114298188294834e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[71]" valueReference="324" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[71]" valueReference="325" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-8.476827262946384e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[72]" valueReference="325" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[72]" valueReference="326" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-7.868504086379691e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[73]" valueReference="326" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[73]" valueReference="327" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-7.287995905640488e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[74]" valueReference="327" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[74]" valueReference="328" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-6.734030906629452e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[75]" valueReference="328" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[75]" valueReference="329" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-6.205395427731464e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[76]" valueReference="329" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[76]" valueReference="330" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-5.700931300848655e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[77]" valueReference="330" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[77]" valueReference="331" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-5.219533314012592e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[78]" valueReference="331" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[78]" valueReference="332" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-4.760146790015707e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[79]" valueReference="332" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[79]" valueReference="333" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-4.321765275757716e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[80]" valueReference="333" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[80]" valueReference="334" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-3.903428337244375e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[81]" valueReference="334" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[81]" valueReference="335" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-3.504219455407886e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[82]" valueReference="335" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[82]" valueReference="336" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-3.123264018138894e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[83]" valueReference="336" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[83]" valueReference="337" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-2.7597274041307964e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[84]" valueReference="337" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[84]" valueReference="338" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-2.4128131543383892e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[85]" valueReference="338" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[85]" valueReference="339" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-2.0817612270452644e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[86]" valueReference="339" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[86]" valueReference="340" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-1.765846332715926e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[87]" valueReference="340" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[87]" valueReference="341" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-1.4643763449857517e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[88]" valueReference="341" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[88]" valueReference="342" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-1.1766907843065777e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[89]" valueReference="342" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[89]" valueReference="343" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-9.021593709263698e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[90]" valueReference="343" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[90]" valueReference="344" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-6.401806440322399e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[91]" valueReference="344" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[91]" valueReference="345" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-3.901806440322453e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[92]" valueReference="345" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[92]" valueReference="346" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-1.9509032201612264e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[93]" valueReference="346" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[93]" valueReference="347" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[94]" valueReference="347" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[94]" valueReference="348" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="1.9509032201612264e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[95]" valueReference="348" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[95]" valueReference="349" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="3.901806440322453e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[96]" valueReference="349" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[96]" valueReference="350" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="6.401806440322399e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[97]" valueReference="350" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[97]" valueReference="351" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="9.107355286430697e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[98]" valueReference="351" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[98]" valueReference="352" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="1.2035353109901337e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[99]" valueReference="352" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[99]" valueReference="353" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="1.5204089562980361e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[100]" valueReference="353" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[100]" valueReference="354" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="1.8633358064680027e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[101]" valueReference="354" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[101]" valueReference="355" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="2.2344579439787626e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[102]" valueReference="355" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[102]" valueReference="356" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="2.636093572341691e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[103]" valueReference="356" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[103]" valueReference="357" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="3.0707514966910046e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[104]" valueReference="357" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[104]" valueReference="358" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="3.5411467949610034e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[105]" valueReference="358" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[105]" valueReference="359" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="4.050217777540599e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[106]" valueReference="359" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[106]" valueReference="360" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="4.601144341342733e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[107]" valueReference="360" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[107]" valueReference="361" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="5.197367832936806e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[108]" valueReference="361" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[108]" valueReference="362" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="5.8426125448187265e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[109]" valueReference="362" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[109]" valueReference="363" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="6.540908979094562e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[110]" valueReference="363" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[110]" valueReference="364" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="7.296619023893092e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[111]" valueReference="364" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[111]" valueReference="365" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="8.11446319977187e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[112]" valueReference="365" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[112]" valueReference="366" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="8.99955014630991e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[113]" valueReference="366" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[113]" valueReference="367" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="9.957408533074431e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[114]" valueReference="367" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[114]" valueReference="368" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00010994021594292703"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[115]" valueReference="368" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[115]" valueReference="369" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00012115864502948526"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[116]" valueReference="369" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[116]" valueReference="370" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00013329944817759866"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[117]" valueReference="370" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[117]" valueReference="371" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0001464384625568802"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[118]" valueReference="371" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[118]" valueReference="372" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00016065776063402514"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[119]" valueReference="372" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[119]" valueReference="373" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00017604616283605967"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[120]" valueReference="373" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[120]" valueReference="374" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0001926997923645244"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[121]" valueReference="374" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[121]" valueReference="375" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00021072267562622393"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[122]" valueReference="375" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[122]" valueReference="376" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00023022739203111664"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[123]" valueReference="376" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[123]" valueReference="377" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0002513357772162856"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[124]" valueReference="377" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[124]" valueReference="378" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00027417968408866147"/>
     </ScalarVariable>
-    <ScalarVariable name="wear_station_s[125]" valueReference="378" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="wear_station_s[125]" valueReference="379" description="station along the punch&apos;s profile from its cutting edge: negative on its face, positive up its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0002989018064403237"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[1]" valueReference="379" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[1]" valueReference="380" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[2]" valueReference="380" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[2]" valueReference="381" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[3]" valueReference="381" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[3]" valueReference="382" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[4]" valueReference="382" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[4]" valueReference="383" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[5]" valueReference="383" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[5]" valueReference="384" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[6]" valueReference="384" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[6]" valueReference="385" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[7]" valueReference="385" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[7]" valueReference="386" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[8]" valueReference="386" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[8]" valueReference="387" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[9]" valueReference="387" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[9]" valueReference="388" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[10]" valueReference="388" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[10]" valueReference="389" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[11]" valueReference="389" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[11]" valueReference="390" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[12]" valueReference="390" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[12]" valueReference="391" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[13]" valueReference="391" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[13]" valueReference="392" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[14]" valueReference="392" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[14]" valueReference="393" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[15]" valueReference="393" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[15]" valueReference="394" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[16]" valueReference="394" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[16]" valueReference="395" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[17]" valueReference="395" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[17]" valueReference="396" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[18]" valueReference="396" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[18]" valueReference="397" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[19]" valueReference="397" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[19]" valueReference="398" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[20]" valueReference="398" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[20]" valueReference="399" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[21]" valueReference="399" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[21]" valueReference="400" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[22]" valueReference="400" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[22]" valueReference="401" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[23]" valueReference="401" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[23]" valueReference="402" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[24]" valueReference="402" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[24]" valueReference="403" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[25]" valueReference="403" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[25]" valueReference="404" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[26]" valueReference="404" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[26]" valueReference="405" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[27]" valueReference="405" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[27]" valueReference="406" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[28]" valueReference="406" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[28]" valueReference="407" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[29]" valueReference="407" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[29]" valueReference="408" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[30]" valueReference="408" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[30]" valueReference="409" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[31]" valueReference="409" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[31]" valueReference="410" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[32]" valueReference="410" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[32]" valueReference="411" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[33]" valueReference="411" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[33]" valueReference="412" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[34]" valueReference="412" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[34]" valueReference="413" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[35]" valueReference="413" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[35]" valueReference="414" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[36]" valueReference="414" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[36]" valueReference="415" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[37]" valueReference="415" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[37]" valueReference="416" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[38]" valueReference="416" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[38]" valueReference="417" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[39]" valueReference="417" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[39]" valueReference="418" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[40]" valueReference="418" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[40]" valueReference="419" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[41]" valueReference="419" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[41]" valueReference="420" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[42]" valueReference="420" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[42]" valueReference="421" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[43]" valueReference="421" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[43]" valueReference="422" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[44]" valueReference="422" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[44]" valueReference="423" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[45]" valueReference="423" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[45]" valueReference="424" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[46]" valueReference="424" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[46]" valueReference="425" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[47]" valueReference="425" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[47]" valueReference="426" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[48]" valueReference="426" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[48]" valueReference="427" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[49]" valueReference="427" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[49]" valueReference="428" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[50]" valueReference="428" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[50]" valueReference="429" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[51]" valueReference="429" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[51]" valueReference="430" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[52]" valueReference="430" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[52]" valueReference="431" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[53]" valueReference="431" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[53]" valueReference="432" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[54]" valueReference="432" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[54]" valueReference="433" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[55]" valueReference="433" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[55]" valueReference="434" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[56]" valueReference="434" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[56]" valueReference="435" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[57]" valueReference="435" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[57]" valueReference="436" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[58]" valueReference="436" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[58]" valueReference="437" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[59]" valueReference="437" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[59]" valueReference="438" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[60]" valueReference="438" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[60]" valueReference="439" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[61]" valueReference="439" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[61]" valueReference="440" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[62]" valueReference="440" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[62]" valueReference="441" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[63]" valueReference="441" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[63]" valueReference="442" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[64]" valueReference="442" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[64]" valueReference="443" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[65]" valueReference="443" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[65]" valueReference="444" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[66]" valueReference="444" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[66]" valueReference="445" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[67]" valueReference="445" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[67]" valueReference="446" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[68]" valueReference="446" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[68]" valueReference="447" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[69]" valueReference="447" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[69]" valueReference="448" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[70]" valueReference="448" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[70]" valueReference="449" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[71]" valueReference="449" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[71]" valueReference="450" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[72]" valueReference="450" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[72]" valueReference="451" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[73]" valueReference="451" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[73]" valueReference="452" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[74]" valueReference="452" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[74]" valueReference="453" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[75]" valueReference="453" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[75]" valueReference="454" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[76]" valueReference="454" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[76]" valueReference="455" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[77]" valueReference="455" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[77]" valueReference="456" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[78]" valueReference="456" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[78]" valueReference="457" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[79]" valueReference="457" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[79]" valueReference="458" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[80]" valueReference="458" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[80]" valueReference="459" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[81]" valueReference="459" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[81]" valueReference="460" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[82]" valueReference="460" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[82]" valueReference="461" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[83]" valueReference="461" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[83]" valueReference="462" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[84]" valueReference="462" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[84]" valueReference="463" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[85]" valueReference="463" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[85]" valueReference="464" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[86]" valueReference="464" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[86]" valueReference="465" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[87]" valueReference="465" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[87]" valueReference="466" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[88]" valueReference="466" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[88]" valueReference="467" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[89]" valueReference="467" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[89]" valueReference="468" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[90]" valueReference="468" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[90]" valueReference="469" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[91]" valueReference="469" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[91]" valueReference="470" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[92]" valueReference="470" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[92]" valueReference="471" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[93]" valueReference="471" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[93]" valueReference="472" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[94]" valueReference="472" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[94]" valueReference="473" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[95]" valueReference="473" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[95]" valueReference="474" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[96]" valueReference="474" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[96]" valueReference="475" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[97]" valueReference="475" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[97]" valueReference="476" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[98]" valueReference="476" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[98]" valueReference="477" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[99]" valueReference="477" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[99]" valueReference="478" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[100]" valueReference="478" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[100]" valueReference="479" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[101]" valueReference="479" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[101]" valueReference="480" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[102]" valueReference="480" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[102]" valueReference="481" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[103]" valueReference="481" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[103]" valueReference="482" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[104]" valueReference="482" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[104]" valueReference="483" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[105]" valueReference="483" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[105]" valueReference="484" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[106]" valueReference="484" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[106]" valueReference="485" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[107]" valueReference="485" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[107]" valueReference="486" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[108]" valueReference="486" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[108]" valueReference="487" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[109]" valueReference="487" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[109]" valueReference="488" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[110]" valueReference="488" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[110]" valueReference="489" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[111]" valueReference="489" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[111]" valueReference="490" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[112]" valueReference="490" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[112]" valueReference="491" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[113]" valueReference="491" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[113]" valueReference="492" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[114]" valueReference="492" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[114]" valueReference="493" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[115]" valueReference="493" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[115]" valueReference="494" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[116]" valueReference="494" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[116]" valueReference="495" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[117]" valueReference="495" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[117]" valueReference="496" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[118]" valueReference="496" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[118]" valueReference="497" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[119]" valueReference="497" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[119]" valueReference="498" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[120]" valueReference="498" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[120]" valueReference="499" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[121]" valueReference="499" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[121]" valueReference="500" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[122]" valueReference="500" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[122]" valueReference="501" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[123]" valueReference="501" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[123]" valueReference="502" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[124]" valueReference="502" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[124]" valueReference="503" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_wear_depth[125]" valueReference="503" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_wear_depth[125]" valueReference="504" description="Archard wear depth of the die (the lower tool) at the station" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[1]" valueReference="504" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[1]" valueReference="505" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0034739018064403227"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[2]" valueReference="505" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[2]" valueReference="506" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0033128536830955516"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[3]" valueReference="506" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[3]" valueReference="507" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0031591693312646983"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[4]" valueReference="507" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[4]" valueReference="508" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00301251204953341"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[5]" valueReference="508" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[5]" valueReference="509" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0028725605318376925"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[6]" valueReference="509" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[6]" valueReference="510" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0027390081635262306"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[7]" valueReference="510" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[7]" valueReference="511" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0026115623496095874"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[8]" valueReference="511" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[8]" valueReference="512" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0024899438737245603"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[9]" valueReference="512" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[9]" valueReference="513" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.002373886286409287"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[10]" valueReference="513" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[10]" valueReference="514" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.002263135321348884"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[11]" valueReference="514" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[11]" valueReference="515" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00215744833831269"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[12]" valueReference="515" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[12]" valueReference="516" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0020565937915626854"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[13]" valueReference="516" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[13]" valueReference="517" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0019603507225684127"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[14]" valueReference="517" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[14]" valueReference="518" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.001868508275917033"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[15]" valueReference="518" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[15]" valueReference="519" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0017808652373579306"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[16]" valueReference="519" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[16]" valueReference="520" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0016972295929697805"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[17]" valueReference="520" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[17]" valueReference="521" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0016174181084842893"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[18]" valueReference="521" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[18]" valueReference="522" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.001541255927844952"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[19]" valueReference="522" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[19]" valueReference="523" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0014685761901213207"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[20]" valueReference="523" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[20]" valueReference="524" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0013992196639395122"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[21]" valueReference="524" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[21]" valueReference="525" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0013330343986280259"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[22]" valueReference="525" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[22]" valueReference="526" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0012698753913145812"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[23]" valueReference="526" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[23]" valueReference="527" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0012096042692446454"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[24]" valueReference="527" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[24]" valueReference="528" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0011520889866256305"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[25]" valueReference="528" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[25]" valueReference="529" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.001097203535332612"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[26]" valueReference="529" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[26]" valueReference="530" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0010448276688417378"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[27]" valueReference="530" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[27]" valueReference="531" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0009948466387865343"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[28]" valueReference="531" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[28]" valueReference="532" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0009471509435599077"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[29]" valueReference="532" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[29]" valueReference="533" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0009016360884110903"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[30]" valueReference="533" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[30]" valueReference="534" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0008582023565119213"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[31]" valueReference="534" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[31]" valueReference="535" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0008167545904908988"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[32]" valueReference="535" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[32]" valueReference="536" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0007772019839563842"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[33]" valueReference="536" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[33]" valueReference="537" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0007394578825522067"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[34]" valueReference="537" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[34]" valueReference="538" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0007034395941098066"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[35]" valueReference="538" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[35]" valueReference="539" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0006690682074810001"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[36]" valueReference="539" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[36]" valueReference="540" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0006362684196544293"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[37]" valueReference="540" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[37]" valueReference="541" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0006049683707769611"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[38]" valueReference="541" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[38]" valueReference="542" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0005750994867185608"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[39]" valueReference="542" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[39]" valueReference="543" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.000546596328835752"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[40]" valueReference="543" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[40]" valueReference="544" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0005193964506044844"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[41]" valueReference="544" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[41]" valueReference="545" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0004934402608083359"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[42]" valueReference="545" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[42]" valueReference="546" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00046867089298229783"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[43]" valueReference="546" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[43]" valueReference="547" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0004450340808261242"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[44]" valueReference="547" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[44]" valueReference="548" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0004224780393142806"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[45]" valueReference="548" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[45]" valueReference="549" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0004009533512420305"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[46]" valueReference="549" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[46]" valueReference="550" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00038041285895909163"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[47]" valueReference="550" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[47]" valueReference="551" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00036081156105366885"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[48]" valueReference="551" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[48]" valueReference="552" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0003421065137605104"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[49]" valueReference="552" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[49]" valueReference="553" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00032425673687698573"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[50]" valueReference="553" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[50]" valueReference="554" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0003072231239810623"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[51]" valueReference="554" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[51]" valueReference="555" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0002909683567544765"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[52]" valueReference="555" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[52]" valueReference="556" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00027545682322340116"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[53]" valueReference="556" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[53]" valueReference="557" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00026065453973747355"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[54]" valueReference="557" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[54]" valueReference="558" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0002465290765162647"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[55]" valueReference="558" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[55]" valueReference="559" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0002330494866000592"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[56]" valueReference="559" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[56]" valueReference="560" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00022018623804929583"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[57]" valueReference="560" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[57]" valueReference="561" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00020791114924412435"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[58]" valueReference="561" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[58]" valueReference="562" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00019619732714232764"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[59]" valueReference="562" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[59]" valueReference="563" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00018501910836033852"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[60]" valueReference="563" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[60]" valueReference="564" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00017435200294827657"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[61]" valueReference="564" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[61]" valueReference="565" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00016417264073581174"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[62]" valueReference="565" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[62]" valueReference="566" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00015445872013131634"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[63]" valueReference="566" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[63]" valueReference="567" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.0001451889592621236"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[64]" valueReference="567" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[64]" valueReference="568" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00013634304934885444"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[65]" valueReference="568" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[65]" valueReference="569" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00012790161021165636"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[66]" valueReference="569" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[66]" valueReference="570" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00011984614781087677"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[67]" valueReference="570" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[67]" valueReference="571" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00011215901372915083"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[68]" valueReference="571" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[68]" valueReference="572" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.00010482336650612911"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[69]" valueReference="572" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[69]" valueReference="573" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-9.782313474114046e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[70]" valueReference="573" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[70]" valueReference="574" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-9.114298188294834e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[71]" valueReference="574" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[71]" valueReference="575" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-8.476827262946384e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[72]" valueReference="575" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[72]" valueReference="576" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-7.868504086379691e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[73]" valueReference="576" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[73]" valueReference="577" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-7.287995905640488e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[74]" valueReference="577" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[74]" valueReference="578" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-6.734030906629452e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[75]" valueReference="578" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[75]" valueReference="579" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-6.205395427731464e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[76]" valueReference="579" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[76]" valueReference="580" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-5.700931300848655e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[77]" valueReference="580" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[77]" valueReference="581" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-5.219533314012592e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[78]" valueReference="581" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[78]" valueReference="582" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-4.760146790015707e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[79]" valueReference="582" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[79]" valueReference="583" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-4.321765275757716e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[80]" valueReference="583" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[80]" valueReference="584" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-3.903428337244375e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[81]" valueReference="584" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[81]" valueReference="585" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-3.504219455407886e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[82]" valueReference="585" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[82]" valueReference="586" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-3.123264018138894e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[83]" valueReference="586" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[83]" valueReference="587" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-2.7597274041307964e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[84]" valueReference="587" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[84]" valueReference="588" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-2.4128131543383892e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[85]" valueReference="588" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[85]" valueReference="589" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-2.0817612270452644e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[86]" valueReference="589" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[86]" valueReference="590" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-1.765846332715926e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[87]" valueReference="590" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[87]" valueReference="591" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-1.4643763449857517e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[88]" valueReference="591" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[88]" valueReference="592" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-1.1766907843065777e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[89]" valueReference="592" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[89]" valueReference="593" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-9.021593709263698e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[90]" valueReference="593" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[90]" valueReference="594" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-6.401806440322399e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[91]" valueReference="594" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[91]" valueReference="595" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-3.901806440322453e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[92]" valueReference="595" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[92]" valueReference="596" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="-1.9509032201612264e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[93]" valueReference="596" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[93]" valueReference="597" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[94]" valueReference="597" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[94]" valueReference="598" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="1.9509032201612264e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[95]" valueReference="598" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[95]" valueReference="599" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="3.901806440322453e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[96]" valueReference="599" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[96]" valueReference="600" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="6.401806440322399e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[97]" valueReference="600" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[97]" valueReference="601" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="9.107355286430697e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[98]" valueReference="601" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[98]" valueReference="602" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="1.2035353109901337e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[99]" valueReference="602" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[99]" valueReference="603" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="1.5204089562980805e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[100]" valueReference="603" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[100]" valueReference="604" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="1.863335806468047e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[101]" valueReference="604" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[101]" valueReference="605" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="2.2344579439787626e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[102]" valueReference="605" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[102]" valueReference="606" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="2.636093572341691e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[103]" valueReference="606" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[103]" valueReference="607" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="3.07075149669096e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[104]" valueReference="607" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[104]" valueReference="608" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="3.541146794960959e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[105]" valueReference="608" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[105]" valueReference="609" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="4.050217777540555e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[106]" valueReference="609" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[106]" valueReference="610" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="4.601144341342689e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[107]" valueReference="610" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[107]" valueReference="611" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="5.1973678329367616e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[108]" valueReference="611" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[108]" valueReference="612" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="5.8426125448187265e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[109]" valueReference="612" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[109]" valueReference="613" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="6.540908979094562e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[110]" valueReference="613" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[110]" valueReference="614" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="7.296619023893092e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[111]" valueReference="614" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[111]" valueReference="615" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="8.11446319977187e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[112]" valueReference="615" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[112]" valueReference="616" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="8.999550146309865e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[113]" valueReference="616" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[113]" valueReference="617" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="9.957408533074341e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[114]" valueReference="617" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[114]" valueReference="618" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00010994021594292613"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[115]" valueReference="618" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[115]" valueReference="619" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00012115864502948437"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[116]" valueReference="619" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[116]" valueReference="620" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00013329944817759776"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[117]" valueReference="620" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[117]" valueReference="621" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0001464384625568793"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[118]" valueReference="621" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[118]" valueReference="622" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00016065776063402428"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[119]" valueReference="622" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[119]" valueReference="623" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00017604616283605878"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[120]" valueReference="623" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[120]" valueReference="624" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0001926997923645235"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[121]" valueReference="624" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[121]" valueReference="625" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00021072267562622304"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[122]" valueReference="625" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[122]" valueReference="626" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00023022739203111574"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[123]" valueReference="626" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[123]" valueReference="627" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00025133577721628476"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[124]" valueReference="627" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[124]" valueReference="628" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00027417968408866055"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_station_s[125]" valueReference="628" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
+    <ScalarVariable name="lower_tool_station_s[125]" valueReference="629" description="station along the die&apos;s profile from its cutting edge: negative on its face, positive down its flank" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00029890180644032285"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_force_x" valueReference="629" description="force of the sheet on the die, x component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_force_x" valueReference="630" description="force of the sheet on the die, x component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="lower_tool_force_y" valueReference="630" description="force of the sheet on the die, y component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_tool_force_y" valueReference="631" description="force of the sheet on the die, y component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="punch_travel" valueReference="631" description="travel of the punch downward (tool_displacement, as reached)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="punch_travel" valueReference="632" description="travel of the punch downward (tool_displacement, as reached)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="min_jacobian_ratio" valueReference="632" description="smallest det F over the sheet&apos;s Gauss points (det J / det J0 of the bilinear elements): an element inverts at 0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hold_down_force" valueReference="633" description="force of the hold-down pad on the sheet, upward positive (blank_holder_force, as reached)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="hold_down_travel" valueReference="634" description="travel of the hold-down pad downward, as the sheet pushes it" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="min_jacobian_ratio" valueReference="635" description="smallest det F over the sheet&apos;s Gauss points (det J / det J0 of the bilinear elements): an element inverts at 0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="shear_zone_plastic_strain" valueReference="633" description="mean equivalent plastic strain of the Gauss points between the two cutting edges" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="shear_zone_plastic_strain" valueReference="636" description="mean equivalent plastic strain of the Gauss points between the two cutting edges" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="max_wear_depth" valueReference="634" description="largest wear depth over all tool nodes (punch and die), whatever the stations" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_wear_depth" valueReference="637" description="largest wear depth over all tool nodes (punch and die), whatever the stations" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="max_penetration" valueReference="635" description="largest penetration of a tool node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_penetration" valueReference="638" description="largest penetration of a tool node" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="newton_iterations" valueReference="636" description="Newton iterations of the last step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="newton_iterations" valueReference="639" description="Newton iterations of the last step" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="increments" valueReference="637" description="internal increments of the last step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="increments" valueReference="640" description="internal increments of the last step" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="converged" valueReference="638" description="the last step converged" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="converged" valueReference="641" description="the last step converged" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="mu0" valueReference="639" description="friction coefficient of the virgin surface" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu0" valueReference="642" description="friction coefficient of the virgin surface" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.144"/>
     </ScalarVariable>
-    <ScalarVariable name="mu_a1" valueReference="640" description="mu(alpha) coefficient of alpha^1: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_a1" valueReference="643" description="mu(alpha) coefficient of alpha^1: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
       <Real start="-6.66e-10"/>
     </ScalarVariable>
-    <ScalarVariable name="mu_a2" valueReference="641" description="mu(alpha) coefficient of alpha^2: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_a2" valueReference="644" description="mu(alpha) coefficient of alpha^2: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="mu_a3" valueReference="642" description="mu(alpha) coefficient of alpha^3: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_a3" valueReference="645" description="mu(alpha) coefficient of alpha^3: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="mu_a4" valueReference="643" description="mu(alpha) coefficient of alpha^4: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_a4" valueReference="646" description="mu(alpha) coefficient of alpha^4: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="mu_a5" valueReference="644" description="mu(alpha) coefficient of alpha^5: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_a5" valueReference="647" description="mu(alpha) coefficient of alpha^5: alpha in N/m (J/m^2) for omega = 1, in m for omega = 0" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega" valueReference="645" description="0: alpha = accumulated slip, 1: alpha = frictional work density" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="omega" valueReference="648" description="0: alpha = accumulated slip, 1: alpha = frictional work density" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="K_over_H" valueReference="646" description="Archard wear coefficient over hardness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="K_over_H" valueReference="649" description="Archard wear coefficient over hardness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/Pa" start="1.56e-14"/>
     </ScalarVariable>
-    <ScalarVariable name="penalty_normal" valueReference="647" description="normal penalty" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="penalty_normal" valueReference="650" description="normal penalty" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa/m" start="1e16"/>
     </ScalarVariable>
-    <ScalarVariable name="penalty_tangential" valueReference="648" description="tangential penalty" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="penalty_tangential" valueReference="651" description="tangential penalty" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa/m" start="100000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="E" valueReference="649" description="Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="E" valueReference="652" description="Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" start="210000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="nu" valueReference="650" description="Poisson&apos;s ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nu" valueReference="653" description="Poisson&apos;s ratio" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="hardening_k" valueReference="651" description="sigma_y = k (eps0 + eps_p)^n: k" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hardening_k" valueReference="654" description="sigma_y = k (eps0 + eps_p)^n: k" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" start="536000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="hardening_eps0" valueReference="652" description="sigma_y = k (eps0 + eps_p)^n: eps0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hardening_eps0" valueReference="655" description="sigma_y = k (eps0 + eps_p)^n: eps0" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0033"/>
     </ScalarVariable>
-    <ScalarVariable name="hardening_n" valueReference="653" description="sigma_y = k (eps0 + eps_p)^n: n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hardening_n" valueReference="656" description="sigma_y = k (eps0 + eps_p)^n: n" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.21"/>
     </ScalarVariable>
-    <ScalarVariable name="width" valueReference="654" description="out-of-plane width that turns forces per unit thickness into newtons" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="width" valueReference="657" description="out-of-plane width that turns forces per unit thickness into newtons" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh_refinement" valueReference="655" description="element subdivision factor of the meshes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh_refinement" valueReference="658" description="element subdivision factor of the meshes" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="8" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="max_increment" valueReference="656" description="largest internal increment of the load parameter (time)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_increment" valueReference="659" description="largest internal increment of the load parameter (time)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="max_travel_increment" valueReference="657" description="largest change of a displacement input per internal increment, 0 for none: a step that drives further is cut into equal increments within it, so coarser communication steps give the answers of steps of this size" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_travel_increment" valueReference="660" description="largest change of a displacement input per internal increment, 0 for none: a step that drives further is cut into equal increments within it, so coarser communication steps give the answers of steps of this size" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="max_increments_per_step" valueReference="658" description="a step needing more internal increments returns fmi2Discard (bounded work per doStep)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_increments_per_step" valueReference="661" description="a step needing more internal increments returns fmi2Discard (bounded work per doStep)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" start="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="newton_tolerance" valueReference="659" description="relative residual tolerance of Newton&apos;s method" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="newton_tolerance" valueReference="662" description="relative residual tolerance of Newton&apos;s method" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="contact_discretization" valueReference="660" description="0: node-to-segment (the report&apos;s method), 1: segment-to-segment mortar" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact_discretization" valueReference="663" description="0: node-to-segment (the report&apos;s method), 1: segment-to-segment mortar" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hold_down_pad" valueReference="664" description="no hold-down pad (the report), or the pad under the sheet&apos;s left part that blank_holder_force presses up: 0 (none), 1 (pad)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="2"/>
       <Unknown index="3"/>
       <Unknown index="4"/>
       <Unknown index="5"/>
@@ -2652,9 +2663,11 @@
       <Unknown index="637"/>
       <Unknown index="638"/>
       <Unknown index="639"/>
+      <Unknown index="640"/>
+      <Unknown index="641"/>
+      <Unknown index="642"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="2"/>
       <Unknown index="3"/>
       <Unknown index="4"/>
       <Unknown index="5"/>
@@ -2907,7 +2920,7 @@
       <Unknown index="252"/>
       <Unknown index="253"/>
       <Unknown index="254"/>
-      <Unknown index="380"/>
+      <Unknown index="255"/>
       <Unknown index="381"/>
       <Unknown index="382"/>
       <Unknown index="383"/>
@@ -3032,7 +3045,7 @@
       <Unknown index="502"/>
       <Unknown index="503"/>
       <Unknown index="504"/>
-      <Unknown index="630"/>
+      <Unknown index="505"/>
       <Unknown index="631"/>
       <Unknown index="632"/>
       <Unknown index="633"/>
@@ -3042,6 +3055,9 @@
       <Unknown index="637"/>
       <Unknown index="638"/>
       <Unknown index="639"/>
+      <Unknown index="640"/>
+      <Unknown index="641"/>
+      <Unknown index="642"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -26,6 +26,14 @@ fn started() -> CuttingFmu {
     fmu
 }
 
+/// An instance with the hold-down pad (the switch `hold_down_pad` = 1, "pad").
+fn started_with_pad() -> CuttingFmu {
+    let mut fmu = CuttingFmu::new(&resource(RESOURCE_FILE)).unwrap();
+    fmu.set(vr(&fmu, "hold_down_pad"), 1.0).unwrap();
+    fmu.initialize(0.0).unwrap();
+    fmu
+}
+
 fn stations(fmu: &CuttingFmu, name: &str) -> Vec<f64> {
     (1..).map(|i| format!("{name}[{i}]")).take_while(|n| fmu.table().iter().any(|v| v.name == *n)).map(|n| get(fmu, &n)).collect()
 }
@@ -53,8 +61,10 @@ fn the_sheets_vertical_balance_and_the_rigs_point_symmetry_hold_at_every_step() 
         assert!((a - b).abs() < 1e-15, "the tools' stations mirror each other: {a} m, {b} m");
     }
     let largest = punch.iter().cloned().fold(0.0, f64::max);
+    let both = die.iter().cloned().fold(largest, f64::max);
+    println!("largest wear: punch {largest:e} m, die {:e} m, max_wear_depth {:e} m", die.iter().cloned().fold(0.0, f64::max), get(&fmu, "max_wear_depth"));
     // The stations are the tools' nodes of the default mesh, so they hold the largest wear.
-    assert!(largest > 0.0 && (largest - get(&fmu, "max_wear_depth")).abs() <= 1e-9 * largest, "interpolated at the nodes themselves: to round-off");
+    assert!(largest > 0.0 && (both - get(&fmu, "max_wear_depth")).abs() <= 1e-9 * both, "interpolated at the nodes themselves: to round-off");
     for (i, (a, b)) in punch.iter().zip(&die).enumerate() {
         assert!((a - b).abs() <= 1e-6 * largest, "station {}: punch {a:e} m, die {b:e} m", i + 1);
     }
@@ -79,20 +89,67 @@ fn bad_inputs_are_refused_and_leave_the_state_unchanged() {
         assert!(fmu.serialize() == before, "the refused step changed the state");
     }
     assert!(fmu.set(travel, f64::NAN).is_err());
+    // A pad force without a pad, and (below) a pad that would pull the sheet down.
+    let pad = vr(&fmu, "blank_holder_force");
+    fmu.set(travel, 4e-6).unwrap();
+    for value in [10.0, -1.0] {
+        fmu.set(pad, value).unwrap();
+        let before = fmu.serialize();
+        let e = fmu.do_step(fmu.time(), 0.01).unwrap_err();
+        assert!(e.contains("blank_holder_force"), "{e}");
+        assert!(fmu.serialize() == before, "the refused step changed the state");
+    }
+    let mut padded = started_with_pad();
+    step(&mut padded, 1);
+    padded.set(pad, -1.0).unwrap();
+    let before = padded.serialize();
+    let e = padded.do_step(padded.time(), 0.01).unwrap_err();
+    assert!(e.contains("blank_holder_force"), "{e}");
+    assert!(padded.serialize() == before, "the refused step changed the state");
+    fmu.set(pad, 0.0).unwrap();
     // The instance goes on after the refusals.
     step(&mut fmu, 4);
 }
 
 #[test]
+fn the_hold_down_pads_push_comes_out_at_the_punch_at_every_step() {
+    // The sheet's free body in y: the punch's force is the die's plus the pad's (the ends carry
+    // x forces only); Newton stops at 1e-6 of the force scale, checked at 1e-4 of the punch force.
+    // The pad's force is the input, ramped over the step (its free coordinate is in equilibrium).
+    let mut fmu = started_with_pad();
+    let pad = vr(&fmu, "blank_holder_force");
+    // 20 N on the FMU's default width of 1 mm: 20 N/mm, a sixth of the punch force at the end.
+    let push = 20.0;
+    fmu.set(pad, push).unwrap();
+    let mut bare = started_with_pad();
+    for k in 1..=4 {
+        step(&mut fmu, k);
+        step(&mut bare, k);
+        let (f, die, held) = (get(&fmu, "pulling_reaction"), get(&fmu, "lower_tool_force_y"), get(&fmu, "hold_down_force"));
+        println!("step {k}: punch {f:.4} N, die {die:.4} N, pad {held:.4} N (travel {:.3e} m); without the pad's push: punch {:.4} N", get(&fmu, "hold_down_travel"), get(&bare, "pulling_reaction"));
+        assert!((held - push).abs() <= 1e-4 * f, "step {k}: the pad pushes with {held} N, not {push} N");
+        assert!((f + die - held).abs() <= 1e-4 * f, "step {k}: punch {f} N, die {die} N, pad {held} N");
+        assert!(get(&fmu, "hold_down_travel") > 0.0, "the sheet pushes the pad down");
+        assert!(f > get(&bare, "pulling_reaction"), "the punch carries the pad's push too");
+    }
+    assert!(get(&bare, "hold_down_force").abs() < 1e-6, "an idle pad carries nothing");
+}
+
+#[test]
 fn a_serialized_state_continues_bit_for_bit_in_a_fresh_instance() {
-    let mut a = started();
+    let mut a = started_with_pad();
+    // The pad pressed from step 2 on: its height is a free coordinate of the state.
+    let pad = vr(&a, "blank_holder_force");
     for k in 1..=3 {
+        a.set(pad, if k >= 2 { 5.0 } else { 0.0 }).unwrap();
         step(&mut a, k);
     }
     let saved = a.serialize();
     let mut b = CuttingFmu::new(&resource(RESOURCE_FILE)).unwrap();
+    b.set(vr(&b, "hold_down_pad"), 1.0).unwrap();
     b.deserialize(&saved).unwrap();
-    let names = ["pulling_reaction", "punch_lateral_force", "mu_avg", "max_wear_depth", "wear_depth[80]", "lower_tool_wear_depth[80]", "min_jacobian_ratio"];
+    b.set(pad, 5.0).unwrap();
+    let names = ["pulling_reaction", "punch_lateral_force", "mu_avg", "max_wear_depth", "wear_depth[80]", "lower_tool_wear_depth[80]", "min_jacobian_ratio", "hold_down_force", "hold_down_travel"];
     for k in 4..=5 {
         step(&mut a, k);
         step(&mut b, k);

@@ -146,7 +146,7 @@ fn bending_under_tension(quick: bool) {
     }
 }
 
-/// `but-mesh [nts|mortar] [chords] [noframe] [penalty=X] [layers=N] [corner=N] [die=N] [chorddie] [bh=NX] [pressure] [cap=MM] [pull=MM] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
+/// `but-mesh [nts|mortar] [chords] [noframe] [penalty=X] [layers=N] [corner=N] [die=N] [chorddie] [bh=NX] [pressure] [cap=MM] [pull=MM] [predictor=committed|extrapolated] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
 /// refinement; F2, the die wear profile's peak, place, total and roughness, the L1 distance
 /// between refinements, the cost. Writes docs/figures/but_die_wear_<contact>_r<refinement>.csv
 /// and the plots of every refinement on file, but_die_wear_<contact>{,_corner}.png.
@@ -163,6 +163,7 @@ fn but_mesh(args: &[String]) {
     let mut penalty: Option<f64> = None;
     let mut layers: Option<usize> = None;
     let mut bh: Option<usize> = None;
+    let mut predictor = None;
     let mut die_ratio: Option<usize> = None;
     let mut corner: Option<usize> = None;
     let mut pressure = false;
@@ -184,6 +185,8 @@ fn but_mesh(args: &[String]) {
             die_ratio = Some(v);
         } else if let Some(v) = keyed(a, "bh", "blank holder elements along x at refinement 1") {
             bh = Some(v);
+        } else if let Some(v) = predictor_arg(a) {
+            predictor = Some(v);
         } else {
             match a.as_str() {
                 "nts" => discretization = ContactDiscretization::NodeToSegment,
@@ -213,6 +216,13 @@ fn but_mesh(args: &[String]) {
     base.die_exact_surface = !chord_die;
     let name = if chord_die { format!("{name}_chorddie") } else { name.to_string() };
     let name = if noframe { format!("{name}_noframe") } else { name.to_string() };
+    let name = match predictor {
+        Some(p) => {
+            base.newton.predictor = p;
+            format!("{name}_{p:?}").to_lowercase()
+        }
+        None => name,
+    };
     // Another normal penalty, the tangential one in the default ratio; its own files.
     let name = match penalty {
         Some(p) => {
@@ -429,7 +439,7 @@ fn output_sweep() {
     println!("  DrawBead, {} outputs read after each step: {:8.3} ms per sweep (step with no change {:.3} ms; checksum {sum:.3})", outputs.len(), (with_reads - idle) * 1e3, idle * 1e3);
 }
 
-/// `dbs [mortar] [free] [force] [bead_force=N/mm] [bead=mm] [roller_ratio=] [mu0=] [layers=] [h=] [cap=] [its=] [draw=]
+/// `dbs [mortar] [free] [force] [bead_force=N/mm] [bead=mm] [roller_ratio=] [mu0=] [layers=] [h=] [cap=] [its=] [draw=] [predictor=]
 /// [bead_steps=] [no-guides]`: the report's draw bead run (6.35 mm of bead in 20 steps, 20 mm of
 /// draw in 200), by default with fixed rollers in displacement control; drawing and clamping
 /// force (at the end and steady over the last quarter of the draw), force balance, cost.
@@ -466,6 +476,8 @@ fn draw_bead(args: &[String]) {
         } else if let Some(v) = keyed::<f64>(a, "draw", "mm") {
             config.draw_distance = v;
             config.draw_steps = (v / 0.1).round().max(1.0) as usize;
+        } else if let Some(v) = predictor_arg(a) {
+            config.newton.predictor = v;
         }
     }
     let mut dbs = build(&config).expect("model");
@@ -589,7 +601,7 @@ fn debug_failed_increment(dbs: &mut wearsim::scenarios::draw_bead::DrawBead, sta
 }
 
 /// `cutting [layers=n] [h=mm] [zone=mm] [coarse=n] [radius=mm] [eps_n=N/mm³] [cap=mm]
-/// [steps=n] [travel=mm] [seg=mm] [edge=n] [mortar]`: the report's cutting test (§3.4) with the defaults of
+/// [steps=n] [travel=mm] [seg=mm] [edge=n] [mortar] [predictor=committed|extrapolated] [pad=N/mm]`: the report's cutting test (§3.4) with the defaults of
 /// resources/cutting.json: wall time, increments, Newton iterations, punch force at a quarter,
 /// half, three quarters and the end of the travel against the shear estimate k·(t − travel),
 /// k = sigma_y(eps_p)/sqrt 3 at the mean eps_p of the Gauss points between the two edges, the
@@ -623,6 +635,11 @@ fn cutting(args: &[String]) {
             config.edge_segments = v;
         } else if a == "mortar" {
             config.contact.discretization = wearsim::contact::ContactDiscretization::Mortar;
+        } else if let Some(v) = predictor_arg(a) {
+            config.newton.predictor = v;
+        } else if let Some(v) = keyed(a, "pad", "hold-down pad force, N/mm (0: an idle pad)") {
+            config.hold_down_pad = true;
+            config.pad_force = v;
         }
     }
     let mut cut = build(&config).expect("model");
@@ -641,7 +658,7 @@ fn cutting(args: &[String]) {
         count += 1;
         min_j = min_j.min(o.min_jacobian_ratio);
         max_pen = max_pen.max(o.max_penetration);
-        worst = worst.max((o.tool_forces[0].y + o.tool_forces[1].y).abs() / o.punch_force.abs().max(1e-12));
+        worst = worst.max((o.tool_forces[0].y + o.tool_forces[1].y + o.pad_force.y).abs() / o.punch_force.abs().max(1e-12));
         let sheet = wearsim::scenarios::cutting::max_sheet_penetration(m, &cut_layout);
         sheet_ratio = sheet_ratio.max(sheet / (o.max_normal_traction / config.contact.penalty_normal).max(1e-300));
         sheet_pen = sheet_pen.max(sheet);
@@ -663,13 +680,16 @@ fn cutting(args: &[String]) {
             let iterations: usize = records.iter().map(|r| r.newton.iterations).sum();
             let cutbacks: usize = records.iter().map(|r| r.cutbacks).sum();
             println!("cutting ({n_el} elements, {n_dofs} dofs, eps_N {:.0e} N/mm³, edge radius {} mm): {} increments ({cutbacks} cutbacks), {:.2} Newton iterations per increment, wall {wall:.2} s", config.contact.penalty_normal, config.edge_radius, records.len(), iterations as f64 / records.len() as f64);
+            let t = solver.timings;
+            println!("  {} evaluations for {} iterations (failed attempts included): assembly {:.2} s (contact {:.2} s), factorize + solve {:.2} s ({} symbolic analyses, {:.2} s of it)", t.evaluations, t.iterations, t.assembly.as_secs_f64(), cut.model.contact_time.as_secs_f64(), t.linear.as_secs_f64(), solver.lu.symbolic_count, solver.lu.symbolic_time.as_secs_f64());
         }
         Err(e) => println!("cutting: stopped at travel {:.5} mm after {count} increments, {wall:.1} s: {e}", o.punch_travel),
     }
     for (travel, force, eps, estimate) in &marks {
         println!("  travel {travel:.4} mm: punch force {force:.2} N/mm; shear zone mean eps_p {eps:.4}, k·(t − travel) {estimate:.2} N/mm, ratio {:.3}", force / estimate);
     }
-    println!("  lateral force on the punch {:.2} N/mm, mu_avg {:.4}, largest normal traction {:.0} MPa; punch + die vertical imbalance {worst:.2e} of the punch force", o.punch_lateral_force, o.mu_avg, o.max_normal_traction);
+    println!("  lateral force on the punch {:.2} N/mm, mu_avg {:.4}, largest normal traction {:.0} MPa; punch + die + pad vertical imbalance {worst:.2e} of the punch force", o.punch_lateral_force, o.mu_avg, o.max_normal_traction);
+    println!("  hold-down pad: {}; force of the sheet on it {:.3} N/mm (y), travel {:.5} mm", if config.hold_down_pad { "modelled" } else { "none" }, o.pad_force.y, o.pad_travel);
     println!("  smallest det F (Gauss points, whole run) {min_j:.4}; largest penetration {max_pen:.3e} mm (t_N/eps_N at 1000 MPa: {:.1e} mm)", 1000.0 / config.contact.penalty_normal);
     println!("  largest depth of a sheet node inside a tool {sheet_pen:.3e} mm; at its worst step {sheet_ratio:.3} x the largest t_N/eps_N of the tools' nodes");
     for (k, name) in wearsim::scenarios::cutting::TOOLS.iter().enumerate() {
@@ -814,6 +834,12 @@ fn but_hopeless() {
 fn keyed<T: std::str::FromStr>(arg: &str, key: &str, what: &str) -> Option<T> {
     let v = arg.strip_prefix(key)?.strip_prefix('=')?;
     Some(v.parse().unwrap_or_else(|_| panic!("{key}=<{what}>, not '{v}'")))
+}
+
+/// `predictor=committed|extrapolated`: where Newton starts each increment (`Predictor`).
+fn predictor_arg(a: &str) -> Option<wearsim::solver::Predictor> {
+    let v = a.strip_prefix("predictor=")?;
+    Some(serde_json::from_value(serde_json::Value::String(v.into())).unwrap_or_else(|_| panic!("predictor=committed|extrapolated, not '{v}'")))
 }
 
 fn main() {

@@ -408,7 +408,7 @@ fn run_cutting(dir: &std::path::Path, overrides: &[String]) -> Result<(), String
     let config: CuttingConfig = serde_json::from_value(doc).map_err(|e| format!("cutting.json: {e}"))?;
     let mut cut = cutting::build(&config).map_err(|e| e.to_string())?;
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let header = ["time", "punch_travel_mm", "punch_force_N_per_mm", "punch_lateral_force_N_per_mm", "shear_zone_eps_p", "shear_estimate_N_per_mm", "mu_avg", "max_penetration_mm", "min_jacobian_ratio", "newton_iterations"];
+    let header = ["time", "punch_travel_mm", "punch_force_N_per_mm", "punch_lateral_force_N_per_mm", "shear_zone_eps_p", "shear_estimate_N_per_mm", "mu_avg", "max_penetration_mm", "min_jacobian_ratio", "newton_iterations", "hold_down_force_N_per_mm"];
     let mut csv = CsvHistory::create(&dir.join("history.csv"), &header).map_err(|e| e.to_string())?;
     let mut pvd = PvdSeries::new(dir, "cutting").map_err(|e| e.to_string())?;
     let bar = progress();
@@ -421,7 +421,7 @@ fn run_cutting(dir: &std::path::Path, overrides: &[String]) -> Result<(), String
         tick(&bar, 1.0, o.time, format!("increment {increments}, {iterations} Newton iterations, travel {:.4} mm, punch force {:.1} N/mm", o.punch_travel, o.punch_force));
         let eps = cutting::shear_zone_plastic_strain(m, &config);
         let estimate = cutting::shear_estimate(&config, eps, o.punch_travel);
-        let row = vec![o.time, o.punch_travel, o.punch_force, o.punch_lateral_force, eps, estimate, o.mu_avg, o.max_penetration, o.min_jacobian_ratio, rec.newton.iterations as f64];
+        let row = vec![o.time, o.punch_travel, o.punch_force, o.punch_lateral_force, eps, estimate, o.mu_avg, o.max_penetration, o.min_jacobian_ratio, rec.newton.iterations as f64, -o.pad_force.y];
         if let Err(e) = csv.push(&row) {
             failure.get_or_insert(e.to_string());
         }

@@ -9,7 +9,7 @@
 //! stations are the tools' nodes of the default mesh; finer meshes are interpolated.
 
 use super::fmu_reference::{Arrow, RigNotes};
-use super::scenario_fmu::{interpolate, FmuScenario, InputDecl, InputKind, ScenarioFmu};
+use super::scenario_fmu::{interpolate, FmuScenario, InputDecl, InputKind, ScenarioFmu, SwitchDecl};
 use super::variables::{Causality, Decl, VarType, Variability};
 use crate::contact::{ContactParameters, ContactPointState, RigidMotion};
 use crate::material::J2Plasticity;
@@ -37,6 +37,9 @@ pub enum Output {
     MaxPenetration,
     PunchTravel,
     MinJacobianRatio,
+    /// The pad's push on the sheet (upward positive) and its travel downward.
+    PadForce,
+    PadTravel,
     ShearZonePlasticStrain,
     /// Wear of tool k (0 punch, 1 die) at signed distance s from its edge [mm].
     WearDepth(usize, f64),
@@ -64,8 +67,19 @@ impl FmuScenario for CuttingScenario {
     /// The report's increment, 1 µm of punch travel (100 steps over 0.1 mm): coarser
     /// communication steps are cut to it, so that they give the answers of the report's steps.
     const MAX_TRAVEL_INCREMENT: f64 = 1e-6;
-    const INPUTS: &'static [InputDecl] = &[InputDecl { name: "tool_displacement", kind: InputKind::Displacement, description: "travel of the punch (the upper tool) downward into the sheet" }];
+    const INPUTS: &'static [InputDecl] = &[
+        InputDecl { name: "tool_displacement", kind: InputKind::Displacement, description: "travel of the punch (the upper tool) downward into the sheet" },
+        InputDecl { name: "blank_holder_force", kind: InputKind::Force, description: "force of the hold-down pad under the sheet's left part, pressing it up against the punch (0: the report's free sheet)" },
+    ];
 
+    const SWITCHES: &'static [SwitchDecl] = &[SwitchDecl { name: "hold_down_pad", options: &["none", "pad"], description: "no hold-down pad (the report), or the pad under the sheet's left part that blank_holder_force presses up" }];
+
+    fn switch(c: &CuttingConfig, _k: usize) -> usize {
+        c.hold_down_pad as usize
+    }
+    fn set_switch(c: &mut CuttingConfig, _k: usize, value: usize) {
+        c.hold_down_pad = value == 1;
+    }
     fn parse(json: &str) -> Result<CuttingConfig, String> {
         let c = CuttingConfig::from_json(json).map_err(|e| format!("line {}, column {}: {e}", e.line(), e.column()))?;
         c.validate().map_err(|e| e.to_string())?;
@@ -110,8 +124,16 @@ impl FmuScenario for CuttingScenario {
         if !(0.0..thickness).contains(&to[0]) {
             return Err(format!("tool_displacement must lie in [0, {thickness} mm) (the sheet's thickness: the model does not separate the sheet), got {} mm", to[0]));
         }
-        let table = Amplitude::Table { points: vec![[t, from[0]], [t + h, to[0]]] };
-        sim.model.rigid_tools[sim.layout.tools[0]].motion = RigidMotion { displacement: [0.0, -1.0], amplitude: table };
+        if !(to[1].is_finite() && to[1] >= 0.0) {
+            return Err(format!("blank_holder_force must be finite and >= 0 (the pad presses the sheet up), got {} N/mm", to[1]));
+        }
+        let table = |a: f64, b: f64| Amplitude::Table { points: vec![[t, a], [t + h, b]] };
+        match sim.layout.pad {
+            Some((pad, _)) => sim.model.rigid_tools[pad].set_applied_force(0, 1.0, table(from[1], to[1])).map_err(|e| e.to_string())?,
+            None if to[1] > 0.0 => return Err(format!("blank_holder_force is {} N/mm but there is no hold-down pad to press: set the parameter hold_down_pad to 1 (pad)", to[1])),
+            None => {}
+        }
+        sim.model.rigid_tools[sim.layout.tools[0]].motion = RigidMotion { displacement: [0.0, -1.0], amplitude: table(from[0], to[0]) };
         Ok(())
     }
 
@@ -145,6 +167,8 @@ impl FmuScenario for CuttingScenario {
             v.push(decl(format!("lower_tool_force_{axis}"), Continuous, None, Some("N"), None, &format!("force of the sheet on the die, {axis} component"), Output::DieForce(c)));
         }
         v.push(decl("punch_travel".into(), Continuous, None, Some("m"), Some("mm"), "travel of the punch downward (tool_displacement, as reached)", Output::PunchTravel));
+        v.push(decl("hold_down_force".into(), Continuous, None, Some("N"), None, "force of the hold-down pad on the sheet, upward positive (blank_holder_force, as reached)", Output::PadForce));
+        v.push(decl("hold_down_travel".into(), Continuous, None, Some("m"), Some("mm"), "travel of the hold-down pad downward, as the sheet pushes it", Output::PadTravel));
         v.push(decl("min_jacobian_ratio".into(), Continuous, None, None, None, "smallest det F over the sheet's Gauss points (det J / det J0 of the bilinear elements): an element inverts at 0", Output::MinJacobianRatio));
         v.push(decl("shear_zone_plastic_strain".into(), Continuous, None, None, None, "mean equivalent plastic strain of the Gauss points between the two cutting edges", Output::ShearZonePlasticStrain));
         v.push(decl("max_wear_depth".into(), Continuous, None, Some("m"), Some("mm"), "largest wear depth over all tool nodes (punch and die), whatever the stations", Output::MaxWearDepth));
@@ -169,6 +193,8 @@ impl FmuScenario for CuttingScenario {
             Output::MaxPenetration => m.state().max_penetration * 1e-3,
             Output::PunchTravel => -m.rigid_tools[l.tools[0]].displacement(m.state().time).y * 1e-3,
             Output::MinJacobianRatio => cutting::min_jacobian_ratio(m),
+            Output::PadForce => l.pad.map_or(0.0, |(pad, _)| -m.state().tool_forces[pad].y) * w,
+            Output::PadTravel => l.pad.map_or(0.0, |(pad, _)| -m.tool_coordinates(pad)[0]) * 1e-3,
             Output::ShearZonePlasticStrain => cutting::shear_zone_plastic_strain(m, &l.config),
             Output::WearDepth(k, s) => interpolate(&l.edge_distance[k], &wear(k), s) * 1e-3,
             // N/mm to N/m.
@@ -204,13 +230,20 @@ there. Contact is node-to-segment. Friction follows mu(alpha) = mu0 + a1 alpha, 
 kN/mm). The penalties are 1e7 / 1e5 N/mm^3 (1e16 / 1e14 Pa/m), the report's ratio of 100: ten times those of the other rigs, since
 the sheet presses on the tools' edges with a few GPa over elements of 10 µm.
 
+With the parameter hold_down_pad = 1 (pad) a hold-down pad lies under the sheet's left part, under the punch: a rigid tool with
+the punch's profile mirrored (its face y = 0 from x = 0 to the punch's edge, the same rounded edge), free to move in y.
+blank_holder_force presses it up against the sheet, so that the part under the punch is clamped between the two, as by a
+fine-blanking tool's counter-punch. The default, 0 (none), is the report's setup without a pad; blank_holder_force must then
+stay 0.
+
 pulling_reaction is the punch force, the force of the sheet on the punch (upward positive); punch_lateral_force is its x
-component, which pushes the tools apart. The sheet is not separated (there is no fracture in the model), so the punch's
+component, which pushes the tools apart. hold_down_force is the pad's push on the sheet and hold_down_travel its travel down. The sheet is not separated (there is no fracture in the model), so the punch's
 travel must stay below the sheet's thickness. min_jacobian_ratio tells how far the most distorted element is from inverting.",
     load_program: "The report's program, examples/cutting_load_program.csv: tool_displacement goes to 0.1 mm (20 % of the sheet's
 thickness) over [0, 1] s. The default experiment's step of 0.01 s gives the report's 100 steps; a coarser step is cut into
-internal increments of at most 1 µm of travel (max_travel_increment), the report's. tool_displacement must lie in [0, 0.5 mm):
-other values make the step fail with fmi2Discard, and the state stays unchanged.",
+internal increments of at most 1 µm of travel (max_travel_increment), the report's. blank_holder_force stays 0 (no pad force,
+as the report). tool_displacement must lie in [0, 0.5 mm) and blank_holder_force must be >= 0: other values make the step fail
+with fmi2Discard, and the state stays unchanged.",
     load_program_csv: include_str!("../../examples/cutting_load_program.csv"),
     stations: "wear_depth[i] is the punch's wear depth at wear_station_s[i], the signed distance along the punch's profile from its
 cutting edge: negative along the face that presses the sheet (to -3.475 mm), positive up the flank (to 0.3 mm).
@@ -218,5 +251,5 @@ lower_tool_wear_depth[j] is the die's at lower_tool_station_s[j], likewise (nega
 flank). With mesh_refinement = 1 the stations are the tools' nodes of the default mesh; finer meshes are interpolated linearly.
 max_wear_depth is the largest wear of both tools.",
     window: [2.9, 4.1, -0.35, 0.85],
-    arrows: &[Arrow { from: [3.2, 0.84], to: [3.2, 0.64], label: "tool_displacement" }],
+    arrows: &[Arrow { from: [3.2, 0.84], to: [3.2, 0.64], label: "tool_displacement" }, Arrow { from: [3.2, -0.34], to: [3.2, -0.14], label: "blank_holder_force" }],
 };

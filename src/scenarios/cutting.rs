@@ -20,12 +20,12 @@
 use nalgebra::{Matrix2, Vector2};
 use serde::{Deserialize, Serialize};
 
-use crate::contact::{ContactDiscretization, ContactPair, ContactParameters, ContactPointState, ContactStatus, FrictionLaw, MasterSurface, NodeRef, RigidMotion, RigidTool, SlaveNode};
+use crate::contact::{ContactDiscretization, ContactPair, ContactParameters, ContactPointState, ContactStatus, FreeCoordinate, FrictionLaw, MasterSurface, NodeRef, RigidMotion, RigidTool, SlaveNode};
 use crate::fe::quadrature::{q4_shape_derivatives, GAUSS_2X2};
 use crate::fe::{Formulation, Mesh, Spacing};
 use crate::material::J2Plasticity;
 use crate::model::{Amplitude, Dirichlet, Model};
-use crate::solver::{IncrementRecord, NewtonSettings, NewtonSolver, ProblemError, SolverError, StepControl};
+use crate::solver::{IncrementRecord, NewtonSettings, NewtonSolver, Predictor, ProblemError, SolverError, StepControl};
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -57,6 +57,17 @@ pub struct CuttingConfig {
     pub tool_edge_segment: f64,
     /// Downward travel of the punch [mm] (the report: 0.1, 20 % of t).
     pub punch_travel: f64,
+    /// Whether the hold-down pad is modelled: a rigid tool under the sheet's left part, the
+    /// punch's profile mirrored (face y = 0 from x = 0 to the punch's edge, the same rounded
+    /// edge, flank down), free to move in y and pressed up against the sheet by `pad_force`.
+    /// Off by default, as the report has no pad. An idle pad (force 0) only follows the sheet,
+    /// but its contact at zero force opens and closes from one iteration to the next: the
+    /// default run takes 9.9 Newton iterations per increment with it against 3.4 without
+    /// (measured with `bench -- cutting`).
+    pub hold_down_pad: bool,
+    /// Force of the pad on the sheet, upward [N/mm], held from the start of the stroke
+    /// (the FMU's input `blank_holder_force` sets it per step instead).
+    pub pad_force: f64,
     pub material: J2Plasticity,
     pub formulation: Formulation,
     pub contact: ContactParameters,
@@ -82,6 +93,8 @@ impl Default for CuttingConfig {
             flank_length: 0.3,
             tool_edge_segment: 0.0025,
             punch_travel: 0.1,
+            hold_down_pad: false,
+            pad_force: 0.0,
             material: J2Plasticity::default(),
             formulation: Formulation::MixedQ1P0,
             // The report's 5e14 / 5e12, scaled as for the BUT and the DBS (docs/conventions.md),
@@ -99,7 +112,11 @@ impl Default for CuttingConfig {
                 discretization: ContactDiscretization::NodeToSegment,
                 master_smoothing: false,
             },
-            newton: NewtonSettings { residual_tolerance: 1e-6, max_step: Some(0.002), ..Default::default() },
+            // Newton starts each increment from the last one extrapolated: the punch's steady
+            // travel makes that guess 3.6 times cheaper to converge from (3.4 Newton iterations
+            // per increment against 12.2 from the committed state, the same forces and wear,
+            // measured with `bench -- cutting`).
+            newton: NewtonSettings { residual_tolerance: 1e-6, max_step: Some(0.002), predictor: Predictor::Extrapolated, ..Default::default() },
             steps: 100,
         }
     }
@@ -182,6 +199,9 @@ impl CuttingConfig {
         if !(self.punch_travel.is_finite() && self.punch_travel >= 0.0 && self.punch_travel < self.sheet_thickness) {
             return bad("punch_travel must lie in [0, sheet_thickness)");
         }
+        if !(self.pad_force.is_finite() && self.pad_force >= 0.0) || (self.pad_force > 0.0 && !self.hold_down_pad) {
+            return bad("pad_force must be finite and >= 0, and needs hold_down_pad");
+        }
         if self.steps == 0 || self.steps > 1_000_000 {
             return bad("steps must lie in 1..=1e6");
         }
@@ -259,6 +279,9 @@ pub struct CuttingLayout {
     /// Sheet nodes of the left and right ends (the symmetry planes).
     pub left: Vec<usize>,
     pub right: Vec<usize>,
+    /// Rigid tool and contact pair of the hold-down pad, if modelled; its height is the tool's
+    /// free coordinate 0.
+    pub pad: Option<(usize, usize)>,
 }
 
 /// Outputs in solver units (mm, N/mm, MPa).
@@ -276,6 +299,10 @@ pub struct CuttingOutputs {
     pub tool_forces: [Vector2<f64>; 2],
     /// Horizontal reactions of the symmetry planes on the sheet, left and right end [N/mm].
     pub end_reactions: [f64; 2],
+    /// Force of the sheet on the hold-down pad (downward negative: minus the pad's push in
+    /// equilibrium), and the pad's travel downward [mm]; zero without a pad.
+    pub pad_force: Vector2<f64>,
+    pub pad_travel: f64,
     /// Σ|t_T|·A / Σ t_N·A over both tools' active nodes.
     pub mu_avg: f64,
     /// Largest wear depth on each tool [mm], and the signed distance from the edge of the node
@@ -326,18 +353,28 @@ pub fn build(config: &CuttingConfig) -> Result<Cutting, ProblemError> {
     // Die: top face walked in −x (material below), edge, flank down.
     let (die_pts, die_edge) = c.tool_profile(Vector2::new(l, 0.0), Vector2::new(xd, 0.0), Vector2::new(-1.0, 0.0), Vector2::new(0.0, -1.0));
     let punch_motion = RigidMotion { displacement: [0.0, -c.punch_travel], amplitude: Amplitude::Ramp };
-    let specs = [("punch", punch_pts, punch_edge, punch_motion, &top), ("die", die_pts, die_edge, RigidMotion::default(), &bottom)];
+    // Pad: the punch's profile mirrored in y, walked from the flank's end (material below).
+    let pad = c.hold_down_pad.then(|| {
+        let (mut pts, edge) = c.tool_profile(Vector2::new(0.0, 0.0), Vector2::new(xp, 0.0), Vector2::new(1.0, 0.0), Vector2::new(0.0, -1.0));
+        pts.reverse();
+        let edge = pts.len() - 1 - edge;
+        ("pad", pts, edge, -1.0, RigidMotion::default(), vec![FreeCoordinate::Translation { component: 1, force: c.pad_force, amplitude: Amplitude::Constant }], &bottom)
+    });
+    let specs = [("punch", punch_pts, punch_edge, 1.0, punch_motion, vec![], &top), ("die", die_pts, die_edge, 1.0, RigidMotion::default(), vec![], &bottom)];
     let mut tools = [0; 2];
     let mut pairs = [0; 2];
+    let mut pad_ids = None;
     let mut edge_distance: [Vec<f64>; 2] = Default::default();
-    for (k, (name, pts, edge, motion, master_edges)) in specs.into_iter().enumerate() {
+    for (k, (name, pts, edge, sense, motion, free, master_edges)) in specs.into_iter().chain(pad).enumerate() {
         let mut s = vec![0.0];
         for w in pts.windows(2) {
             s.push(s.last().unwrap() + (w[1] - w[0]).norm());
         }
+        // Signed distance from the edge, negative along the face (`sense` -1 for a profile walked
+        // from its flank).
         let s_edge = s[edge];
-        edge_distance[k] = s.iter().map(|v| v - s_edge).collect();
-        let tool = RigidTool::polyline(name, pts, motion).map_err(mesh_err)?;
+        let distance: Vec<f64> = s.iter().map(|v| sense * (v - s_edge)).collect();
+        let tool = RigidTool::polyline(name, pts, motion).and_then(|t| t.with_free_coordinates(free)).map_err(mesh_err)?;
         let tributary = tool.tributary_lengths();
         let n_nodes = tool.nodes.len();
         let segments = tool.segments.clone();
@@ -346,10 +383,14 @@ pub fn build(config: &CuttingConfig) -> Result<Cutting, ProblemError> {
         let slaves = (0..n_nodes).map(|i| SlaveNode { node: NodeRef::Rigid { tool: id, node: i }, area: tributary[i] }).collect();
         let master = MasterSurface::new(master_edges.iter().map(|[a, b]| [NodeRef::Mesh(*a), NodeRef::Mesh(*b)]).collect());
         let pair = ContactPair::new(&format!("{name}_on_sheet"), slaves, master, c.contact.clone(), |n| model.node_position(n)).and_then(|p| p.with_slave_surface(&edges)).map_err(mesh_err)?;
-        tools[k] = id;
-        pairs[k] = model.add_contact(pair)?;
+        let pair = model.add_contact(pair)?;
+        if k < 2 {
+            (tools[k], pairs[k], edge_distance[k]) = (id, pair, distance);
+        } else {
+            pad_ids = Some((id, pair));
+        }
     }
-    Ok(Cutting { model, layout: CuttingLayout { config: config.clone(), tools, pairs, edge_distance, left, right } })
+    Ok(Cutting { model, layout: CuttingLayout { config: config.clone(), tools, pairs, edge_distance, left, right, pad: pad_ids } })
 }
 
 /// Smallest det F over all Gauss points of the model's mesh (committed state).
@@ -374,7 +415,8 @@ pub fn min_jacobian_ratio(m: &Model) -> f64 {
 
 /// Largest depth [mm] of a sheet node inside either tool, from the tools' geometry alone (not the
 /// contact's gaps, which are measured at the tools' nodes): the punch fills x <= x_edge,
-/// y >= y_edge, the die x >= x_edge, y <= 0, each with its sharp edge. The contact lets the
+/// y >= y_edge, the die x >= x_edge, y <= 0, the pad (if any) x <= the punch's x_edge, y <= its
+/// height, each with its sharp edge. The contact lets the
 /// tools' nodes into the sheet by t_N / eps_N; this says whether the sheet's nodes, which no gap
 /// watches, stay out of the tools as well. A rounded edge is taken as the exact arc: its
 /// polyline's chords lie inside the arc by up to r (1 − cos(π/4n)) for n segments (1.9 % of r
@@ -385,6 +427,8 @@ pub fn max_sheet_penetration(m: &Model, layout: &CuttingLayout) -> f64 {
     let time = m.state().time;
     let y_punch = layout.config.sheet_thickness + m.rigid_tools[layout.tools[0]].displacement(time).y;
     let y_die = m.rigid_tools[layout.tools[1]].displacement(time).y;
+    // The pad fills x <= x_edge (the punch's), y <= its height.
+    let y_pad = layout.pad.map(|(tool, _)| m.tool_coordinates(tool)[0]);
     // Depth inside a tool from a point's distances u to its flank and v to its face (both > 0
     // inside): the nearer of the two, or, where the edge is rounded, into the arc.
     let depth = |u: f64, v: f64| if u < r && v < r { r - ((r - u).powi(2) + (r - v).powi(2)).sqrt() } else { u.min(v) };
@@ -393,7 +437,8 @@ pub fn max_sheet_penetration(m: &Model, layout: &CuttingLayout) -> f64 {
             let x = m.current_position(n);
             let punch = depth(xp - x.x, x.y - y_punch);
             let die = depth(x.x - xd, y_die - x.y);
-            punch.max(die).max(0.0)
+            let pad = y_pad.map_or(0.0, |y| depth(xp - x.x, y - x.y));
+            punch.max(die).max(pad).max(0.0)
         })
         .fold(0.0, f64::max)
 }
@@ -451,6 +496,7 @@ impl CuttingLayout {
         }
         let time = m.state().time;
         let forces = self.tools.map(|k| m.state().tool_forces[k]);
+        let (pad_force, pad_travel) = self.pad.map_or((Vector2::zeros(), 0.0), |(tool, _)| (m.state().tool_forces[tool], -m.tool_coordinates(tool)[0]));
         CuttingOutputs {
             time,
             punch_travel: -m.rigid_tools[self.tools[0]].displacement(time).y,
@@ -459,6 +505,8 @@ impl CuttingLayout {
             tool_forces: forces,
             // The reaction on a held end is the force of the symmetry plane on the sheet.
             end_reactions: [-m.reaction(&self.left, 0), -m.reaction(&self.right, 0)],
+            pad_force,
+            pad_travel,
             mu_avg: if den > 0.0 { num / den } else { 0.0 },
             max_wear,
             max_wear_measure: max_measure,
@@ -553,8 +601,8 @@ mod tests {
             assert!(sheet <= 1.01 * o.max_normal_traction / eps_n, "a sheet node {sheet:e} mm inside a tool, t_N/eps_N {:e} mm", o.max_normal_traction / eps_n);
             worst_sheet = worst_sheet.max(sheet * eps_n / o.max_normal_traction.max(1e-300));
             let scale = o.punch_force.abs().max(1e-9);
-            worst = worst.max((o.tool_forces[0].y + o.tool_forces[1].y).abs() / scale);
-            worst_x = worst_x.max((o.tool_forces[0].x + o.tool_forces[1].x - o.end_reactions[0] - o.end_reactions[1]).abs() / scale);
+            worst = worst.max((o.tool_forces[0].y + o.tool_forces[1].y + o.pad_force.y).abs() / scale);
+            worst_x = worst_x.max((o.tool_forces[0].x + o.tool_forces[1].x + o.pad_force.x - o.end_reactions[0] - o.end_reactions[1]).abs() / scale);
             min_j = min_j.min(o.min_jacobian_ratio);
             increments += 1;
         })
@@ -566,5 +614,33 @@ mod tests {
         assert!(worst < 1e-6, "y imbalance {worst:e}");
         assert!(worst_x < 1e-6, "x imbalance {worst_x:e}");
         assert!(min_j > 0.0, "an element inverted: det F {min_j}");
+    }
+
+    #[test]
+    fn hold_down_pad_at_zero_force_changes_nothing_and_its_push_comes_out_at_the_punch() {
+        let run = |config: CuttingConfig| {
+            let mut cut = build(&config).unwrap();
+            let mut worst = 0.0f64;
+            cut.run(|_, o, _| worst = worst.max((o.tool_forces[0].y + o.tool_forces[1].y + o.pad_force.y).abs() / o.punch_force.abs().max(1e-9))).unwrap();
+            (cut.outputs(), worst)
+        };
+        let (bare, _) = run(short());
+        let (idle, _) = run(CuttingConfig { hold_down_pad: true, ..short() });
+        // At zero force the pad only follows the sheet: what holds it is the free coordinate's
+        // spring, 2e-4 N/mm per mm of travel, and its contact then carries no more than that.
+        // The punch force must agree to Newton's tolerance (1e-9 of the force scale, here
+        // taken as 1e-7 of the punch force) with the run without a pad.
+        println!("punch force without pad {:.9} N/mm, with an idle pad {:.9} N/mm (pad force {:.2e}, travel {:.2e} mm)", bare.punch_force, idle.punch_force, idle.pad_force.y, idle.pad_travel);
+        assert!((bare.punch_force - idle.punch_force).abs() < 1e-7 * bare.punch_force, "{} against {}", bare.punch_force, idle.punch_force);
+        assert!(idle.pad_force.norm() < 1e-6);
+        // Pressed with 20 N/mm, the pad holds the sheet up against the punch: the sheet's free
+        // body (its ends carry x forces only) gives punch = die + pad in y, and the pad's force is
+        // the one applied (its free coordinate is in equilibrium), both to Newton's tolerance.
+        let (pressed, worst) = run(CuttingConfig { hold_down_pad: true, pad_force: 20.0, ..short() });
+        println!("pad 20 N/mm: punch {:.4} N/mm, die {:.4} N/mm, pad {:.4} N/mm, pad travel {:.5} mm, worst y imbalance {worst:.1e}", pressed.punch_force, pressed.tool_forces[1].y, pressed.pad_force.y, pressed.pad_travel);
+        assert!((pressed.pad_force.y + 20.0).abs() < 1e-6 * pressed.punch_force, "pad force {}", pressed.pad_force.y);
+        assert!(worst < 1e-6, "y imbalance {worst:e}");
+        assert!(pressed.pad_travel > 0.5 * pressed.punch_travel, "the pad goes down with the sheet: {} mm", pressed.pad_travel);
+        assert!(pressed.punch_force > bare.punch_force + 10.0, "the punch pushes the pad down too");
     }
 }
