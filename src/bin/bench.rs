@@ -600,7 +600,7 @@ fn debug_failed_increment(dbs: &mut wearsim::scenarios::draw_bead::DrawBead, sta
     }
 }
 
-/// `cutting [layers=n] [h=mm] [zone=mm] [coarse=n] [radius=mm] [eps_n=N/mm³] [cap=mm]
+/// `cutting [layers=n] [h=mm] [zone=mm] [coarse=n] [he=mm] [ezone=mm] [radius=mm] [eps_n=N/mm³] [cap=mm]
 /// [steps=n] [travel=mm] [seg=mm] [edge=n] [mortar] [predictor=committed|extrapolated] [pad=N/mm]`: the report's cutting test (§3.4) with the defaults of
 /// resources/cutting.json: wall time, increments, Newton iterations, punch force at a quarter,
 /// half, three quarters and the end of the travel against the shear estimate k·(t − travel),
@@ -618,6 +618,10 @@ fn cutting(args: &[String]) {
             config.fine_zone_width = v;
         } else if let Some(v) = keyed(a, "coarse", "n") {
             config.coarse_elements = v;
+        } else if let Some(v) = keyed(a, "he", "element size at the tools' edges, mm") {
+            config.edge_element_length = v;
+        } else if let Some(v) = keyed(a, "ezone", "refined band beyond each edge, mm") {
+            config.edge_zone = v;
         } else if let Some(v) = keyed(a, "radius", "edge radius, mm") {
             config.edge_radius = v;
         } else if let Some(v) = keyed::<f64>(a, "eps_n", "normal penalty, N/mm³ (tangential: 1/100)") {
@@ -696,6 +700,11 @@ fn cutting(args: &[String]) {
         let (w, d) = o.max_wear_measure[k];
         let (z, _) = o.max_wear[k];
         println!("  {name}: largest wear measure {w:.4e} N/mm (depth {z:.3e} mm at K/H {:.2e} 1/MPa), {d:+.4} mm from the edge ({})", config.contact.wear_coefficient, if d < 0.0 { "face" } else if d > 0.0 { "flank" } else { "edge node" });
+        // Means over windows along the profile: what a stylus of that width reads, and the
+        // wear measure integrated over the edge's neighbourhood.
+        let profile = wearsim::scenarios::wear_profile::WearProfile::new(cut.layout.edge_distance[k].clone(), o.tools_states[k].iter().map(|st| st.wear_measure).collect());
+        let windows: Vec<String> = [0.005, 0.01, 0.02, 0.05].iter().map(|wd| { let (m, c) = profile.windowed_peak(*wd); format!("{:.0} µm: {m:.3} at {c:+.4} mm", wd * 1e3) }).collect();
+        println!("    largest means of the wear measure over {}; integral over |s| < 0.05 mm {:.4e} N", windows.join(", "), profile.integral(-0.05, 0.05));
         if std::env::var_os("CUT_PROFILE").is_some() {
             for (st, d) in o.tools_states[k].iter().zip(&cut.layout.edge_distance[k]) {
                 if d.abs() < 0.4 {

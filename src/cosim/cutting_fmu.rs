@@ -100,6 +100,7 @@ impl FmuScenario for CuttingScenario {
         CuttingConfig {
             sheet_layers: base.sheet_layers * factor,
             fine_element_length: base.fine_element_length / f,
+            edge_element_length: base.edge_element_length / f,
             coarse_elements: base.coarse_elements * factor,
             tool_face_segments: base.tool_face_segments * factor,
             tool_flank_segments: base.tool_flank_segments * factor,
@@ -188,7 +189,7 @@ impl FmuScenario for CuttingScenario {
             Output::PunchForce => force(0).y * w,
             Output::PunchLateralForce => force(0).x * w,
             Output::DieForce(c) => force(1)[c] * w,
-            Output::MuAvg => l.outputs(m).mu_avg,
+            Output::MuAvg => l.mu_avg(m),
             Output::MaxWearDepth => (0..2).flat_map(wear).fold(0.0, f64::max) * 1e-3,
             Output::MaxPenetration => m.state().max_penetration * 1e-3,
             Output::PunchTravel => -m.rigid_tools[l.tools[0]].displacement(m.state().time).y * 1e-3,

@@ -44,6 +44,13 @@ pub struct CuttingConfig {
     /// Elements along x on each side of the cutting zone, graded geometrically from the fine
     /// length at the zone to the sheet's end.
     pub coarse_elements: usize,
+    /// Element size at the tools' edges [mm]; 0: no local refinement. Where > 0, the elements
+    /// shrink to it along x between the two edges and `edge_zone` beyond each, and the layers
+    /// to it at the sheet's two surfaces, each growing back by `EDGE_GRADING` per unit of
+    /// distance to the fine length (x) and to t / `sheet_layers` (y).
+    pub edge_element_length: f64,
+    /// Width of the refined band beyond each edge along x [mm].
+    pub edge_zone: f64,
     /// Radius of each tool's cutting edge [mm]; 0: sharp (the report).
     pub edge_radius: f64,
     /// Segments of each tool's face, and of its flank; the arc of a rounded edge has
@@ -86,6 +93,8 @@ impl Default for CuttingConfig {
             fine_zone_width: 0.4,
             fine_element_length: 0.01,
             coarse_elements: 8,
+            edge_element_length: 0.0,
+            edge_zone: 0.02,
             edge_radius: 0.005,
             tool_face_segments: 90,
             tool_flank_segments: 30,
@@ -138,6 +147,38 @@ fn geometric_ratio(first: f64, total: f64, n: usize) -> f64 {
     0.5 * (lo + hi)
 }
 
+/// How fast the elements grow away from a refined edge: by this much of the distance (so
+/// neighbours differ by about this fraction in size).
+const EDGE_GRADING: f64 = 0.25;
+
+/// Node positions from `a` to `b` whose spacing follows `size(x)` [mm]: as many intervals as
+/// the integral of 1 / size rounds to, at equal steps of that integral.
+fn sized_positions(a: f64, b: f64, size: impl Fn(f64) -> f64) -> Vec<f64> {
+    const SAMPLES: usize = 20_000;
+    let dx = (b - a) / SAMPLES as f64;
+    let mut integral = Vec::with_capacity(SAMPLES + 1);
+    integral.push(0.0);
+    for i in 0..SAMPLES {
+        let x = a + (i as f64 + 0.5) * dx;
+        integral.push(integral[i] + dx / size(x));
+    }
+    let total = integral[SAMPLES];
+    let n = total.round().max(1.0) as usize;
+    let mut k = 0;
+    let mut out: Vec<f64> = (0..=n)
+        .map(|i| {
+            let target = total * i as f64 / n as f64;
+            while k + 1 < SAMPLES && integral[k + 1] < target {
+                k += 1;
+            }
+            let f = ((target - integral[k]) / (integral[k + 1] - integral[k])).clamp(0.0, 1.0);
+            a + (k as f64 + f) * dx
+        })
+        .collect();
+    (out[0], out[n]) = (a, b);
+    out
+}
+
 /// Points from `a` to `b` (`n` intervals) whose lengths grow geometrically from `first` at `a`.
 fn graded_line(a: Vector2<f64>, b: Vector2<f64>, n: usize, first: f64) -> Vec<Vector2<f64>> {
     let len = (b - a).norm();
@@ -184,6 +225,10 @@ impl CuttingConfig {
         if self.fine_zone_width / self.fine_element_length > 5000.0 {
             return bad("more than 5000 elements across the cutting zone");
         }
+        let he = self.edge_element_length;
+        if !(he.is_finite() && self.edge_zone.is_finite() && self.edge_zone >= 0.0 && (he == 0.0 || (he >= 1e-4 && he <= self.fine_element_length))) {
+            return bad("edge_element_length must be 0 (off) or lie in [1e-4 mm, fine_element_length], edge_zone >= 0");
+        }
         if self.clearance >= self.fine_zone_width || self.fine_zone_width >= self.sheet_length {
             return bad("the cutting zone must hold the clearance and lie within the sheet");
         }
@@ -221,11 +266,31 @@ impl CuttingConfig {
         let left = graded_line(Vector2::new(xa, 0.0), Vector2::new(0.0, 0.0), self.coarse_elements, h);
         let mut x: Vec<f64> = left.iter().rev().map(|p| p.x).collect();
         x[0] = 0.0;
-        x.extend((1..=n_fine).map(|i| xa + h * i as f64));
+        let he = self.edge_element_length;
+        if he > 0.0 {
+            let [xp, xd] = self.edges_x();
+            let (lo, hi) = (xp - self.edge_zone, xd + self.edge_zone);
+            let size = |v: f64| (he + EDGE_GRADING * (lo - v).max(v - hi).max(0.0)).min(h);
+            x.extend(&sized_positions(xa, xb, size)[1..]);
+        } else {
+            x.extend((1..=n_fine).map(|i| xa + h * i as f64));
+        }
         let right = graded_line(Vector2::new(xb, 0.0), Vector2::new(l, 0.0), self.coarse_elements, h);
         x.extend(right[1..].iter().map(|p| p.x));
         *x.last_mut().unwrap() = l;
         x
+    }
+
+    /// The sheet's node positions through the thickness: uniform layers, or refined to
+    /// `edge_element_length` at both surfaces.
+    fn y_positions(&self) -> Vec<f64> {
+        let (t, he) = (self.sheet_thickness, self.edge_element_length);
+        let layer = t / self.sheet_layers as f64;
+        if he > 0.0 {
+            sized_positions(0.0, t, |y| (he + EDGE_GRADING * y.min(t - y)).min(layer))
+        } else {
+            (0..=self.sheet_layers).map(|j| layer * j as f64).collect()
+        }
     }
 
     /// A tool's profile, walked with its material on the left: `face_start` to the edge along
@@ -334,10 +399,13 @@ pub fn build(config: &CuttingConfig) -> Result<Cutting, ProblemError> {
     let (l, t) = (c.sheet_length, c.sheet_thickness);
     let xs = c.x_positions();
     let nx = xs.len() - 1;
-    let mesh = Mesh::structured(nx, c.sheet_layers, Spacing::Uniform, Spacing::Uniform, |s, q| {
-        // s is uniform in [0, 1]: map it onto the graded positions.
+    let ys = c.y_positions();
+    let ny = ys.len() - 1;
+    let mesh = Mesh::structured(nx, ny, Spacing::Uniform, Spacing::Uniform, |s, q| {
+        // s and q are uniform in [0, 1]: map them onto the graded positions.
         let i = ((s * nx as f64).round() as usize).min(nx);
-        Vector2::new(xs[i], q * t)
+        let j = ((q * ny as f64).round() as usize).min(ny);
+        Vector2::new(xs[i], ys[j])
     })
     .map_err(mesh_err)?;
     let left = mesh.node_sets["left"].clone();
@@ -474,16 +542,31 @@ pub fn shear_estimate(config: &CuttingConfig, eps_p: f64, punch_travel: f64) -> 
 }
 
 impl CuttingLayout {
+    /// Σ|t_T|·A / Σ t_N·A over the punch's and the die's nodes in contact (committed).
+    pub fn mu_avg(&self, m: &Model) -> f64 {
+        let (mut num, mut den) = (0.0, 0.0);
+        for &p in &self.pairs {
+            let slaves = &m.contacts()[p].slaves;
+            for (st, sl) in m.contact_states(p).iter().zip(slaves).filter(|(st, _)| st.status != ContactStatus::Open) {
+                num += st.t_t.abs() * sl.area;
+                den += st.t_n * sl.area;
+            }
+        }
+        if den > 0.0 {
+            num / den
+        } else {
+            0.0
+        }
+    }
+
     pub fn outputs(&self, m: &Model) -> CuttingOutputs {
-        let (mut num, mut den, mut max_tn) = (0.0, 0.0, 0.0f64);
+        let mut max_tn = 0.0f64;
         let mut max_wear = [(0.0, 0.0); 2];
         let mut max_measure = [(0.0, 0.0); 2];
         for (k, &p) in self.pairs.iter().enumerate() {
             let pair = &m.contacts()[p];
-            for (i, (st, sl)) in pair.states().iter().zip(&pair.slaves).enumerate() {
+            for (i, st) in pair.states().iter().enumerate() {
                 if st.status != ContactStatus::Open {
-                    num += st.t_t.abs() * sl.area;
-                    den += st.t_n * sl.area;
                     max_tn = max_tn.max(st.t_n);
                 }
                 if st.wear > max_wear[k].0 {
@@ -507,7 +590,7 @@ impl CuttingLayout {
             end_reactions: [-m.reaction(&self.left, 0), -m.reaction(&self.right, 0)],
             pad_force,
             pad_travel,
-            mu_avg: if den > 0.0 { num / den } else { 0.0 },
+            mu_avg: self.mu_avg(m),
             max_wear,
             max_wear_measure: max_measure,
             max_penetration: m.state().max_penetration,
@@ -642,5 +725,39 @@ mod tests {
         assert!(worst < 1e-6, "y imbalance {worst:e}");
         assert!(pressed.pad_travel > 0.5 * pressed.punch_travel, "the pad goes down with the sheet: {} mm", pressed.pad_travel);
         assert!(pressed.punch_force > bare.punch_force + 10.0, "the punch pushes the pad down too");
+    }
+
+    #[test]
+    fn edge_refinement_meshes_the_edges_and_surfaces_at_its_size_and_grades_back() {
+        // Positions that follow a size function: uniform where it is constant, and the sum of
+        // the intervals is the span.
+        let uniform = sized_positions(1.0, 2.0, |_| 0.1);
+        assert_eq!(uniform.len(), 11);
+        assert!(uniform.windows(2).all(|w| ((w[1] - w[0]) - 0.1).abs() < 1e-9));
+        let c = CuttingConfig { edge_element_length: 0.0025, ..Default::default() };
+        let (xs, ys) = (c.x_positions(), c.y_positions());
+        let dx: Vec<(f64, f64)> = xs.windows(2).map(|w| (0.5 * (w[0] + w[1]), w[1] - w[0])).collect();
+        let dy: Vec<f64> = ys.windows(2).map(|w| w[1] - w[0]).collect();
+        let [xp, xd] = c.edges_x();
+        // Between the edges and 0.02 mm beyond them the elements are 2.5 µm (to the rounding of
+        // the count), nowhere smaller; neighbours differ by at most the grading (plus rounding).
+        for (x, h) in &dx {
+            assert!(*h > 0.0025 * 0.95, "element of {h} mm at x = {x}");
+            if *x > xp - 0.02 && *x < xd + 0.02 {
+                assert!((h - 0.0025).abs() < 0.0025 * 0.05, "element of {h} mm at x = {x} in the edge band");
+            }
+        }
+        let within_zone = |x: f64| (x - 0.5 * c.sheet_length).abs() < 0.5 * c.fine_zone_width;
+        for w in dx.windows(2).filter(|w| within_zone(w[0].0) && within_zone(w[1].0)) {
+            assert!(w[1].1 / w[0].1 < 1.0 + EDGE_GRADING + 0.05 && w[0].1 / w[1].1 < 1.0 + EDGE_GRADING + 0.05, "sizes {} and {} next to each other", w[0].1, w[1].1);
+        }
+        // The size grows from the surface on, within the first layer too: it lies between the
+        // size at the surface and that grown by the grading.
+        let surface = |v: f64| (0.0025..0.0025 * (1.0 + EDGE_GRADING)).contains(&v);
+        assert!(surface(dy[0]) && surface(dy[dy.len() - 1]), "surface layers {} and {} mm", dy[0], dy[dy.len() - 1]);
+        assert!(dy.iter().cloned().fold(0.0, f64::max) <= c.sheet_thickness / c.sheet_layers as f64 * 1.05);
+        assert!((ys[ys.len() - 1] - c.sheet_thickness).abs() < 1e-15 && ys[0] == 0.0);
+        let cut = build(&c).unwrap();
+        println!("edge refinement 2.5 µm: {} elements ({} x {})", cut.model.mesh.elements.len(), xs.len() - 1, ys.len() - 1);
     }
 }
