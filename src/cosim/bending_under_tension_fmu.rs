@@ -169,7 +169,7 @@ impl FmuScenario for BendingUnderTensionScenario {
         let wear = |k: usize| nodal(k, |s| s.wear);
         match o {
             Output::PullingReaction => l.outputs(m).pulling_reaction * w,
-            Output::MuAvg => l.outputs(m).mu_avg,
+            Output::MuAvg => m.mu_avg(&[l.die_pair, l.blank_holder_pair]),
             Output::BackTension => l.outputs(m).back_tension * w,
             Output::BlankHolderNormalForce => l.outputs(m).blank_holder_normal_force * w,
             Output::MaxWearDepth => wear(l.die_pair).into_iter().chain(wear(l.blank_holder_pair)).fold(0.0, f64::max) * 1e-3,

@@ -189,7 +189,7 @@ impl FmuScenario for CuttingScenario {
             Output::PunchForce => force(0).y * w,
             Output::PunchLateralForce => force(0).x * w,
             Output::DieForce(c) => force(1)[c] * w,
-            Output::MuAvg => l.mu_avg(m),
+            Output::MuAvg => m.mu_avg(&l.pairs),
             Output::MaxWearDepth => (0..2).flat_map(wear).fold(0.0, f64::max) * 1e-3,
             Output::MaxPenetration => m.state().max_penetration * 1e-3,
             Output::PunchTravel => -m.rigid_tools[l.tools[0]].displacement(m.state().time).y * 1e-3,

@@ -195,7 +195,7 @@ impl FmuScenario for DrawBeadScenario {
             Output::ClampingForce => l.outputs(m).clamping_force() * w,
             Output::RollerForce(k, c) => m.state().tool_forces[l.tools[k]][c] * w,
             Output::GuideForce(k) => l.outputs(m).guide_forces[k] * w,
-            Output::MuAvg => l.outputs(m).mu_avg,
+            Output::MuAvg => m.mu_avg(&l.pairs),
             Output::MaxWearDepth => (0..3).flat_map(wear).fold(0.0, f64::max) * 1e-3,
             Output::MaxPenetration => m.state().max_penetration * 1e-3,
             Output::BeadTravel => l.bead_travel(m) * 1e-3,

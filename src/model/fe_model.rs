@@ -12,7 +12,7 @@ use super::loads::{edge_pressure_forces, Dirichlet, EdgePressure, NodalLoad};
 use super::sliding_frame::SlidingFrame;
 use crate::fe::assembly::Block;
 use crate::fe::{solid_q4, DofMap, Formulation, Mesh, Q4Geometry, SparsityPattern};
-use crate::contact::{ContactBuffer, ContactContribution, ContactPair, ContactPointState, FreeCoordinate, NodeKinematics, NodeRef, RigidTool};
+use crate::contact::{ContactBuffer, ContactContribution, ContactPair, ContactPointState, ContactStatus, FreeCoordinate, NodeKinematics, NodeRef, RigidTool};
 use crate::fe::solid::Vector8;
 use crate::material::{J2Plasticity, PlasticState};
 use crate::solver::{Evaluation, IncrementalProblem, NonlinearProblem, ProblemError, TangentRef};
@@ -465,6 +465,23 @@ impl Model {
     /// Committed contact history of pair `k`, one entry per slave node.
     pub fn contact_states(&self, k: usize) -> &[ContactPointState] {
         &self.committed.contact[k].0
+    }
+
+    /// Σ|t_T|·A / Σ t_N·A over the committed slave nodes in contact of the contact pairs
+    /// `pairs`: the friction coefficient the tools see on average (0 without contact).
+    pub fn mu_avg(&self, pairs: &[usize]) -> f64 {
+        let (mut num, mut den) = (0.0, 0.0);
+        for &k in pairs {
+            for (st, sl) in self.contact_states(k).iter().zip(&self.contacts[k].slaves).filter(|(st, _)| st.status != ContactStatus::Open) {
+                num += st.t_t.abs() * sl.area;
+                den += st.t_n * sl.area;
+            }
+        }
+        if den > 0.0 {
+            num / den
+        } else {
+            0.0
+        }
     }
 
     pub fn state(&self) -> &ModelState {

@@ -430,8 +430,6 @@ impl ButLayout {
     }
 
     pub fn outputs(&self, m: &Model) -> ButOutputs {
-        let mut num = 0.0;
-        let mut den = 0.0;
         let mut max_tn = 0.0f64;
         let mut back_tension = 0.0;
         let mut bh_force = 0.0;
@@ -441,8 +439,6 @@ impl ButLayout {
                 if st.status == ContactStatus::Open {
                     continue;
                 }
-                num += st.t_t.abs() * sl.area;
-                den += st.t_n * sl.area;
                 max_tn = max_tn.max(st.t_n);
                 if k == self.blank_holder_pair {
                     bh_force += st.t_n * sl.area;
@@ -460,7 +456,7 @@ impl ButLayout {
             pull_displacement: self.config.pull_distance * (t - 1.0).clamp(0.0, 1.0),
             pulling_reaction: sign * m.reaction(&self.pulled, self.pull_component),
             back_tension,
-            mu_avg: if den > 0.0 { num / den } else { 0.0 },
+            mu_avg: m.mu_avg(&[self.die_pair, self.blank_holder_pair]),
             blank_holder_normal_force: bh_force,
             max_penetration: m.state().max_penetration,
             max_normal_traction: max_tn,

@@ -542,23 +542,6 @@ pub fn shear_estimate(config: &CuttingConfig, eps_p: f64, punch_travel: f64) -> 
 }
 
 impl CuttingLayout {
-    /// Σ|t_T|·A / Σ t_N·A over the punch's and the die's nodes in contact (committed).
-    pub fn mu_avg(&self, m: &Model) -> f64 {
-        let (mut num, mut den) = (0.0, 0.0);
-        for &p in &self.pairs {
-            let slaves = &m.contacts()[p].slaves;
-            for (st, sl) in m.contact_states(p).iter().zip(slaves).filter(|(st, _)| st.status != ContactStatus::Open) {
-                num += st.t_t.abs() * sl.area;
-                den += st.t_n * sl.area;
-            }
-        }
-        if den > 0.0 {
-            num / den
-        } else {
-            0.0
-        }
-    }
-
     pub fn outputs(&self, m: &Model) -> CuttingOutputs {
         let mut max_tn = 0.0f64;
         let mut max_wear = [(0.0, 0.0); 2];
@@ -590,7 +573,7 @@ impl CuttingLayout {
             end_reactions: [-m.reaction(&self.left, 0), -m.reaction(&self.right, 0)],
             pad_force,
             pad_travel,
-            mu_avg: self.mu_avg(m),
+            mu_avg: m.mu_avg(&self.pairs),
             max_wear,
             max_wear_measure: max_measure,
             max_penetration: m.state().max_penetration,

@@ -22,7 +22,7 @@
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use crate::contact::{ContactDiscretization, ContactPair, ContactParameters, ContactPointState, ContactStatus, FreeCoordinate, FrictionLaw, MasterSurface, NodeRef, ProfilePiece, RigidMotion, RigidTool, SlaveNode};
+use crate::contact::{ContactDiscretization, ContactPair, ContactParameters, ContactPointState, FreeCoordinate, FrictionLaw, MasterSurface, NodeRef, ProfilePiece, RigidMotion, RigidTool, SlaveNode};
 use crate::fe::{Formulation, Mesh, Spacing};
 use crate::material::J2Plasticity;
 use crate::model::{Amplitude, Dirichlet, Model};
@@ -321,16 +321,6 @@ impl DrawBeadLayout {
     }
 
     pub fn outputs(&self, m: &Model) -> DrawBeadOutputs {
-        let (mut num, mut den) = (0.0, 0.0);
-        for k in self.pairs {
-            let pair = &m.contacts()[k];
-            for (st, sl) in pair.states().iter().zip(&pair.slaves) {
-                if st.status != ContactStatus::Open {
-                    num += st.t_t.abs() * sl.area;
-                    den += st.t_n * sl.area;
-                }
-            }
-        }
         let time = m.state().time;
         let c = &self.config;
         DrawBeadOutputs {
@@ -342,7 +332,7 @@ impl DrawBeadLayout {
             roller_forces: self.tools.map(|k| m.state().tool_forces[k]),
             // The reaction on a held end is the force of the guide on the strip.
             guide_forces: if c.guides { [-m.reaction(&self.entry, 1), -m.reaction(&self.grip, 1)] } else { [0.0; 2] },
-            mu_avg: if den > 0.0 { num / den } else { 0.0 },
+            mu_avg: m.mu_avg(&self.pairs),
             max_penetration: m.state().max_penetration,
             rollers: self.pairs.map(|k| m.contact_states(k).to_vec()),
         }
@@ -409,7 +399,7 @@ mod tests {
         assert!(o.pulling_reaction > 0.0);
         // Every roller touches the strip.
         for states in &o.rollers {
-            assert!(states.iter().any(|s| s.status != ContactStatus::Open));
+            assert!(states.iter().any(|s| s.status != crate::contact::ContactStatus::Open));
         }
     }
 }
