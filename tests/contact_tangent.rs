@@ -1,7 +1,8 @@
 //! The assembled tangent of a model with contact between two deformable bodies (slave nodes on
 //! a deformable master surface), and with a rigid roller whose translation and rotation are free
 //! coordinates, against central differences of the assembled residual; and the statics of the
-//! free roller (force control carries its load, a free roller rolls).
+//! free roller (force control carries its load, a free roller rolls), its turn solved locally from
+//! its zero moment, and Newton's rate with the turn so condensed.
 
 use nalgebra::Vector2;
 use wearsim::contact::{ContactDiscretization, ContactPair, ContactParameters, FrictionLaw, MasterSurface, NodeRef, SlaveNode};
@@ -250,4 +251,73 @@ fn force_controlled_roller_carries_its_load_and_a_free_roller_rolls() {
     assert!((q_rolling[1] + 0.8).abs() < 0.8 * 0.1, "turn {} mm of arc for 0.8 mm of drag", q_rolling[1]);
     assert!(r_rolling[1].abs() < 1e-4, "moment residual {r_rolling:?}");
     assert!(rolling.x.abs() < sliding.x.abs(), "rolling {rolling:?} against sliding {sliding:?}");
+}
+
+#[test]
+fn free_roller_turn_is_solved_from_its_zero_moment_from_either_side() {
+    // `solve_local` sets the free rotation where the moment of the roller's contact forces
+    // vanishes, the strip held: from a start 0.9 mm of arc ahead and one 0.9 mm behind (every
+    // node slipping one way or the other) it reaches the same turn, 1e-9 mm apart, with a moment
+    // residual below 1e-9 of the 800 N/mm load (the local solve stops at 1e-12 of the roller's
+    // contact forces; Newton's tolerance is 1e-6). The moment rises monotonically with the turn
+    // (stick nodes add their tangential penalty), so the root is unique and both starts must
+    // agree.
+    let (mut model, _) = roller_on_strip(true, ContactDiscretization::NodeToSegment);
+    let mut solver = NewtonSolver::new(NewtonSettings { max_iterations: 40, max_step: Some(0.01), ..Default::default() });
+    let control = StepControl { initial_increment: 0.05, max_increment: 0.05, min_increment: 1e-5, ..Default::default() };
+    Stepper::new(control).advance(&mut model, &mut solver, 1.05, |_, _| {}).unwrap();
+    let rotation = model.locally_solved().to_vec();
+    assert_eq!(rotation.len(), 1, "one free rotation");
+    let dof = rotation[0];
+    let mut x = Vec::new();
+    model.begin_increment(1.1, &mut x).unwrap();
+    let committed = x[dof];
+    let mut turns = Vec::new();
+    for offset in [0.9, -0.9] {
+        let mut y = x.clone();
+        y[dof] = committed + offset;
+        model.solve_local(&mut y, 0.0).unwrap();
+        let mut r = vec![0.0; y.len()];
+        model.evaluate(&y, &mut r, false).unwrap();
+        println!("start {offset:+}: turn {:.9} mm from the committed one, moment residual {:.2e}", y[dof] - committed, r[dof]);
+        assert!(r[dof].abs() < 1e-9 * 800.0, "start {offset}: moment residual {}", r[dof]);
+        // Only the turn is set.
+        assert!(y.iter().zip(&x).enumerate().all(|(i, (a, b))| i == dof || a == b));
+        turns.push(y[dof]);
+    }
+    assert!((turns[0] - turns[1]).abs() < 1e-9, "turns {turns:?}");
+}
+
+#[test]
+fn newton_converges_quadratically_with_a_free_roller_whose_turn_is_solved_locally() {
+    // The turn solved from its zero moment before each evaluation (`LocalSolve::Always`; by
+    // default only an increment whose plain Newton failed is retried so) leaves Newton on the strip's
+    // equations with the turn condensed out, still with the exact tangent, so Newton stays
+    // quadratic: r_{k+1} <= C·r_k², r the relative residual, with C = 100, on the pairs from
+    // r_k < 1e-2 down to r_{k+1} > 1e-10 (ten times the tolerance: round-off below) of the
+    // dragging increments of the free roller (pressed with the step cap first, then dragged
+    // without cap or line search). Measured C is 2 .. 40, except where a node's stick/slip or
+    // open/closed status changes late in an increment (t = 1.3: 2.1e-5 -> 4.0e-7, C = 915; the
+    // next iteration is quadratic again), so 90 % of the pairs must hold it. A linear or
+    // superlinear rate fails it on the way down (its C grows like 1/r_k^(2-p)): at least 10
+    // pairs (12 measured) must start from r_k < 1e-4. The constant, not log(r_{k+1}) / log(r_k) >= 1.8 as above:
+    // that ratio reads r_{k+1} = 25·r_k² at r_k = 4e-6 as an order of 1.75.
+    let (mut model, _) = roller_on_strip(true, ContactDiscretization::NodeToSegment);
+    let mut solver = NewtonSolver::new(NewtonSettings { max_iterations: 40, max_step: Some(0.01), ..Default::default() });
+    let control = StepControl { initial_increment: 0.05, max_increment: 0.05, min_increment: 1e-5, ..Default::default() };
+    Stepper::new(control.clone()).advance(&mut model, &mut solver, 1.0, |_, _| {}).unwrap();
+    let settings = NewtonSettings { residual_tolerance: 1e-11, line_search: false, max_iterations: 40, local_solve: wearsim::solver::LocalSolve::Always, ..Default::default() };
+    let mut solver = NewtonSolver::new(settings);
+    let records = Stepper::new(control).advance(&mut model, &mut solver, 1.3, |_, _| {}).unwrap();
+    let mut constants = Vec::new();
+    for rec in records.iter().filter(|r| r.time > 1.0) {
+        let r = &rec.newton.relative_residuals;
+        println!("t = {:.3}: relative residuals {:?}", rec.time, r.iter().map(|v| format!("{v:.1e}")).collect::<Vec<_>>());
+        constants.extend(r.windows(2).filter(|w| w[0] < 1e-2 && w[1] > 1e-10).map(|w| (w[0], w[1] / (w[0] * w[0]))));
+    }
+    let held = constants.iter().filter(|(_, c)| *c <= 100.0).count();
+    let deep = constants.iter().filter(|(r, _)| *r < 1e-4).count();
+    println!("{held} of {} pairs with r_(k+1) <= 100 r_k², {deep} of them from r_k < 1e-4", constants.len());
+    assert!(held * 10 >= constants.len() * 9, "pairs (r_k, r_(k+1)/r_k²): {constants:?}");
+    assert!(deep >= 10, "too few pairs in the asymptotic range: {deep}");
 }

@@ -3,6 +3,8 @@
 //! Committed state (time, displacements, plastic and contact history) and trial state are kept
 //! apart: only `commit` changes the former, so an abandoned increment needs no undo.
 
+mod turns;
+
 use std::collections::HashSet;
 
 use nalgebra::Vector2;
@@ -116,6 +118,9 @@ pub struct Model {
     /// The dof sets of `committed.coupling_blocks`, to tell a reserved coupling from a new one.
     coupling_set: HashSet<Vec<usize>>,
     free_scratch: FreeCoordinateScratch,
+    /// The free rotations' dofs (`turns`), and the buffer of their local solves.
+    rotation_dofs: Vec<usize>,
+    turn_buffer: ContactBuffer,
     /// Where each Jacobian entry of each contact contribution goes in `tangent_values`
     /// (`usize::MAX`: a constrained row or a rigid-tool coordinate), found once per evaluation
     /// by the same search that tells whether the pattern must grow.
@@ -243,6 +248,8 @@ impl Model {
             contact_pair_ends: Vec::new(),
             coupling_set: HashSet::new(),
             free_scratch: FreeCoordinateScratch::default(),
+            rotation_dofs: Vec::new(),
+            turn_buffer: ContactBuffer::default(),
             contact_positions: Vec::new(),
             contact_position_offsets: Vec::new(),
             position_cache: PositionCache::default(),
@@ -329,6 +336,7 @@ impl Model {
         }
         self.committed.tool_nodes.push(tool.nodes.iter().map(|x| [x.x, x.y]).collect());
         self.rigid_tools.push(tool);
+        self.rotation_dofs = self.rotation_dofs();
         self.committed.tool_forces.push(Vector2::zeros());
         self.trial_tool_forces.push(Vector2::zeros());
         self.rigid_tools.len() - 1
@@ -735,6 +743,15 @@ impl NonlinearProblem for Model {
 
     fn tangent(&self) -> TangentRef<'_> {
         TangentRef { version: self.pattern_version, symbolic: self.pattern.symbolic(), values: &self.tangent_values }
+    }
+
+    /// The free rollers' turns, from their zero moment (`turns`).
+    fn solve_local(&mut self, x: &mut [f64], tolerance: f64) -> Result<(), ProblemError> {
+        self.balance_turns(x, tolerance)
+    }
+
+    fn locally_solved(&self) -> &[usize] {
+        &self.rotation_dofs
     }
 }
 

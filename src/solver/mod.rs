@@ -6,6 +6,6 @@ pub mod problem;
 pub mod stepping;
 
 pub use linear::{LinearSolverError, SparseLu};
-pub use newton::{NewtonReport, NewtonSettings, NewtonSolver, Predictor, SolverError, SolverTimings};
+pub use newton::{LocalSolve, NewtonReport, NewtonSettings, NewtonSolver, Predictor, SolverError, SolverTimings};
 pub use problem::{Evaluation, IncrementalProblem, NonlinearProblem, ProblemError, TangentRef};
 pub use stepping::{IncrementRecord, StepControl, Stepper};

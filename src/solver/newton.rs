@@ -30,6 +30,25 @@ pub struct NewtonSettings {
     pub max_step: Option<f64>,
     /// Initial guess of each increment (`Predictor`).
     pub predictor: Predictor,
+    /// When the problem's own rows are solved locally (`LocalSolve`).
+    pub local_solve: LocalSolve,
+}
+
+/// When Newton lets the problem solve its own rows (`NonlinearProblem::solve_local`: the free
+/// rollers' turns) before each evaluation.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LocalSolve {
+    /// Only in a second attempt at an increment whose plain Newton failed. A plain Newton
+    /// moves a turn no faster than the step cap lets the strip move, which keeps a roller
+    /// whose moment barely depends on its turn (new contact nodes, balanced slip) where it is;
+    /// but where all of a roller's nodes slip its row is singular, and the arbitrary correction
+    /// of the turn stalls the capped step (the draw bead with free rollers at 5.4 mm of bead):
+    /// there the turns are solved locally and Newton runs on the condensed system.
+    #[default]
+    OnFailure,
+    /// Before every evaluation.
+    Always,
 }
 
 /// Where Newton starts an increment from.
@@ -56,6 +75,7 @@ impl Default for NewtonSettings {
             line_search_max_steps: 6,
             max_step: None,
             predictor: Predictor::Committed,
+            local_solve: LocalSolve::OnFailure,
         }
     }
 }
@@ -142,7 +162,18 @@ pub struct NewtonSolver {
     dx: Vec<f64>,
     x_trial: Vec<f64>,
     r_trial: Vec<f64>,
+    /// Whether this attempt solves the problem's own rows locally (`LocalSolve`).
+    condensing: bool,
+    /// The force scale of the last evaluation, which sets the local solves' tolerance (0 before
+    /// the first: the local solves go as far as the problem's own floor).
+    force_scale: f64,
 }
+
+/// The residual to which `NonlinearProblem::solve_local` solves its rows, as a fraction of
+/// Newton's own tolerance: far enough below it not to slow Newton, and no further, so that a
+/// row whose residual barely depends on its unknown (a free roller all of whose contact nodes
+/// slip) keeps the unknown where it is instead of chasing a root far away.
+const LOCAL_TOLERANCE_FRACTION: f64 = 1e-2;
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
@@ -159,10 +190,16 @@ impl NewtonSolver {
 
     fn evaluate<P: NonlinearProblem + ?Sized>(&mut self, p: &mut P, trial: bool, with_tangent: bool) -> Result<Evaluation, ProblemError> {
         let t0 = Instant::now();
+        if self.condensing {
+            p.solve_local(&mut self.x_trial, LOCAL_TOLERANCE_FRACTION * self.settings.residual_tolerance * self.force_scale)?;
+        }
         let (x, r) = if trial { (&self.x_trial, &mut self.r_trial) } else { (&self.x_trial, &mut self.r) };
         let out = p.evaluate(x, r, with_tangent);
         self.timings.assembly += t0.elapsed();
         self.timings.evaluations += 1;
+        if let Ok(e) = &out {
+            self.force_scale = e.force_scale;
+        }
         out
     }
 
@@ -170,6 +207,27 @@ impl NewtonSolver {
     /// problem's last evaluation was at it; on failure `x` is unspecified.
     pub fn solve<P: NonlinearProblem + ?Sized>(&mut self, p: &mut P, x: &mut Vec<f64>) -> Result<NewtonReport, SolverError> {
         self.settings.validate().map_err(SolverError::Settings)?;
+        let local = !p.locally_solved().is_empty();
+        self.condensing = local && self.settings.local_solve == LocalSolve::Always;
+        if !local || self.condensing {
+            return self.attempt(p, x);
+        }
+        let start = x.clone();
+        match self.attempt(p, x) {
+            Err(first) => {
+                x.clone_from(&start);
+                self.condensing = true;
+                let second = self.attempt(p, x);
+                self.condensing = false;
+                // The first failure says more where the condensed attempt fails too.
+                second.map_err(|_| first)
+            }
+            done => done,
+        }
+    }
+
+    /// One Newton attempt from `x`, solving the problem's own rows locally if `condensing`.
+    fn attempt<P: NonlinearProblem + ?Sized>(&mut self, p: &mut P, x: &mut Vec<f64>) -> Result<NewtonReport, SolverError> {
         let n = p.size();
         for v in [&mut self.r, &mut self.dx, &mut self.r_trial] {
             v.resize(n, 0.0);
@@ -177,6 +235,8 @@ impl NewtonSolver {
         self.x_trial.clone_from(x);
         let s = self.settings.clone();
         let mut eval = self.evaluate(p, false, true)?;
+        // The local solve set some of the unknowns.
+        x.clone_from(&self.x_trial);
         let r0 = norm(&self.r);
         let mut report = NewtonReport { residual_norms: vec![r0], relative_residuals: vec![r0 / eval.force_scale], ..Default::default() };
         let converged_residual = |r: f64, e: &Evaluation| r <= (s.residual_tolerance * e.force_scale).max(NOISE_FACTOR * e.noise);
@@ -195,7 +255,9 @@ impl NewtonSolver {
                 *d = -r;
             }
             self.lu.solve_in_place(&mut self.dx)?;
-            let largest = self.dx.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+            // A locally solved unknown's correction is only its local solve's start.
+            let local: &[usize] = if self.condensing { p.locally_solved() } else { &[] };
+            let largest = self.dx.iter().enumerate().filter(|(i, _)| !local.contains(i)).fold(0.0f64, |m, (_, d)| m.max(d.abs()));
             let mut capped = false;
             if let Some(limit) = s.max_step.filter(|m| largest > *m) {
                 let scale = limit / largest;
@@ -283,7 +345,8 @@ impl NewtonSolver {
                 }
             }
             eval = full?;
-            report.corrections.push(step * self.dx.iter().fold(0.0f64, |m, d| m.max(d.abs())));
+            let local: &[usize] = if self.condensing { p.locally_solved() } else { &[] };
+            report.corrections.push(step * self.dx.iter().enumerate().filter(|(i, _)| !local.contains(i)).fold(0.0f64, |m, (_, d)| m.max(d.abs())));
             x.clone_from(&self.x_trial);
             std::mem::swap(&mut self.r, &mut self.r_trial);
             let rnorm = norm(&self.r);

@@ -43,6 +43,20 @@ pub trait NonlinearProblem {
     fn step_to(&self, x: &[f64], dx: &[f64], step: f64, out: &mut [f64]) {
         linear_step(x, dx, step, out);
     }
+    /// Solves, in place in `x`, the equations the problem satisfies on its own before each
+    /// evaluation: each of `locally_solved()`'s unknowns from its own row, the other unknowns
+    /// held (a free roller's turn from its zero moment), to a residual of `tolerance` (absolute;
+    /// 0: as far as the problem can). Those rows then have (almost) no residual, and Newton's
+    /// step on the whole system is the step of the system condensed on the others
+    /// (`NewtonSettings::local_solve` says when Newton calls it). The default solves nothing.
+    fn solve_local(&mut self, _x: &mut [f64], _tolerance: f64) -> Result<(), ProblemError> {
+        Ok(())
+    }
+    /// The unknowns `solve_local` sets: Newton's correction of them is only the local solve's
+    /// starting point, so it does not count toward the step cap (`NewtonSettings::max_step`).
+    fn locally_solved(&self) -> &[usize] {
+        &[]
+    }
 }
 
 /// out = x + step·dx, the default of `NonlinearProblem::step_to`.
