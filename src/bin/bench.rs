@@ -440,7 +440,8 @@ fn output_sweep() {
 }
 
 /// `dbs [mortar] [free] [force] [bead_force=N/mm] [bead=mm] [roller_ratio=] [mu0=] [layers=] [h=] [cap=] [its=] [draw=] [predictor=]
-/// [bead_steps=] [no-guides]`: the report's draw bead run (6.35 mm of bead in 20 steps, 20 mm of
+/// [bead_steps=] [no-guides] [condensed]` (`condensed`: the free rollers' turns solved locally in
+/// every Newton iteration, `LocalSolve::Always`): the report's draw bead run (6.35 mm of bead in 20 steps, 20 mm of
 /// draw in 200), by default with fixed rollers in displacement control; drawing and clamping
 /// force (at the end and steady over the last quarter of the draw), force balance, cost.
 fn draw_bead(args: &[String]) {
@@ -453,6 +454,7 @@ fn draw_bead(args: &[String]) {
             "no-guides" => config.guides = false,
             "free" => config.rollers = wearsim::scenarios::draw_bead::RollerSupport::Free,
             "force" => config.bead_control = wearsim::scenarios::draw_bead::BeadControl::Force,
+            "condensed" => config.newton.local_solve = wearsim::solver::LocalSolve::Always,
             _ => {}
         }
         if let Some(v) = keyed::<f64>(a, "cap", "largest Newton step, mm; 0: none") {
