@@ -276,7 +276,7 @@ fn free_roller_turn_is_solved_from_its_zero_moment_from_either_side() {
     for offset in [0.9, -0.9] {
         let mut y = x.clone();
         y[dof] = committed + offset;
-        model.solve_local(&mut y, 0.0).unwrap();
+        model.solve_local(&mut y).unwrap();
         let mut r = vec![0.0; y.len()];
         model.evaluate(&y, &mut r, false).unwrap();
         println!("start {offset:+}: turn {:.9} mm from the committed one, moment residual {:.2e}", y[dof] - committed, r[dof]);

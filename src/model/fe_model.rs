@@ -746,8 +746,8 @@ impl NonlinearProblem for Model {
     }
 
     /// The free rollers' turns, from their zero moment (`turns`).
-    fn solve_local(&mut self, x: &mut [f64], tolerance: f64) -> Result<(), ProblemError> {
-        self.balance_turns(x, tolerance)
+    fn solve_local(&mut self, x: &mut [f64]) -> Result<(), ProblemError> {
+        self.balance_turns(x)
     }
 
     fn locally_solved(&self) -> &[usize] {

@@ -164,16 +164,8 @@ pub struct NewtonSolver {
     r_trial: Vec<f64>,
     /// Whether this attempt solves the problem's own rows locally (`LocalSolve`).
     condensing: bool,
-    /// The force scale of the last evaluation, which sets the local solves' tolerance (0 before
-    /// the first: the local solves go as far as the problem's own floor).
-    force_scale: f64,
 }
 
-/// The residual to which `NonlinearProblem::solve_local` solves its rows, as a fraction of
-/// Newton's own tolerance: far enough below it not to slow Newton, and no further, so that a
-/// row whose residual barely depends on its unknown (a free roller all of whose contact nodes
-/// slip) keeps the unknown where it is instead of chasing a root far away.
-const LOCAL_TOLERANCE_FRACTION: f64 = 1e-2;
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
@@ -191,15 +183,12 @@ impl NewtonSolver {
     fn evaluate<P: NonlinearProblem + ?Sized>(&mut self, p: &mut P, trial: bool, with_tangent: bool) -> Result<Evaluation, ProblemError> {
         let t0 = Instant::now();
         if self.condensing {
-            p.solve_local(&mut self.x_trial, LOCAL_TOLERANCE_FRACTION * self.settings.residual_tolerance * self.force_scale)?;
+            p.solve_local(&mut self.x_trial)?;
         }
         let (x, r) = if trial { (&self.x_trial, &mut self.r_trial) } else { (&self.x_trial, &mut self.r) };
         let out = p.evaluate(x, r, with_tangent);
         self.timings.assembly += t0.elapsed();
         self.timings.evaluations += 1;
-        if let Ok(e) = &out {
-            self.force_scale = e.force_scale;
-        }
         out
     }
 

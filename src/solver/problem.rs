@@ -45,11 +45,10 @@ pub trait NonlinearProblem {
     }
     /// Solves, in place in `x`, the equations the problem satisfies on its own before each
     /// evaluation: each of `locally_solved()`'s unknowns from its own row, the other unknowns
-    /// held (a free roller's turn from its zero moment), to a residual of `tolerance` (absolute;
-    /// 0: as far as the problem can). Those rows then have (almost) no residual, and Newton's
-    /// step on the whole system is the step of the system condensed on the others
+    /// held (a free roller's turn from its zero moment). Those rows then have no residual, and
+    /// Newton's step on the whole system is the step of the system condensed on the others
     /// (`NewtonSettings::local_solve` says when Newton calls it). The default solves nothing.
-    fn solve_local(&mut self, _x: &mut [f64], _tolerance: f64) -> Result<(), ProblemError> {
+    fn solve_local(&mut self, _x: &mut [f64]) -> Result<(), ProblemError> {
         Ok(())
     }
     /// The unknowns `solve_local` sets: Newton's correction of them is only the local solve's

@@ -30,48 +30,33 @@ impl Model {
         }).collect()
     }
 
-    /// Sets every free rotation in `x` to a turn at which its residual is below `tolerance`
-    /// (and at most 1e-12 of the roller's contact forces if it can), the rest of `x` held.
-    pub(super) fn balance_turns(&mut self, x: &mut [f64], tolerance: f64) -> Result<(), ProblemError> {
+    /// Sets every free rotation in `x` to the turn at which its moment vanishes (to 1e-12 of the
+    /// roller's contact forces), the rest of `x` held.
+    pub(super) fn balance_turns(&mut self, x: &mut [f64]) -> Result<(), ProblemError> {
         if self.rotation_dofs.is_empty() {
             return Ok(());
         }
-        // `trial_u` still holds the last evaluation's turns, solved there.
-        let previous: Vec<f64> = self.rotation_dofs.iter().map(|d| self.trial_u[*d]).collect();
         self.trial_u.copy_from_slice(x);
-        for (i, last) in previous.into_iter().enumerate() {
+        for i in 0..self.rotation_dofs.len() {
             let dof = self.rotation_dofs[i];
             let tool = self.tool_dof_start.partition_point(|s| *s <= dof) - 1;
-            x[dof] = self.balance_turn(tool, dof, last, tolerance)?;
+            x[dof] = self.balance_turn(tool, dof)?;
             self.trial_u[dof] = x[dof];
         }
         Ok(())
     }
 
-    /// A turn of `tool`'s rotation `dof` that zeroes its residual, the nearer to `last` (the turn
-    /// solved at the last evaluation) the better; `trial_u` holds the other unknowns and
-    /// Newton's turn.
-    fn balance_turn(&mut self, tool: usize, dof: usize, last: f64, tolerance: f64) -> Result<f64, ProblemError> {
+    /// The turn of `tool`'s rotation `dof` that zeroes its residual, `trial_u` holding the
+    /// other unknowns and Newton's turn, the start.
+    fn balance_turn(&mut self, tool: usize, dof: usize) -> Result<f64, ProblemError> {
         let committed = self.committed.displacement[dof];
-        // The model refuses a turn of over 1 mm in one increment; a start beyond it is a
-        // correction from a singular row.
-        let plausible = |t: f64| t.is_finite() && (t - committed).abs() <= 1.0;
-        let centre = if plausible(last) { last } else { committed };
+        // The model refuses a turn of over 1 mm in one increment: a start beyond it is a
+        // correction from a singular row, and the committed turn starts instead.
         let (min, max) = (committed - 1.0, committed + 1.0);
-        let newton = self.trial_u[dof];
-        // The last turn first: where the moment barely depends on the turn (every contact node
-        // slipping) it is already balanced within `tolerance` there, and the roller stays; where
-        // it does, Newton's turn is the better start, to quadratic order.
-        let mut theta = centre;
+        let start = self.trial_u[dof];
+        let mut theta = if start.is_finite() && (min..=max).contains(&start) { start } else { committed };
         let (mut r, mut dr, scale) = self.turn_residual(tool, dof, theta)?;
-        let tolerance = tolerance.max(MOMENT_TOLERANCE * scale);
-        if r.abs() > tolerance && newton.is_finite() && newton.clamp(min, max) != theta {
-            let start = newton.clamp(min, max);
-            let (rn, drn, _) = self.turn_residual(tool, dof, start)?;
-            if rn.abs() < r.abs() {
-                (theta, r, dr) = (start, rn, drn);
-            }
-        }
+        let tolerance = MOMENT_TOLERANCE * scale;
         // Bracket: the largest turn with r < 0 and the smallest with r > 0 met so far.
         let (mut below, mut above): (Option<f64>, Option<f64>) = (None, None);
         let mut reach = FIRST_BRACKET_STEP;
