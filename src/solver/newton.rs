@@ -166,7 +166,6 @@ pub struct NewtonSolver {
     condensing: bool,
 }
 
-
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
