@@ -1,4 +1,5 @@
-//! The turns of free rollers, solved from their zero moment inside each Newton iteration.
+//! The turns of free rollers, solved from their zero moment before a Newton evaluation (when
+//! `NewtonSettings::local_solve` asks for it: by default in a second attempt at a failed increment).
 //!
 //! A roller that turns freely has one equation of its own: the moment of its contact forces
 //! about its axis is zero. While all of its contact nodes slip, that moment does not change
