@@ -164,6 +164,8 @@ pub struct NewtonSolver {
     r_trial: Vec<f64>,
     /// Whether this attempt solves the problem's own rows locally (`LocalSolve`).
     condensing: bool,
+    /// The increment's start, kept for the condensed second attempt.
+    retry_start: Vec<f64>,
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -200,10 +202,10 @@ impl NewtonSolver {
         if !local || self.condensing {
             return self.attempt(p, x);
         }
-        let start = x.clone();
+        self.retry_start.clone_from(x);
         match self.attempt(p, x) {
             Err(first) => {
-                x.clone_from(&start);
+                x.clone_from(&self.retry_start);
                 self.condensing = true;
                 let second = self.attempt(p, x);
                 self.condensing = false;
