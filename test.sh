@@ -10,4 +10,4 @@ source ./scripts_env.sh
 cargo test --release --all-targets 2>&1
 # Two workers, each taking whole files (the press line's module fixture runs once): the fmpy
 # runs are single-threaded, and one after another they took 9 of CI's 30 minutes.
-.venv/bin/python -m pytest -q -n 2 --dist loadfile tests/python
+.venv/bin/python -m pytest -q -n 2 --dist loadfile --durations=10 tests/python

@@ -5,7 +5,7 @@ use wearsim::cosim::bending_under_tension_fmu::{BendingUnderTensionFmu, BendingU
 use wearsim::cosim::scenario_fmu::FmuScenario;
 use wearsim::cosim::Slave;
 
-mod common;
+use crate::common;
 use common::{resource, vr};
 
 /// Blank holder force in 2 steps, then 5 steps of 0.1 mm of pull.

@@ -4,7 +4,7 @@
 use wearsim::cosim::bending_under_tension_fmu::{BendingUnderTensionFmu, RESOURCE_FILE};
 use wearsim::cosim::Slave;
 
-mod common;
+use crate::common;
 use common::{resource, vr};
 
 /// The report's run: the blank holder force ramps to 1507.7 N in 5 steps on [0, 0.05] s, then

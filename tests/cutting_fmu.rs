@@ -5,7 +5,7 @@
 use wearsim::cosim::cutting_fmu::{CuttingFmu, RESOURCE_FILE};
 use wearsim::cosim::Slave;
 
-mod common;
+use crate::common;
 use common::{resource, vr};
 
 fn get(fmu: &CuttingFmu, name: &str) -> f64 {

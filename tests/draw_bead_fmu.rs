@@ -5,7 +5,7 @@
 use wearsim::cosim::draw_bead_fmu::{DrawBeadFmu, RESOURCE_FILE};
 use wearsim::cosim::Slave;
 
-mod common;
+use crate::common;
 use common::{resource, vr};
 
 fn get(fmu: &DrawBeadFmu, name: &str) -> f64 {

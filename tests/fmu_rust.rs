@@ -6,7 +6,7 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiStatus;
 
-mod common;
+use crate::common;
 use common::{import_vr as vr, start};
 
 struct Refs {

@@ -7,7 +7,7 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiStatus;
 
-mod common;
+use crate::common;
 use common::{import, import_vr as vr, start};
 
 /// The press line's step (examples/press_line/press_line.py): 128 per revolution.

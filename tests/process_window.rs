@@ -5,7 +5,7 @@ use wearsim::cosim::bending_under_tension_fmu::{BendingUnderTensionFmu, RESOURCE
 use wearsim::cosim::scenario_fmu::necking_thinning;
 use wearsim::cosim::Slave;
 
-mod common;
+use crate::common;
 use common::{resource, vr};
 
 /// The report's program at blank holder force `bhf` [N]: the force in 15 steps of 1/300 s, then

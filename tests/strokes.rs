@@ -6,7 +6,7 @@ use wearsim::contact::{ContactPointState, ContactStatus};
 use wearsim::cosim::bending_under_tension_fmu::{BendingUnderTensionFmu, RESOURCE_FILE};
 use wearsim::cosim::Slave;
 
-mod common;
+use crate::common;
 use common::{resource, vr};
 
 fn get(fmu: &BendingUnderTensionFmu, name: &str) -> f64 {
