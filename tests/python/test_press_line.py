@@ -14,6 +14,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 sys.path.insert(0, os.path.join(ROOT, "examples", "press_line"))
 import press_line  # noqa: E402
 
+# The module's fixture runs both masters once: its tests share one xdist worker (test.sh runs
+# pytest with --dist loadgroup, which spreads every other test on its own).
+pytestmark = pytest.mark.xdist_group("press_line")
+
 STROKES = 3
 # Press defaults (resources/crank_press.json) and the tool-life model's wear limit.
 DRAW_DEPTH, FRAME_STIFFNESS, WEAR_LIMIT = 0.002, 1e7, 1e-5
