@@ -403,13 +403,13 @@ impl Model {
     /// `contact_positions`; false if one of them is not in the pattern yet.
     /// Contribution `index` of the evaluation takes the cached positions if the last one at that
     /// index had the same dofs in the same pattern.
-    fn find_contact_positions(&mut self, c: &ContactContribution, index: usize) -> bool {
+    fn find_contact_positions(&mut self, c: &ContactContribution) -> bool {
         if self.contact_position_offsets.is_empty() {
             self.contact_position_offsets.push(0);
         }
         let n = c.coordinates();
         let start = self.contact_positions.len();
-        if let Some(cached) = self.position_cache.get(self.pattern_version, index, c) {
+        if let Some(cached) = self.position_cache.get(self.pattern_version, c) {
             self.contact_positions.extend_from_slice(cached);
             self.contact_position_offsets.push(self.contact_positions.len());
             return true;
@@ -887,13 +887,14 @@ impl Model {
         let mut grow = false;
         self.contact_positions.clear();
         self.contact_position_offsets.clear();
+        self.position_cache.rewind();
         for (index, c) in buffer.iter().enumerate() {
             for (k, n) in c.nodes.iter().enumerate() {
                 if let NodeRef::Rigid { tool, .. } = n {
                     self.trial_tool_forces[*tool] += Vector2::new(c.forces[2 * k], c.forces[2 * k + 1]);
                 }
             }
-            if with_tangent && !self.find_contact_positions(c, index) {
+            if with_tangent && !self.find_contact_positions(c) {
                 // The coupling and its copies slid a few nodes along the master, each a block of
                 // its own (one block widened over all of them filled the LU more than it saved:
                 // node to segment, 30 mm, 19.0 s as is, 2 segments wider 20.0 s, 4 23.4 s).
@@ -917,8 +918,9 @@ impl Model {
             // Every position moved: find them again in the new pattern (all there now).
             self.contact_positions.clear();
             self.contact_position_offsets.clear();
-            for (index, c) in buffer.iter().enumerate() {
-                let complete = self.find_contact_positions(c, index);
+            self.position_cache.rewind();
+            for c in buffer.iter() {
+                let complete = self.find_contact_positions(c);
                 debug_assert!(complete);
             }
         }
@@ -1100,16 +1102,35 @@ struct PositionCache {
     dof_offsets: Vec<usize>,
     positions: Vec<usize>,
     offsets: Vec<usize>,
+    /// The cached contribution the next lookup tries first.
+    cursor: usize,
 }
 
+/// How many cached contributions past the cursor a lookup tries: the contributions come in the
+/// same order as in the last evaluation, less the ones that left and plus the new ones, and a
+/// segment entering or leaving the contact shifts all that follow it.
+const POSITION_CACHE_WINDOW: usize = 8;
+
 impl PositionCache {
-    fn get(&self, version: u64, index: usize, c: &ContactContribution) -> Option<&[usize]> {
-        if version != self.version || index + 1 >= self.offsets.len() || index + 1 >= self.dof_offsets.len() {
+    /// Starts a pass over the contributions in their order.
+    fn rewind(&mut self) {
+        self.cursor = 0;
+    }
+
+    /// The positions cached for a contribution with the dofs of `c`: the next cached one, or one
+    /// of the few after it (then the ones skipped left the contact). A miss leaves the cursor (a
+    /// new contribution).
+    fn get(&mut self, version: u64, c: &ContactContribution) -> Option<&[usize]> {
+        if version != self.version {
             return None;
         }
-        let dofs = &self.dofs[self.dof_offsets[index]..self.dof_offsets[index + 1]];
-        let same = dofs.len() == c.coordinates() && dofs.iter().enumerate().all(|(k, d)| *d == c.dof(k));
-        same.then(|| &self.positions[self.offsets[index]..self.offsets[index + 1]])
+        let cached = self.offsets.len().min(self.dof_offsets.len()).saturating_sub(1);
+        let found = (self.cursor..cached.min(self.cursor + POSITION_CACHE_WINDOW)).find(|&k| {
+            let dofs = &self.dofs[self.dof_offsets[k]..self.dof_offsets[k + 1]];
+            dofs.len() == c.coordinates() && dofs.iter().enumerate().all(|(i, d)| *d == c.dof(i))
+        })?;
+        self.cursor = found + 1;
+        Some(&self.positions[self.offsets[found]..self.offsets[found + 1]])
     }
 
     fn store<'a>(&mut self, version: u64, contributions: impl Iterator<Item = &'a ContactContribution>, positions: &[usize], offsets: &[usize]) {
@@ -1141,4 +1162,38 @@ fn node_dofs(nodes: &[NodeRef], generalized: &[usize]) -> Vec<usize> {
     cols.sort_unstable();
     cols.dedup();
     cols
+}
+
+#[cfg(test)]
+mod position_cache_tests {
+    use super::*;
+
+    fn contribution(nodes: &[usize]) -> ContactContribution {
+        ContactContribution { nodes: nodes.iter().map(|n| NodeRef::Mesh(*n)).collect(), ..Default::default() }
+    }
+
+    /// Caches contributions on nodes [0, 1], [1, 2], [2, 3] (positions 10·k + coordinate), then
+    /// looks up `order` in one pass: the positions found, or None.
+    fn lookups(order: &[&[usize]]) -> Vec<Option<Vec<usize>>> {
+        let cached: Vec<ContactContribution> = [[0, 1], [1, 2], [2, 3]].iter().map(|n| contribution(n)).collect();
+        let positions: Vec<usize> = (0..3).flat_map(|k| (0..16).map(move |i| 10 * k + i)).collect();
+        let offsets: Vec<usize> = (0..=3).map(|k| 16 * k).collect();
+        let mut cache = PositionCache::default();
+        cache.store(7, cached.iter(), &positions, &offsets);
+        cache.rewind();
+        order.iter().map(|nodes| cache.get(7, &contribution(nodes)).map(|p| p.to_vec())).collect()
+    }
+
+    #[test]
+    fn a_contribution_that_enters_or_leaves_does_not_shift_the_cache_off_the_ones_after_it() {
+        let at = |k: usize| Some((0..16).map(|i| 10 * k + i).collect::<Vec<_>>());
+        // Unchanged.
+        assert_eq!(lookups(&[&[0, 1], &[1, 2], &[2, 3]]), vec![at(0), at(1), at(2)]);
+        // A new contribution after the first: a miss, and the two after it still hit.
+        assert_eq!(lookups(&[&[0, 1], &[5, 6], &[1, 2], &[2, 3]]), vec![at(0), None, at(1), at(2)]);
+        // The middle one left: the last one is found past it.
+        assert_eq!(lookups(&[&[0, 1], &[2, 3]]), vec![at(0), at(2)]);
+        // Other dofs at a cached place never take its positions.
+        assert_eq!(lookups(&[&[0, 2]]), vec![None]);
+    }
 }
