@@ -401,8 +401,8 @@ impl Model {
 
     /// Appends the value positions of contribution `c`'s Jacobian entries to
     /// `contact_positions`; false if one of them is not in the pattern yet.
-    /// Contribution `index` of the evaluation takes the cached positions if the last one at that
-    /// index had the same dofs in the same pattern.
+    /// A contribution with the dofs of one in the last evaluation's list, at about its place
+    /// (`PositionCache::get`), takes its cached positions while the pattern stays.
     fn find_contact_positions(&mut self, c: &ContactContribution) -> bool {
         if self.contact_position_offsets.is_empty() {
             self.contact_position_offsets.push(0);
