@@ -98,6 +98,8 @@ fn bending_under_tension(quick: bool) {
         println!("  wall time                 {:8.3} s  ({} iterations in all, failed attempts included)", wall.as_secs_f64(), timings.iterations);
         println!("  assembly                  {:8.3} s  ({:.2} ms per iteration; contact alone {:.3} s)", timings.assembly.as_secs_f64(), timings.assembly.as_secs_f64() * 1e3 / all, but.model.contact_time.as_secs_f64());
         println!("  factorize + solve         {:8.3} s  ({:.2} ms per iteration; symbolic analyses {}, {:.3} s of it)", timings.linear.as_secs_f64(), timings.linear.as_secs_f64() * 1e3 / all, solver.lu.symbolic_count, solver.lu.symbolic_time.as_secs_f64());
+        println!("  evaluations               {:8}    ({:.2} per iteration)", timings.evaluations, timings.evaluations as f64 / all);
+        print_mortar_counts(&but.model);
         let cost = Cost {
             label: label.to_string(),
             dofs: n_dofs,
@@ -150,6 +152,18 @@ fn bending_under_tension(quick: bool) {
 /// refinement; F2, the die wear profile's peak, place, total and roughness, the L1 distance
 /// between refinements, the cost. Writes docs/figures/but_die_wear_<contact>_r<refinement>.csv
 /// and the plots of every refinement on file, but_die_wear_<contact>{,_corner}.png.
+/// Each mortar pair's segments per evaluation: those integrated in plain numbers (candidates),
+/// and those differentiated.
+fn print_mortar_counts(model: &wearsim::model::Model) {
+    for pair in model.contacts() {
+        let c = pair.mortar_counts();
+        if c.evaluations > 0 {
+            let per = |v: usize| v as f64 / c.evaluations as f64;
+            println!("  mortar {}: {} evaluations; per evaluation {:.0} candidate segment pairs, {:.1} differentiated with Hessians, {:.1} gradients only", pair.name, c.evaluations, per(c.candidates), per(c.hessians), per(c.gradients));
+        }
+    }
+}
+
 fn but_mesh(args: &[String]) {
     use wearsim::contact::ContactDiscretization;
     use wearsim::cosim::bending_under_tension_fmu::BendingUnderTensionScenario;
@@ -293,6 +307,7 @@ fn but_mesh(args: &[String]) {
             }
             Err(e) => println!("BUT {name}, refinement {f}: stopped at pull {:.3} mm: {e}", o.pull_displacement),
         }
+        print_mortar_counts(&but.model);
         let (wpeak, wat) = profile.windowed_peak(1.0);
         println!("  F2 {f2:.2} N/mm; die wear: peak {peak:.4} at s = {at:.3} mm, largest 1 mm mean {wpeak:.4} at s = {wat:.3} mm, total {:.4}, roughness on the flat {:.4}", profile.total(), profile.roughness(flat_start..f64::INFINITY));
         profiles.push((*f, f2, profile));
@@ -940,7 +955,7 @@ fn mortar_kernel() {
         for _ in 0..reps {
             sum += f();
         }
-        println!("  {label:34} {:8.2} us  (checksum {sum:.6e})", t0.elapsed().as_secs_f64() * 1e6 / reps as f64);
+        println!("  {label:40} {:8.2} us  (checksum {sum:.6e})", t0.elapsed().as_secs_f64() * 1e6 / reps as f64);
     };
     println!("mortar segment kinematics (3 Gauss points, Hermite master):");
     time("f64", &mut || mortar_segment::<f64>(&x, &u, &un, &topology).map_or(0.0, |r| r.gap[0]));
@@ -956,5 +971,24 @@ fn mortar_kernel() {
     time("second order, 16 coordinates", &mut || {
         let ud: [Dual2<16, 136>; MORTAR_COORDS] = std::array::from_fn(|i| Dual2::variable(u[i], i));
         mortar_segment(&x, &ud, &un, &topology).map_or(0.0, |r| (0..16).map(|i| r.gap[0].grad[i] + (0..16).map(|j| r.gap[0].hessian(i, j)).sum::<f64>()).sum())
+    });
+    // The two kinds of the BUT run: the die (rigid slave with its profile's normals, so a Hermite
+    // slave, over the smoothed sheet: 8 seeds) and the blank holder on the sheet (two deformable
+    // bodies, chord master, all but slave node a seeded: 10).
+    let unit = |x: f64, y: f64| [x / (x * x + y * y).sqrt(), y / (x * x + y * y).sqrt()];
+    let die = Topology { slave_normals: Some([unit(0.02, -1.0), unit(-0.03, -1.0)]), ..topology };
+    let checksum = |g: &[f64], h: &dyn Fn(usize, usize) -> f64, n: usize| (0..n).map(|i| g[i] + (0..n).map(|j| h(i, j)).sum::<f64>()).sum::<f64>();
+    time("second order, 8: the BUT die", &mut || {
+        let ud: [Dual2<8, 36>; MORTAR_COORDS] = std::array::from_fn(|i| if i >= 8 { Dual2::variable(u[i], i - 8) } else { Scalar::from(u[i]) });
+        mortar_segment(&x, &ud, &un, &die).map_or(0.0, |r| checksum(&r.gap[0].grad, &|i, j| r.gap[0].hessian(i, j), 8))
+    });
+    let holder = Topology { smooth_master: false, ..topology };
+    const ALL_BUT_A: [usize; 10] = [0, 1, 4, 5, 6, 7, 8, 9, 10, 11];
+    time("second order, 10: the BUT blank holder", &mut || {
+        let ud: [Dual2<10, 55>; MORTAR_COORDS] = std::array::from_fn(|i| match ALL_BUT_A.iter().position(|f| *f == i) {
+            Some(k) => Dual2::variable(u[i], k),
+            None => Scalar::from(u[i]),
+        });
+        mortar_segment(&x, &ud, &un, &holder).map_or(0.0, |r| checksum(&r.gap[0].grad, &|i, j| r.gap[0].hessian(i, j), 10))
     });
 }

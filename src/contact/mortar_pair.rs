@@ -50,9 +50,21 @@ fn add_to(g: &mut Gradient, node: NodeRef, v: [f64; 2]) {
     }
 }
 
+/// How much work the mortar evaluations of a pair did (for the benchmark's cost split).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MortarCounts {
+    pub evaluations: usize,
+    /// Slave and master segment pairs integrated in plain numbers (pass 1's candidates).
+    pub candidates: usize,
+    /// Mortar segments differentiated with their Hessian, and with their gradient only.
+    pub hessians: usize,
+    pub gradients: usize,
+}
+
 /// Work arrays of the mortar evaluation, kept between evaluations (no allocation once warm).
 #[derive(Clone, Debug, Default)]
 pub struct MortarScratch {
+    pub counts: MortarCounts,
     /// (slave segment, master segment) pairs that overlap in the last evaluation.
     pairs: Vec<(usize, usize)>,
     candidates: Vec<usize>,
@@ -225,6 +237,24 @@ impl ContactPair {
             };
             let (xa, xb) = (pos(a), pos(b));
             self.grid.candidates(&xa.inf(&xb), &xa.sup(&xb), &mut s.candidates);
+            // The grid's cells hold every master segment of a few element lengths around: those
+            // whose curve lies farther than the search radius from this slave segment's in x or
+            // y are dropped before their integrals. Their gap is the distance along the ray
+            // (|g| = |x_m − x_s|), of one sign over the overlap (a sign change would be a point in
+            // common), so the radius test below drops them too. Each curve's box is its chord's
+            // grown by the chord's length: that holds a Hermite curve's bulge (at most 0.6 of the
+            // chord: |h10|, |h11| <= 4/27, tangents at most 2 apart) and a master point met a
+            // little beyond the segment's end (a free end's extension, rays of a curved normal
+            // field).
+            let slave_margin = (xb - xa).norm();
+            let (lo, hi) = (xa.inf(&xb).add_scalar(-slave_margin), xa.sup(&xb).add_scalar(slave_margin));
+            s.candidates.retain(|m| {
+                let [c, d] = self.ends[*m];
+                let margin = radius + (d - c).norm();
+                let (mlo, mhi) = (c.inf(&d).add_scalar(-margin), c.sup(&d).add_scalar(margin));
+                mlo.x <= hi.x && lo.x <= mhi.x && mlo.y <= hi.y && lo.y <= mhi.y
+            });
+            s.counts.candidates += s.candidates.len();
             for ci in 0..s.candidates.len() {
                 let m = s.candidates[ci];
                 let (nodes, topology) = self.segment_nodes(k, m);
@@ -269,6 +299,7 @@ impl ContactPair {
         let n = self.slaves.len();
         let mut s = std::mem::take(&mut self.mortar);
         s.reset(n);
+        s.counts.evaluations += 1;
         self.mortar_integrals(at, &mut s);
         let gather = |nodes: &SegmentNodes| gather_coordinates(at, nodes);
 
@@ -349,6 +380,11 @@ impl ContactPair {
                 (true, true, false) => segment_derivatives::<12, 78>(ALL_FREE, None, &x, &u, &un, t, weights, with_tangent),
                 (true, true, true) => segment_derivatives::<16, 136>(ALL_SMOOTH_FREE, None, &x, &u, &un, t, weights, with_tangent),
             };
+            if with_tangent {
+                s.counts.hessians += 1;
+            } else {
+                s.counts.gradients += 1;
+            }
             let Some(d) = d else { continue };
             let c = out.push(&nodes);
             for i in 0..MORTAR_COORDS {
@@ -671,5 +707,85 @@ mod tests {
         let expected: f64 = pair.trial_states().iter().zip(&pair.slaves).map(|(s, sl)| -sl.area * s.t_t * s.direction[0]).sum();
         assert!(pair.trial_states().iter().all(|s| s.status == ContactStatus::Slip));
         assert!((fx - expected).abs() <= 1e-12 * expected.abs(), "{fx} vs {expected}");
+    }
+
+    /// Distance between two segments in the plane (zero where they cross).
+    fn chord_distance(p: (Vector2<f64>, Vector2<f64>), q: (Vector2<f64>, Vector2<f64>)) -> f64 {
+        let to_segment = |x: Vector2<f64>, (a, b): (Vector2<f64>, Vector2<f64>)| {
+            let t = b - a;
+            (x - (a + t * ((x - a).dot(&t) / t.norm_squared()).clamp(0.0, 1.0))).norm()
+        };
+        let side = |x: Vector2<f64>, (a, b): (Vector2<f64>, Vector2<f64>)| (b - a).perp(&(x - a)).signum();
+        if side(p.0, q) != side(p.1, q) && side(q.0, p) != side(q.1, p) {
+            return 0.0;
+        }
+        [to_segment(p.0, q), to_segment(p.1, q), to_segment(q.0, p), to_segment(q.1, p)].into_iter().fold(f64::INFINITY, f64::min)
+    }
+
+    #[test]
+    fn pass_one_sums_the_gaps_of_every_master_segment_within_the_search_radius() {
+        // A rigid die's quarter circle of radius 5 mm (40 slave segments with the exact
+        // normals: Hermite slave) under a sheet wrapped on it 1 µm into it, with straight legs
+        // of 3 mm on both sides (smoothed master, 26 segments): the weighted gaps that pass 1
+        // sums from the grid's candidates, less those its box test drops, against every
+        // master segment within the search radius of the slave segment (chord to chord) tried
+        // with the same radius test, equal bit for bit (same order of summation). A segment the
+        // box test dropped wrongly would take its gap out of its nodes' sums. (Without the
+        // distance, one master segment 5 mm away, the left leg's last, "overlaps" slave
+        // segment 2 through its Hermite curve extrapolated far beyond its ends, with a mean
+        // gap of 0.45 mm: the grid and the box test keep such a segment out.)
+        let (r, ns, nm) = (5.0, 40, 20);
+        let die: Vec<Vector2<f64>> = (0..=ns).map(|k| {
+            let t = std::f64::consts::FRAC_PI_2 * k as f64 / ns as f64;
+            Vector2::new(r * t.cos(), r * t.sin())
+        }).collect();
+        let normals: Vec<[f64; 2]> = die.iter().map(|p| [p.x / r, p.y / r]).collect();
+        // Master walked clockwise (body outside): the left leg, the arc from π/2 down to 0, the
+        // lower leg.
+        let rs = r - 1e-3;
+        let mut sheet: Vec<Vector2<f64>> = (0..3).map(|k| Vector2::new(-3.0 + k as f64, rs)).collect();
+        sheet.extend((0..=nm).map(|k| {
+            let t = std::f64::consts::FRAC_PI_2 * (1.0 - k as f64 / nm as f64);
+            Vector2::new(rs * t.cos(), rs * t.sin())
+        }));
+        sheet.extend((1..=3).map(|k| Vector2::new(rs, -(k as f64))));
+        let slaves = (0..=ns).map(|k| SlaveNode { node: NodeRef::Rigid { tool: 0, node: k }, area: 0.1 }).collect();
+        let master = MasterSurface::new((0..sheet.len() - 1).map(|i| [NodeRef::Mesh(i), NodeRef::Mesh(i + 1)]).collect());
+        let params = ContactParameters { penalty_normal: 1e6, search_radius: 0.5, discretization: ContactDiscretization::Mortar, master_smoothing: true, ..Default::default() };
+        let position = |n: NodeRef| match n {
+            NodeRef::Mesh(i) => sheet[i],
+            NodeRef::Rigid { node, .. } => die[node],
+        };
+        let edges: Vec<[NodeRef; 2]> = (0..ns).map(|k| [NodeRef::Rigid { tool: 0, node: k }, NodeRef::Rigid { tool: 0, node: k + 1 }]).collect();
+        let mut pair = ContactPair::new("die", slaves, master, params, position).unwrap().with_slave_surface(&edges).unwrap().with_exact_slave_normals(normals).unwrap();
+        let at = |n: NodeRef| (position(n), Vector2::zeros(), Vector2::zeros());
+        pair.evaluate(at, false, &mut ContactBuffer::default()).unwrap();
+        let mut gap = vec![0.0; ns + 1];
+        let mut overlapping = 0;
+        for k in 0..ns {
+            let [a, b] = pair.slave_segments[k];
+            for m in 0..pair.master.segments.len() {
+                let (p, q) = ((position(pair.slaves[a].node), position(pair.slaves[b].node)), (pair.ends[m][0], pair.ends[m][1]));
+                if chord_distance(p, q) > pair.params.search_radius {
+                    continue;
+                }
+                let (nodes, topology) = pair.segment_nodes(k, m);
+                let [x, u, un] = gather_coordinates(&at, &nodes);
+                let Some(seg) = mortar_segment::<f64>(&x, &u, &un, &topology) else { continue };
+                let length = seg.overlap[0] + seg.overlap[1];
+                if length > 0.0 && ((seg.gap[0] + seg.gap[1]) / length).abs() > pair.params.search_radius {
+                    continue;
+                }
+                overlapping += 1;
+                gap[a] += seg.gap[0];
+                gap[b] += seg.gap[1];
+            }
+        }
+        let tried = ns * pair.master.segments.len();
+        let candidates = pair.mortar_counts().candidates;
+        println!("{overlapping} overlapping mortar segments; pass 1 integrated {candidates} of the {tried} pairs");
+        assert!(overlapping > ns && candidates < tried / 3, "{overlapping} overlapping, {candidates} candidates of {tried}");
+        assert_eq!(pair.mortar.gap, gap);
+        assert!(gap.iter().all(|g| *g < 0.0), "every die node is covered and pressed: {gap:?}");
     }
 }

@@ -307,6 +307,11 @@ impl ContactPair {
         true
     }
 
+    /// The mortar evaluations' work so far (zero for node to segment).
+    pub fn mortar_counts(&self) -> super::mortar_pair::MortarCounts {
+        self.mortar.counts
+    }
+
     pub fn states(&self) -> &[ContactPointState] {
         &self.committed
     }
