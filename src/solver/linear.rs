@@ -3,7 +3,7 @@
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, LuSymbolicParams, NumericLu, SymbolicLu};
-use faer::sparse::linalg::SupernodalThreshold;
+use faer::sparse::linalg::{SupernodalThreshold, SymbolicSupernodalParams};
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par};
 
@@ -16,6 +16,13 @@ pub enum LinearSolverError {
     #[error("linear solve produced non-finite values")]
     NonFinite,
 }
+
+/// faer's supernode relaxation with the zero fractions allowed in merged supernodes of more
+/// than 16 columns doubled (0.2 and 0.1 instead of 0.1 and 0.05): larger supernodes, denser
+/// kernels, a little more fill. On 9 tangents
+/// dumped from the BUT mortar run (2424 dofs) the numeric LU took 5 to 14 % less time, the same
+/// residuals (5e-15 relative).
+const SUPERNODE_RELAXATION: &[(usize, f64)] = &[(4, 1.0), (16, 0.8), (48, 0.2), (usize::MAX, 0.1)];
 
 pub struct SparseLu {
     symbolic: Option<(u64, SymbolicLu<usize>)>,
@@ -43,7 +50,7 @@ impl SparseLu {
             // tangents of bending under tension, 4x slower there than the supernodal one
             // (3 mm of pull: 3.3 s against 0.83 s of LU, measured); the strip benchmark gains too
             // (3.3 to 1.5 ms per factorization).
-            let params = LuSymbolicParams { supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL, ..Default::default() };
+            let params = LuSymbolicParams { supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL, supernodal_params: SymbolicSupernodalParams { relax: Some(SUPERNODE_RELAXATION) }, ..Default::default() };
             let lu = factorize_symbolic_lu(symbolic, params).map_err(|e| LinearSolverError::Symbolic(format!("{e:?}")))?;
             let req = lu
                 .factorize_numeric_lu_scratch::<f64>(Par::Seq, Default::default())
