@@ -241,7 +241,10 @@ impl ContactPair {
             // whose curve lies farther than the search radius from this slave segment's in x or
             // y are dropped before their integrals. Their gap is the distance along the ray
             // (|g| = |x_m − x_s|), of one sign over the overlap (a sign change would be a point in
-            // common), so the radius test below drops them too. Each curve's box is its chord's
+            // common), so the radius test below drops them too; except an "overlap" met through a
+            // Hermite master curve extrapolated far beyond its ends, which the test below can
+            // pass (a gap of 0.45 mm from a segment 5 mm away, in this file's tests): the box
+            // keeps that out by distance, the grid only by its cell size. Each curve's box is its chord's
             // grown by the chord's length: that holds a Hermite curve's bulge (at most 0.6 of the
             // chord: |h10|, |h11| <= 4/27, tangents at most 2 apart) and a master point met a
             // little beyond the segment's end (a free end's extension, rays of a curved normal
