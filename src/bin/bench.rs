@@ -148,10 +148,6 @@ fn bending_under_tension(quick: bool) {
     }
 }
 
-/// `but-mesh [nts|mortar] [chords] [noframe] [penalty=X] [layers=N] [corner=N] [die=N] [chorddie] [bh=NX] [pressure] [cap=MM] [pull=MM] [predictor=committed|extrapolated] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
-/// refinement; F2, the die wear profile's peak, place, total and roughness, the L1 distance
-/// between refinements, the cost. Writes docs/figures/but_die_wear_<contact>_r<refinement>.csv
-/// and the plots of every refinement on file, but_die_wear_<contact>{,_corner}.png.
 /// Each mortar pair's segments per evaluation: those integrated in plain numbers (candidates),
 /// and those differentiated.
 fn print_mortar_counts(model: &wearsim::model::Model) {
@@ -164,6 +160,10 @@ fn print_mortar_counts(model: &wearsim::model::Model) {
     }
 }
 
+/// `but-mesh [nts|mortar] [chords] [noframe] [penalty=X] [layers=N] [corner=N] [die=N] [chorddie] [bh=NX] [pressure] [cap=MM] [pull=MM] [predictor=committed|extrapolated] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
+/// refinement; F2, the die wear profile's peak, place, total and roughness, the L1 distance
+/// between refinements, the cost. Writes docs/figures/but_die_wear_<contact>_r<refinement>.csv
+/// and the plots of every refinement on file, but_die_wear_<contact>{,_corner}.png.
 fn but_mesh(args: &[String]) {
     use wearsim::contact::ContactDiscretization;
     use wearsim::cosim::bending_under_tension_fmu::BendingUnderTensionScenario;
@@ -983,9 +983,8 @@ fn mortar_kernel() {
         mortar_segment(&x, &ud, &un, &die).map_or(0.0, |r| checksum(&r.gap[0].grad, &|i, j| r.gap[0].hessian(i, j), 8))
     });
     let holder = Topology { smooth_master: false, ..topology };
-    const ALL_BUT_A: [usize; 10] = [0, 1, 4, 5, 6, 7, 8, 9, 10, 11];
     time("second order, 10: the BUT blank holder", &mut || {
-        let ud: [Dual2<10, 55>; MORTAR_COORDS] = std::array::from_fn(|i| match ALL_BUT_A.iter().position(|f| *f == i) {
+        let ud: [Dual2<10, 55>; MORTAR_COORDS] = std::array::from_fn(|i| match wearsim::contact::mortar_pair::ALL_BUT_A.iter().position(|f| *f == i) {
             Some(k) => Dual2::variable(u[i], k),
             None => Scalar::from(u[i]),
         });

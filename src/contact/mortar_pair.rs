@@ -197,7 +197,7 @@ const ALL_SMOOTH_FREE: [usize; 16] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 
 /// Between two deformable bodies, all but slave node a's: its derivatives follow from the
 /// others' by translation invariance (as a rigid side's do), which saves two of the 12 or 16
 /// seeds (Hessian widths 55 and 105 instead of 78 and 136).
-const ALL_BUT_A: [usize; 10] = [0, 1, 4, 5, 6, 7, 8, 9, 10, 11];
+pub const ALL_BUT_A: [usize; 10] = [0, 1, 4, 5, 6, 7, 8, 9, 10, 11];
 const ALL_SMOOTH_BUT_A: [usize; 14] = [0, 1, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15];
 
 /// Nodes of one mortar segment, in slot order.
