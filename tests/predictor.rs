@@ -100,6 +100,54 @@ fn a_restored_state_extrapolates_as_the_state_it_was_taken_from() {
     assert!(fresh.restore(bad).is_err());
 }
 
+/// The cantilever's right edge bent down over t in [0, 0.2], then drawn along x over [0.2, 0.4];
+/// the draw marked as a drawing drive (`Model::mark_drawing_drive`) or not.
+fn bent_then_drawn_strip(draw_marked: bool) -> Model {
+    let mesh = Mesh::rectangle(Vector2::zeros(), 20.0, 2.0, 20, 4, Spacing::Uniform, Spacing::Uniform).unwrap();
+    let left = mesh.node_set("left").unwrap().to_vec();
+    let right = mesh.node_set("right").unwrap().to_vec();
+    let bend = Amplitude::Table { points: vec![[0.0, 0.0], [0.2, 1.0], [0.4, 1.0]] };
+    let draw = Amplitude::Table { points: vec![[0.0, 0.0], [0.2, 0.0], [0.4, 1.0]] };
+    let bcs = vec![Dirichlet::fixed(&left, 0), Dirichlet::fixed(&left, 1), Dirichlet { amplitude: bend, ..Dirichlet::ramp(&right, 1, -0.2) }, Dirichlet { amplitude: draw, ..Dirichlet::ramp(&right, 0, 0.02) }];
+    let mut m = Model::new(mesh, J2Plasticity::default(), Formulation::MixedQ1P0, bcs, vec![], vec![]).unwrap();
+    if draw_marked {
+        m.mark_drawing_drive(3).unwrap();
+    }
+    m
+}
+
+/// The guess for the increment to `time` after the increments to `times`, and the state before
+/// and after the last of them.
+fn guess_of(mut m: Model, times: &[f64], time: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let (before, last) = times.split_at(times.len() - 1);
+    run_to(&mut m, before);
+    let previous = m.state().displacement.clone();
+    run_to(&mut m, last);
+    let mut x = Vec::new();
+    m.begin_increment(time, &mut x).unwrap();
+    m.extrapolate(time, &mut x);
+    (previous, m.state().displacement.clone(), x)
+}
+
+#[test]
+fn a_drawing_drive_is_not_extrapolated_and_the_bend_before_it_is() {
+    // While the strip is bent, marking the draw changes nothing: the guess repeats the last
+    // increment (rho = 1). While it is drawn, the unmarked draw is repeated (rho = 1) and the
+    // marked one not at all (the guess is the committed state, bit for bit).
+    let off = |(u0, u1, x): &(Vec<f64>, Vec<f64>, Vec<f64>), rho: f64| u0.iter().zip(u1).zip(x).fold(0.0f64, |m, ((a, b), g)| m.max((g - (b + rho * (b - a))).abs()));
+    for marked in [false, true] {
+        let bending = guess_of(bent_then_drawn_strip(marked), &[0.05, 0.1], 0.15);
+        assert!(off(&bending, 1.0) < 1e-15, "marked {marked}: the bend's guess is off u1 + (u1 − u0) by {:e}", off(&bending, 1.0));
+        assert!(off(&bending, 0.0) > 1e-3, "the bend moved the strip");
+    }
+    let drawing = guess_of(bent_then_drawn_strip(false), &[0.25, 0.3], 0.35);
+    assert!(off(&drawing, 1.0) < 1e-15, "the unmarked draw's guess is off u1 + (u1 − u0) by {:e}", off(&drawing, 1.0));
+    assert!(off(&drawing, 0.0) > 1e-4, "the draw moved the strip");
+    let marked = guess_of(bent_then_drawn_strip(true), &[0.25, 0.3], 0.35);
+    assert_eq!(marked.2, marked.1, "the marked draw is not extrapolated");
+    assert!(bent_then_drawn_strip(false).mark_drawing_drive(4).is_err(), "there is no drive 4");
+}
+
 fn run_to(m: &mut Model, times: &[f64]) {
     let mut solver = NewtonSolver::new(NewtonSettings { residual_tolerance: 1e-10, ..Default::default() });
     for t in times {

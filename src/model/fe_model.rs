@@ -154,6 +154,9 @@ pub struct Model {
     pub contact_time: std::time::Duration,
     /// Nodes whose Newton steps follow a fixed rigid tool's profile, if set.
     sliding_frame: Option<SlidingFrame>,
+    /// Prescribed displacements that draw the material through fixed tools
+    /// (`mark_drawing_drive`): the extrapolating predictor leaves their increments out.
+    drawing_drives: Vec<usize>,
 }
 
 impl Model {
@@ -257,6 +260,7 @@ impl Model {
             trial_max_penetration: 0.0,
             contact_time: std::time::Duration::ZERO,
             sliding_frame: None,
+            drawing_drives: Vec::new(),
         })
     }
 
@@ -295,6 +299,22 @@ impl Model {
             }))
         });
         self.dirichlet.iter().map(|d| &d.amplitude).chain(self.nodal_loads.iter().map(|l| &l.amplitude)).chain(self.pressures.iter().map(|p| &p.amplitude)).chain(tools)
+    }
+
+    /// Marks prescribed displacement `i` as a drawing drive: it pulls the material through
+    /// fixed tools, as the draw bead's grip does. `Predictor::Extrapolated` leaves its
+    /// increments out (an increment that only draws is not extrapolated): in a draw the
+    /// material's last increment says how the material moved where it was, and a node that
+    /// repeats it cuts the corner of the tool it wraps (the BUT's mortar run took 114 s
+    /// against 99 s with the draw extrapolated; docs/verification.md).
+    pub fn mark_drawing_drive(&mut self, i: usize) -> Result<(), ProblemError> {
+        if i >= self.dirichlet.len() {
+            return Err(ProblemError::Other(format!("no prescribed displacement {i} to mark as drawing (there are {})", self.dirichlet.len())));
+        }
+        if !self.drawing_drives.contains(&i) {
+            self.drawing_drives.push(i);
+        }
+        Ok(())
     }
 
     /// Replaces the value and time function of prescribed displacement `i` (e.g. the inputs of a
@@ -955,7 +975,8 @@ impl IncrementalProblem for Model {
     /// x += rho · (the last committed increment of the mesh's dofs), rho being the projection of this increment's
     /// change of the loads and prescribed values on the last one's: the same rate goes on
     /// (rho = 1 for equal increments), a reversal goes back (rho = -1), a hold or a change to other
-    /// drives (the draw bead's second phase) adds nothing (rho = 0). Bounded to |rho| <= 2, the
+    /// drives adds nothing (rho = 0), and a drawing drive's increments (`mark_drawing_drive`)
+    /// are left out of both the change and the last one. Bounded to |rho| <= 2, the
     /// most the step control grows an increment by in one go.
     fn extrapolate(&self, time: f64, x: &mut [f64]) {
         let c = &self.committed;
@@ -964,7 +985,11 @@ impl IncrementalProblem for Model {
             return;
         }
         let (mut along, mut last) = (0.0, 0.0);
-        for ((l, l0), d) in now.iter().zip(&c.load_levels).zip(&c.last_load_increment) {
+        // The levels start with the prescribed displacements (`load_levels`).
+        for (k, ((l, l0), d)) in now.iter().zip(&c.load_levels).zip(&c.last_load_increment).enumerate() {
+            if self.drawing_drives.contains(&k) {
+                continue;
+            }
             along += (l - l0) * d;
             last += d * d;
         }

@@ -26,7 +26,7 @@ use crate::contact::{ContactDiscretization, ContactPair, ContactParameters, Cont
 use crate::fe::{Formulation, Mesh, Spacing};
 use crate::material::J2Plasticity;
 use crate::model::{Amplitude, Dirichlet, Model};
-use crate::solver::{IncrementRecord, NewtonSettings, NewtonSolver, ProblemError, SolverError, StepControl};
+use crate::solver::{IncrementRecord, NewtonSettings, NewtonSolver, Predictor, ProblemError, SolverError, StepControl};
 
 /// How the rollers are held.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -127,8 +127,11 @@ impl Default for DrawBeadConfig {
             roller_master_smoothing: true,
             guides: true,
             // As the BUT: steps capped at 0.01 mm (a strip sliding over a curved tool lifts off
-            // it by δ²/2R in a linearized step, far more than the penalty penetration).
-            newton: NewtonSettings { residual_tolerance: 1e-6, max_step: Some(0.01), ..Default::default() },
+            // it by δ²/2R in a linearized step, far more than the penalty penetration). Phase 1
+            // starts each increment from the last one's motion (the draw is not extrapolated:
+            // `Model::mark_drawing_drive`): its 20 steps took 31 of the run's 47 s from the
+            // committed state, through cutbacks (docs/draw_bead.md).
+            newton: NewtonSettings { residual_tolerance: 1e-6, max_step: Some(0.01), predictor: Predictor::Extrapolated, ..Default::default() },
             bead_steps: 20,
             draw_steps: 200,
         }
@@ -271,6 +274,8 @@ pub fn build(config: &DrawBeadConfig) -> Result<DrawBead, ProblemError> {
         bcs.push(Dirichlet::fixed(&grip, 1));
     }
     let mut model = Model::new(mesh, c.material.clone(), c.formulation, bcs, vec![], vec![])?;
+    // The grip's draw: phase 2 is not extrapolated, phase 1 (the bead going down) is.
+    model.mark_drawing_drive(0)?;
 
     // Rollers as closed circles walked counter-clockwise (material on the left) from 0°.
     let n_seg = c.roller_segments();
