@@ -126,12 +126,13 @@ impl Default for DrawBeadConfig {
             },
             roller_master_smoothing: true,
             guides: true,
-            // As the BUT: steps capped at 0.01 mm (a strip sliding over a curved tool lifts off
-            // it by δ²/2R in a linearized step, far more than the penalty penetration). Phase 1
-            // starts each increment from the last one's motion (the draw is not extrapolated:
-            // `Model::mark_drawing_drive`): its 20 steps took 31 of the run's 47 s from the
-            // committed state, through cutbacks (docs/draw_bead.md).
-            newton: NewtonSettings { residual_tolerance: 1e-6, max_step: Some(0.01), predictor: Predictor::Extrapolated, ..Default::default() },
+            // Steps capped at 0.02 mm (a strip sliding over a curved tool lifts off it by δ²/2R
+            // in a linearized step, far more than the penalty penetration): 9.8 Newton
+            // iterations per increment against 13.7 at 0.01 mm, 9.2 at 0.03 and 11.1 with
+            // cutbacks at 0.05 (docs/draw_bead.md). Phase 1 starts each increment from the last
+            // one's motion (the draw is not extrapolated: `Model::mark_drawing_drive`): its 20
+            // steps took 31 of the run's 47 s from the committed state, through cutbacks.
+            newton: NewtonSettings { residual_tolerance: 1e-6, max_step: Some(0.02), predictor: Predictor::Extrapolated, ..Default::default() },
             bead_steps: 20,
             draw_steps: 200,
         }
