@@ -762,7 +762,9 @@ impl NonlinearProblem for Model {
     }
 
     fn tangent(&self) -> TangentRef<'_> {
-        TangentRef { version: self.pattern_version, symbolic: self.pattern.symbolic(), values: &self.tangent_values }
+        // The rigid tools' free coordinates, after the mesh's dofs: the tools held, the mesh's block
+        // is the tangent of fixed tools, which is regular.
+        TangentRef { version: self.pattern_version, symbolic: self.pattern.symbolic(), values: &self.tangent_values, border: self.dofs.n_dofs() - 2 * self.mesh.nodes.len() }
     }
 
     /// The free rollers' turns, from their zero moment (`turns`).

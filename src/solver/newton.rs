@@ -240,7 +240,7 @@ impl NewtonSolver {
         for it in 1..=s.max_iterations {
             let t0 = Instant::now();
             let tan = p.tangent();
-            self.lu.factorize(tan.version, tan.symbolic, tan.values)?;
+            self.lu.factorize(tan.version, tan.symbolic, tan.values, tan.border)?;
             for (d, r) in self.dx.iter_mut().zip(&self.r) {
                 *d = -r;
             }

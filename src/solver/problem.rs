@@ -20,6 +20,10 @@ pub struct TangentRef<'a> {
     pub version: u64,
     pub symbolic: SymbolicSparseColMatRef<'a, usize>,
     pub values: &'a [f64],
+    /// The last `border` unknowns couple to many others (a rigid tool's free coordinates to
+    /// every node that touches the tool): the LU eliminates them by a Schur complement
+    /// (`SparseLu`). The leading block must be regular on its own (the tools held).
+    pub border: usize,
 }
 
 #[derive(Clone, Copy, Debug, Default)]

@@ -188,7 +188,7 @@ mod tests {
             Ok(Evaluation { force_scale: 1.0, noise: 0.0 })
         }
         fn tangent(&self) -> TangentRef<'_> {
-            TangentRef { version: 0, symbolic: self.pattern.as_ref(), values: &self.values }
+            TangentRef { version: 0, symbolic: self.pattern.as_ref(), values: &self.values, border: 0 }
         }
     }
 
