@@ -50,15 +50,7 @@ fn extrapolated_predictor_gives_the_committed_predictors_answer_in_fewer_iterati
 /// The guess the extrapolating predictor makes for the increment to `time`, from the state
 /// committed after the increments to `times`.
 fn guess_after(amplitude: Amplitude, times: &[f64], time: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
-    let mut m = bending_strip(0.2, amplitude);
-    let (before, last) = times.split_at(times.len() - 1);
-    run_to(&mut m, before);
-    let previous = m.state().displacement.clone();
-    run_to(&mut m, last);
-    let mut x = Vec::new();
-    m.begin_increment(time, &mut x).unwrap();
-    m.extrapolate(time, &mut x);
-    (previous, m.state().displacement.clone(), x)
+    guess_of(bending_strip(0.2, amplitude), times, time)
 }
 
 #[test]
