@@ -459,6 +459,9 @@ fn output_sweep() {
 /// every Newton iteration, `LocalSolve::Always`): the report's draw bead run (6.35 mm of bead in 20 steps, 20 mm of
 /// draw in 200), by default with fixed rollers in displacement control; drawing and clamping
 /// force (at the end and steady over the last quarter of the draw), force balance, cost.
+/// DBS_TRACE=1 prints each increment's relative residuals, DBS_TRACE_DX=1 as well its Newton
+/// corrections as applied (a correction at the cap is a capped step); DBS_DEBUG: see
+/// `debug_failed_increment`.
 fn draw_bead(args: &[String]) {
     use wearsim::contact::ContactDiscretization;
     use wearsim::scenarios::draw_bead::{build, DrawBeadConfig};
@@ -529,6 +532,9 @@ fn draw_bead(args: &[String]) {
         count += 1;
         if std::env::var_os("DBS_TRACE").is_some() {
             eprintln!("  inc {count}: t {:.5} dt {:.2e} its {} cutbacks {} F_D {:.3} F_C {:.3} {}", o.time, rec.increment, rec.newton.iterations, rec.cutbacks, o.pulling_reaction, o.clamping_force(), rec.newton.relative_residuals.iter().map(|r| format!("{r:.0e}")).collect::<Vec<_>>().join(" "));
+            if std::env::var_os("DBS_TRACE_DX").is_some() {
+                eprintln!("    dx {}", rec.newton.corrections.iter().map(|r| format!("{r:.1e}")).collect::<Vec<_>>().join(" "));
+            }
         }
         if count % 20 == 0 {
             eprintln!("  t {:.3}: bead {:.2} mm, draw {:.2} mm, F_D {:.2} N/mm, F_C {:.2} N/mm, imbalance {imbalance:.1e}, {:.0} s", o.time, o.bead_displacement, o.draw_displacement, o.pulling_reaction, o.clamping_force(), t0.elapsed().as_secs_f64());

@@ -49,6 +49,12 @@ struct Border {
     f: Vec<f64>,
     /// LU of S = D − F·X.
     schur: Option<nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>>,
+    /// The border's part of a solve, kept for the next one.
+    rd: nalgebra::DVector<f64>,
+}
+
+fn singular_schur() -> LinearSolverError {
+    LinearSolverError::Singular("the Schur complement of the free coordinates is singular".into())
 }
 
 pub struct SparseLu {
@@ -73,8 +79,7 @@ impl Default for SparseLu {
 fn split_border(symbolic: SymbolicSparseColMatRef<'_, usize>, m: usize) -> BorderSplit {
     let (mut col_ptr, mut rows, mut to_leading) = (vec![0], Vec::new(), vec![usize::MAX; symbolic.compute_nnz()]);
     for j in 0..symbolic.ncols() {
-        let range = symbolic.col_range(j);
-        for (p, &i) in range.clone().zip(symbolic.row_idx_of_col_raw(j)) {
+        for (p, &i) in symbolic.col_range(j).zip(symbolic.row_idx_of_col_raw(j)) {
             if j < m && i < m {
                 to_leading[p] = rows.len();
                 rows.push(i);
@@ -157,7 +162,7 @@ impl SparseLu {
         }
         let schur = d.lu();
         if !schur.is_invertible() {
-            return Err(LinearSolverError::Singular("the Schur complement of the free coordinates is singular".into()));
+            return Err(singular_schur());
         }
         b.schur = Some(schur);
         self.factored = true;
@@ -173,10 +178,14 @@ impl SparseLu {
         lu_ref.solve_in_place_with_conj(Conj::No, MatMut::from_column_major_slice_mut(&mut rhs[..m], m, 1), Par::Seq, MemStack::new(&mut self.scratch));
         if *border > 0 {
             // y = A⁻¹r_a is in rhs[..m]; x_d = S⁻¹(r_d − F·y), x_a = y − X·x_d.
-            let (k, b) = (*border, &self.border);
-            let mut rd = nalgebra::DVector::from_fn(k, |r, _| rhs[m + r] - b.f[r * m..(r + 1) * m].iter().zip(&rhs[..m]).map(|(f, y)| f * y).sum::<f64>());
-            if !b.schur.as_ref().expect("Schur complement").solve_mut(&mut rd) {
-                return Err(LinearSolverError::Singular("the Schur complement of the free coordinates is singular".into()));
+            let (k, b) = (*border, &mut self.border);
+            let rd = &mut b.rd;
+            rd.resize_vertically_mut(k, 0.0);
+            for (r, v) in rd.iter_mut().enumerate() {
+                *v = rhs[m + r] - b.f[r * m..(r + 1) * m].iter().zip(&rhs[..m]).map(|(f, y)| f * y).sum::<f64>();
+            }
+            if !b.schur.as_ref().expect("Schur complement").solve_mut(rd) {
+                return Err(singular_schur());
             }
             for c in 0..k {
                 for (y, x) in rhs[..m].iter_mut().zip(&b.x[c * m..(c + 1) * m]) {
