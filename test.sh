@@ -5,22 +5,9 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 source ./scripts_env.sh
-source ./scripts_fmu.sh
-# The fmu profile's build (one core for most of its minutes) runs beside the release build of
-# every target, then beside the Rust tests that need no FMU; the tests of the packaged FMUs
-# (fmu_rust, pytest) wait for it. --all-targets: the packager's release build is the tests'
-# build too (build_fmu.sh).
-start_fmu_build
-if ! cargo build --release --bin package_fmu --all-targets; then
-    abort_fmu_build
-    exit 1
-fi
-if ! cargo test --release --all-targets -- --skip fmu_rust:: 2>&1; then
-    abort_fmu_build
-    exit 1
-fi
-package_fmus
-cargo test --release --test integration fmu_rust:: 2>&1
+# --all-targets: the packager's release build is the tests' build too (build_fmu.sh).
+./build_fmu.sh --all-targets
+cargo test --release --all-targets 2>&1
 # Two workers: the fmpy runs are single-threaded, and one after another they took 9 of CI's 30
 # minutes. Tests go to whichever worker is free, except the press line's, which share a module
 # fixture (its xdist_group): whole files per worker (loadfile) left one worker with test_fmus.py,
