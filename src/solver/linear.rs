@@ -9,11 +9,12 @@
 //! S = D − F·X of the border rows F and corner D.
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::linalg::lu::partial_pivoting::{factor as dense_lu, solve as dense_solve};
+use faer::perm::PermRef;
 use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, LuSymbolicParams, NumericLu, SymbolicLu};
 use faer::sparse::linalg::{SupernodalThreshold, SymbolicSupernodalParams};
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
-use faer::{Conj, MatMut, Par};
-use nalgebra::DMatrix;
+use faer::{Conj, MatMut, MatRef, Par};
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum LinearSolverError {
@@ -40,17 +41,20 @@ struct BorderSplit {
     to_leading: Vec<usize>,
 }
 
-/// The border's dense parts of the last factorization.
+/// The border's dense parts of the last factorization, their storage kept between
+/// factorizations (no allocation per Newton iteration).
 #[derive(Default)]
 struct Border {
     /// E (m x k, column major), then X = A⁻¹E in its place.
     x: Vec<f64>,
     /// F (k x m, row major).
     f: Vec<f64>,
-    /// LU of S = D − F·X.
-    schur: Option<nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>>,
-    /// The border's part of a solve, kept for the next one.
-    rd: nalgebra::DVector<f64>,
+    /// S = D − F·X (k x k, column major), then its LU with partial pivoting in place (faer's
+    /// dense LU: unit lower triangle below the diagonal, upper triangle on and above it) ...
+    schur: Vec<f64>,
+    /// ... and its row permutation, forward and inverse.
+    perm: Vec<usize>,
+    perm_inv: Vec<usize>,
 }
 
 fn singular_schur() -> LinearSolverError {
@@ -113,7 +117,9 @@ impl SparseLu {
             let lu = factorize_symbolic_lu(leading, params).map_err(|e| LinearSolverError::Symbolic(format!("{e:?}")))?;
             let req = lu
                 .factorize_numeric_lu_scratch::<f64>(Par::Seq, Default::default())
-                .or(lu.solve_in_place_scratch::<f64>(border.max(1), Par::Seq));
+                .or(lu.solve_in_place_scratch::<f64>(border.max(1), Par::Seq))
+                .or(dense_lu::lu_in_place_scratch::<usize, f64>(border, border, Par::Seq, Default::default()))
+                .or(dense_solve::solve_in_place_scratch::<usize, f64>(border, 1, Par::Seq));
             self.scratch = MemBuffer::new(req);
             self.symbolic = Some((version, border, lu, split));
             self.symbolic_count += 1;
@@ -136,7 +142,10 @@ impl SparseLu {
         b.x.resize(m * k, 0.0);
         b.f.clear();
         b.f.resize(k * m, 0.0);
-        let mut d = DMatrix::<f64>::zeros(k, k);
+        // D, then S = D − F·X, column major.
+        let d = &mut b.schur;
+        d.clear();
+        d.resize(k * k, 0.0);
         for j in 0..n {
             for (p, &i) in symbolic.col_range(j).zip(symbolic.row_idx_of_col_raw(j)) {
                 let v = values[p];
@@ -144,7 +153,7 @@ impl SparseLu {
                     (true, true) => self.leading_values[split.to_leading[p]] = v,
                     (true, false) => b.x[(j - m) * m + i] = v,
                     (false, true) => b.f[(i - m) * m + j] = v,
-                    (false, false) => d[(i - m, j - m)] += v,
+                    (false, false) => d[(j - m) * k + i - m] += v,
                 }
             }
         }
@@ -154,17 +163,19 @@ impl SparseLu {
         LuRef::new_unchecked(lu, &self.numeric).solve_in_place_with_conj(Conj::No, MatMut::from_column_major_slice_mut(&mut b.x, m, k), Par::Seq, MemStack::new(&mut self.scratch));
         for r in 0..k {
             for c in 0..k {
-                d[(r, c)] -= b.f[r * m..(r + 1) * m].iter().zip(&b.x[c * m..(c + 1) * m]).map(|(f, x)| f * x).sum::<f64>();
+                b.schur[c * k + r] -= b.f[r * m..(r + 1) * m].iter().zip(&b.x[c * m..(c + 1) * m]).map(|(f, x)| f * x).sum::<f64>();
             }
         }
-        if !d.iter().all(|v| v.is_finite()) {
+        if !b.schur.iter().all(|v| v.is_finite()) {
             return Err(LinearSolverError::NonFinite);
         }
-        let schur = d.lu();
-        if !schur.is_invertible() {
+        b.perm.resize(k, 0);
+        b.perm_inv.resize(k, 0);
+        dense_lu::lu_in_place(MatMut::from_column_major_slice_mut(&mut b.schur, k, k), &mut b.perm, &mut b.perm_inv, Par::Seq, MemStack::new(&mut self.scratch), Default::default());
+        // Partial pivoting leaves a zero pivot only where S is singular.
+        if (0..k).any(|i| b.schur[i * k + i] == 0.0) {
             return Err(singular_schur());
         }
-        b.schur = Some(schur);
         self.factored = true;
         Ok(())
     }
@@ -178,20 +189,19 @@ impl SparseLu {
         lu_ref.solve_in_place_with_conj(Conj::No, MatMut::from_column_major_slice_mut(&mut rhs[..m], m, 1), Par::Seq, MemStack::new(&mut self.scratch));
         if *border > 0 {
             // y = A⁻¹r_a is in rhs[..m]; x_d = S⁻¹(r_d − F·y), x_a = y − X·x_d.
-            let (k, b) = (*border, &mut self.border);
-            let rd = &mut b.rd;
-            rd.resize_vertically_mut(k, 0.0);
+            // r_d − F·y, in place of r_d, then S⁻¹ of it.
+            let (k, b) = (*border, &self.border);
+            let (ra, rd) = rhs.split_at_mut(m);
             for (r, v) in rd.iter_mut().enumerate() {
-                *v = rhs[m + r] - b.f[r * m..(r + 1) * m].iter().zip(&rhs[..m]).map(|(f, y)| f * y).sum::<f64>();
+                *v -= b.f[r * m..(r + 1) * m].iter().zip(ra.iter()).map(|(f, y)| f * y).sum::<f64>();
             }
-            if !b.schur.as_ref().expect("Schur complement").solve_mut(rd) {
-                return Err(singular_schur());
-            }
-            for c in 0..k {
-                for (y, x) in rhs[..m].iter_mut().zip(&b.x[c * m..(c + 1) * m]) {
-                    *y -= x * rd[c];
+            let s = MatRef::from_column_major_slice(&b.schur, k, k);
+            let perm = PermRef::new_checked(&b.perm, &b.perm_inv, k);
+            dense_solve::solve_in_place_with_conj(s, s, perm, Conj::No, MatMut::from_column_major_slice_mut(rd, k, 1), Par::Seq, MemStack::new(&mut self.scratch));
+            for (c, xd) in rd.iter().enumerate() {
+                for (y, x) in ra.iter_mut().zip(&b.x[c * m..(c + 1) * m]) {
+                    *y -= x * xd;
                 }
-                rhs[m + c] = rd[c];
             }
         }
         if rhs.iter().all(|v| v.is_finite()) {
@@ -205,6 +215,7 @@ impl SparseLu {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::DMatrix;
 
     /// A nonsymmetric strip-like matrix of n unknowns whose last `k` rows and columns couple to
     /// every fourth unknown (as a free roller's to the strip's nodes it touches), in CSC.
