@@ -586,8 +586,12 @@ fn draw_bead(args: &[String]) {
 
 /// DBS_DEBUG: Newton one iteration at a time from the last committed state over tiny
 /// increments (DBS_DEBUG_DT=a,b,..; default 1e-4, 1e-6, 2e-7), with the largest residual's dof
-/// and the contact statuses after each. DBS_DEBUG_SAVE=path writes that state as JSON;
-/// DBS_DEBUG_LOAD=path starts from such a file instead of running the program.
+/// and the contact statuses after each. DBS_DEBUG_FD=1 checks as well, at each iterate, the
+/// tangent times Newton's direction d against central differences of the residual along d
+/// (steps of 1e-3, 1e-5 and 1e-7 mm of the largest unknown's change): differences that agree
+/// at two steps and not with K·d show a kink of the residual at the iterate.
+/// DBS_DEBUG_SAVE=path writes that state as JSON; DBS_DEBUG_LOAD=path starts from such a file
+/// instead of running the program.
 fn debug_failed_increment(dbs: &mut wearsim::scenarios::draw_bead::DrawBead, state: wearsim::model::ModelState, config: &wearsim::scenarios::draw_bead::DrawBeadConfig) {
     use wearsim::contact::ContactStatus;
     use wearsim::solver::{IncrementalProblem, NonlinearProblem};
@@ -616,6 +620,40 @@ fn debug_failed_increment(dbs: &mut wearsim::scenarios::draw_bead::DrawBead, sta
             }).collect();
             let where_ = if worst < n_mesh { format!("node {} {}", worst / 2, ["x", "y"][worst % 2]) } else { format!("tool dof {}", worst - n_mesh) };
             println!("  it {it}: relative {:.2e} (scale {:.1}), largest residual {value:.3e} at {where_}, contacts {statuses:?}, tool dofs {:?}, {}", r.iter().map(|v| v * v).sum::<f64>().sqrt() / ev.force_scale, ev.force_scale, &x[n_mesh..].iter().map(|v| format!("{v:.6}")).collect::<Vec<_>>(), if report.is_ok() { "converged" } else { "" });
+            if std::env::var_os("DBS_DEBUG_FD").is_some() {
+                // The tangent along Newton's direction against central differences of r.
+                let mut r0 = vec![0.0; x.len()];
+                m.evaluate(&x, &mut r0, true).expect("evaluate");
+                let tan = m.tangent();
+                let mut lu = wearsim::solver::SparseLu::default();
+                lu.factorize(tan.version, tan.symbolic, tan.values, tan.border).expect("lu");
+                let mut d: Vec<f64> = r0.iter().map(|v| -v).collect();
+                lu.solve_in_place(&mut d).expect("solve");
+                let dmax = d.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+                let mut kd = vec![0.0; x.len()];
+                let cp = tan.symbolic.col_ptr();
+                let ri = tan.symbolic.row_idx();
+                for j in 0..x.len() {
+                    for k in cp[j]..cp[j + 1] {
+                        kd[ri[k]] += tan.values[k] * d[j];
+                    }
+                }
+                for h in [1e-3, 1e-5, 1e-7] {
+                    let h = h / dmax;
+                    let xp: Vec<f64> = x.iter().zip(&d).map(|(a, b)| a + h * b).collect();
+                    let xm: Vec<f64> = x.iter().zip(&d).map(|(a, b)| a - h * b).collect();
+                    let (mut rp, mut rm) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+                    m.evaluate(&xp, &mut rp, false).expect("evaluate");
+                    m.evaluate(&xm, &mut rm, false).expect("evaluate");
+                    let fd: Vec<f64> = rp.iter().zip(&rm).map(|(a, b)| (a - b) / (2.0 * h)).collect();
+                    let err: Vec<f64> = fd.iter().zip(&kd).map(|(a, b)| a - b).collect();
+                    let en = err.iter().map(|v| v * v).sum::<f64>().sqrt();
+                    let kn = kd.iter().map(|v| v * v).sum::<f64>().sqrt();
+                    let (wi, wv) = err.iter().enumerate().fold((0, 0.0f64), |b, (i, v)| if v.abs() > b.1.abs() { (i, *v) } else { b });
+                    let wh = if wi < n_mesh { format!("node {} {}", wi / 2, ["x", "y"][wi % 2]) } else { format!("tool dof {}", wi - n_mesh) };
+                    println!("    FD h={:.1e} mm: |FD - K d| / |K d| = {:.3e}, largest {wv:.3e} at {wh} (K d there {:.3e}, FD {:.3e})", h * dmax, en / kn, kd[wi], fd[wi]);
+                }
+            }
             if report.is_ok() {
                 break;
             }
