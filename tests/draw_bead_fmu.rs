@@ -233,3 +233,36 @@ fn a_second_stroke_starts_a_new_strip_on_the_worn_rollers_and_free_rollers_keep_
         }
     }
 }
+
+#[test]
+fn force_control_crosses_the_clamping_forces_limit_point_onto_the_displacement_controlled_path() {
+    // Pressed in displacement control, the strip's force on the upper roller (F_C) has a local
+    // maximum of 40.41 N/mm at 3.75 mm of travel (sampled every 0.01 mm, docs/draw_bead.md): a
+    // force above it has no equilibrium next to the path, and force control stopped there
+    // (40.46 N/mm). The stepper now follows the path by the roller's travel across it
+    // (`Stepper::advance`), so a ramp to 45 N/mm converges, with F_C equal to the force.
+    // Reference, an independent run: displacement control to the travel that force control
+    // reached gives the same F_C within 1 % (friction makes the two paths differ a little:
+    // measured 0.4 to 0.7 % at 55 N/mm).
+    let mut fmu = started_in_force_control(0.0);
+    let force = vr(&fmu, "blank_holder_force");
+    for k in 1..=10 {
+        fmu.set(force, 4.5 * k as f64).unwrap();
+        let t = fmu.time();
+        fmu.do_step(t, 0.01).unwrap_or_else(|e| panic!("step {k}: {e}"));
+        let f_c = get(&fmu, "clamping_force");
+        assert!((f_c - 4.5 * k as f64).abs() <= 1e-4 * 4.5 * k as f64, "step {k}: F_C {f_c} N");
+    }
+    let travel = get(&fmu, "upper_roller_travel");
+    let mut reference = started();
+    let bead = vr(&reference, "bead_displacement");
+    for k in 1..=10 {
+        reference.set(bead, travel * k as f64 / 10.0).unwrap();
+        let t = reference.time();
+        reference.do_step(t, 0.01).unwrap_or_else(|e| panic!("reference step {k}: {e}"));
+    }
+    let f_c = get(&reference, "clamping_force");
+    println!("force control: 45 N at {:.4} mm of travel; displacement control there: F_C {f_c:.4} N", travel * 1e3);
+    assert!(travel > 3.8e-3, "past the limit point at 3.75 mm: {travel}");
+    assert!((f_c - 45.0).abs() <= 0.01 * 45.0, "F_C {f_c} N at the same travel");
+}

@@ -118,6 +118,10 @@ pub struct Model {
     /// The dof sets of `committed.coupling_blocks`, to tell a reserved coupling from a new one.
     coupling_set: HashSet<Vec<usize>>,
     free_scratch: FreeCoordinateScratch,
+    /// Free coordinates held at a value, (dof, value), while the stepper crosses a limit point
+    /// of the force that drives them (`IncrementalProblem::hold_unknown`). Not part of the state:
+    /// the stepper releases them before it returns, and `restore` does.
+    held: Vec<(usize, f64)>,
     /// The free rotations' dofs (`turns`), and the buffer of their local solves.
     rotation_dofs: Vec<usize>,
     turn_buffer: ContactBuffer,
@@ -251,6 +255,7 @@ impl Model {
             contact_pair_ends: Vec::new(),
             coupling_set: HashSet::new(),
             free_scratch: FreeCoordinateScratch::default(),
+            held: Vec::new(),
             rotation_dofs: Vec::new(),
             turn_buffer: ContactBuffer::default(),
             contact_positions: Vec::new(),
@@ -554,6 +559,7 @@ impl Model {
             }
         }
         self.committed = state;
+        self.held.clear();
         Ok(())
     }
 
@@ -756,6 +762,16 @@ impl NonlinearProblem for Model {
         if with_tangent {
             for (i, _) in self.dofs.constrained_dofs().enumerate() {
                 self.pattern.add_block(self.constraint_block_start + i, &[k], &mut self.tangent_values);
+            }
+        }
+        // A held coordinate: a spring of the constraint rows' stiffness to its value, on top of its
+        // own row (`trial_residual`, and so the committed residual, keeps what the load and the
+        // contact leave unbalanced: the stepper reads it).
+        for &(d, v) in &self.held {
+            residual[d] += k * (x[d] - v);
+            if with_tangent {
+                let p = self.pattern.position(d, d).expect("free coordinates have their diagonal in the pattern");
+                self.tangent_values[p] += k;
             }
         }
         Ok(Evaluation { force_scale: internal_sq.sqrt().max(external_sq.sqrt()), noise })
@@ -1048,6 +1064,31 @@ impl IncrementalProblem for Model {
     fn hold(&mut self, time: f64) {
         self.committed.time = time;
         self.trial_time = time;
+    }
+
+    /// The free translations pressed by a load at `time`, each with the sign of its load.
+    fn force_driven(&self, time: f64) -> Vec<(usize, f64)> {
+        let mut out = Vec::new();
+        for (tool, start) in self.tool_dof_start.iter().enumerate() {
+            for (k, free) in self.rigid_tools[tool].free.iter().enumerate() {
+                let load = self.rigid_tools[tool].applied_load(k, time);
+                if matches!(free, FreeCoordinate::Translation { .. }) && load != 0.0 {
+                    out.push((start + k, load.signum()));
+                }
+            }
+        }
+        out
+    }
+
+    fn hold_unknown(&mut self, index: usize, value: Option<f64>) {
+        self.held.retain(|(d, _)| *d != index);
+        if let Some(v) = value {
+            self.held.push((index, v));
+        }
+    }
+
+    fn unbalanced(&self, index: usize) -> f64 {
+        self.trial_residual[index]
     }
 }
 

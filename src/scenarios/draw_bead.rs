@@ -192,9 +192,9 @@ impl DrawBeadConfig {
 pub const ROLLERS: [&str; 3] = ["left_lower", "upper", "right_lower"];
 
 /// The default force of force control [N/mm]. The report's 6.35 mm of bead take 55 N/mm in
-/// displacement control, but pressed by a force the bead stops converging at 40.4 N/mm (3.8 mm
-/// of travel), a limit point of the clamping force where the roller would snap down
-/// (docs/draw_bead.md); at 35 N/mm the whole program converges (3.1 mm of bead at the
+/// displacement control; pressed by a force, the bead meets a limit point of the clamping force
+/// at 40.4 N/mm (3.75 mm of travel), where the roller snaps down and the stepper follows it by
+/// its travel (docs/draw_bead.md; 55 N/mm converge, in twice the time); at 35 N/mm the whole program converges (3.1 mm of bead at the
 /// end of phase 1; the draw lifts the roller to 1.5 mm, and it settles at 2.1 mm).
 pub const BEAD_FORCE: f64 = 35.0;
 

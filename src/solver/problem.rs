@@ -90,4 +90,20 @@ pub trait IncrementalProblem: NonlinearProblem {
     }
     /// Moves the committed state to `time` unchanged; called only where `loads_change` is false.
     fn hold(&mut self, time: f64);
+    /// The unknowns that an applied force drives at `time` (a rigid tool pressed onto the
+    /// workpiece by a load), each with the sign of its load. Where the force the workpiece
+    /// carries has a limit point, the stepper crosses it along such an unknown (`Stepper`). The
+    /// default has none.
+    fn force_driven(&self, _time: f64) -> Vec<(usize, f64)> {
+        Vec::new()
+    }
+    /// Holds unknown `index` at `value` (a stiff spring on its row, its own residual kept apart)
+    /// or releases it (`None`). Only for the unknowns of `force_driven`.
+    fn hold_unknown(&mut self, _index: usize, _value: Option<f64>) {}
+    /// The residual of unknown `index` at the last evaluation, without a hold's spring: for a
+    /// force-driven unknown, what the load and the workpiece leave unbalanced (negative along
+    /// the load where the load exceeds what the workpiece carries).
+    fn unbalanced(&self, _index: usize) -> f64 {
+        0.0
+    }
 }

@@ -26,11 +26,15 @@ pub struct StepControl {
     pub max_evaluations: usize,
     /// Failed attempts in a row (each halving the increment) before the increment is given up.
     pub max_cutbacks_in_row: usize,
+    /// Held steps, each as long as Newton's step cap (`NewtonSettings::max_step`), that the
+    /// stepper may take along a force-driven unknown to cross a limit point of the force the
+    /// workpiece carries (`Stepper::advance`); 0: it gives up there instead.
+    pub max_snap_steps: usize,
 }
 
 impl Default for StepControl {
     fn default() -> Self {
-        StepControl { initial_increment: 0.1, min_increment: 1e-6, max_increment: 0.1, growth: 1.5, easy_iterations: 4, cutback: 0.5, max_increments: usize::MAX, max_evaluations: usize::MAX, max_cutbacks_in_row: usize::MAX }
+        StepControl { initial_increment: 0.1, min_increment: 1e-6, max_increment: 0.1, growth: 1.5, easy_iterations: 4, cutback: 0.5, max_increments: usize::MAX, max_evaluations: usize::MAX, max_cutbacks_in_row: usize::MAX, max_snap_steps: 50 }
     }
 }
 
@@ -78,6 +82,16 @@ impl Stepper {
 
     /// Advances `problem` to `t_end`, calling `on_increment` after each committed increment.
     /// On error the problem is left at the last committed increment.
+    ///
+    /// Where an increment cannot be completed and a force drives one of the unknowns
+    /// (`IncrementalProblem::force_driven`: a rigid tool pressed by a load), the force may have
+    /// passed a limit point of what the workpiece carries: past it there is no equilibrium next
+    /// to the path, and a real tool snaps on to the next one. The stepper then follows the
+    /// path by that unknown instead (`snap_through`): it holds it and moves it along the load,
+    /// at the committed time, in steps of Newton's cap, committing each, until the workpiece
+    /// carries the load again; then it releases it, converges the force-driven problem there and
+    /// goes on. A snap is tried once per increment that fails; the increments it commits have
+    /// length zero in time.
     pub fn advance<P: IncrementalProblem>(
         &mut self,
         problem: &mut P,
@@ -89,6 +103,8 @@ impl Stepper {
         let mut records = Vec::new();
         let mut x = Vec::new();
         let mut cutbacks = 0;
+        // Whether a snap was tried since the last increment that advanced in time.
+        let mut snapped = false;
         let (iterations_before, evaluations_before) = (newton.timings.iterations, newton.timings.evaluations);
         // Relative slack so that round-off does not leave a sliver increment at the end.
         let eps = 1e-12 * t_end.abs().max(1.0);
@@ -128,6 +144,7 @@ impl Stepper {
                         self.increment = (self.increment * self.control.growth).min(self.control.max_increment);
                     }
                     cutbacks = 0;
+                    snapped = false;
                     records.push(rec);
                     let (evaluations, iterations) = (newton.timings.evaluations - evaluations_before, newton.timings.iterations - iterations_before);
                     if evaluations >= self.control.max_evaluations && problem.time() < t_end - eps {
@@ -136,6 +153,16 @@ impl Stepper {
                 }
                 Err(e) => {
                     let next = dt * self.control.cutback;
+                    let exhausted = next < self.control.min_increment || cutbacks + 1 >= self.control.max_cutbacks_in_row;
+                    if exhausted && !snapped {
+                        snapped = true;
+                        // A failed snap leaves the original failure to report.
+                        if let Ok(true) = self.snap_through(problem, newton, t0, t1, &mut on_increment, &mut records) {
+                            cutbacks = 0;
+                            self.increment = self.control.initial_increment;
+                            continue;
+                        }
+                    }
                     if next < self.control.min_increment {
                         return Err(SolverError::StepTooSmall { time: t0, dt: next, last: Box::new(e) });
                     }
@@ -152,6 +179,67 @@ impl Stepper {
             }
         }
         Ok(records)
+    }
+
+    /// Crosses a limit point of the force that drives one of the problem's unknowns (see
+    /// `advance`), from the committed state at `t0`; `t1` is where the failed increment went.
+    /// Ok(true): crossed, the problem in equilibrium under its loads at `t0` on the far side.
+    /// Ok(false): nothing to cross (no force-driven unknown, no step cap, or the force the
+    /// workpiece carries does not fall along the load), and nothing committed. On error (a held
+    /// step that does not converge, or no equilibrium where the tool is released after
+    /// `max_snap_steps`) the problem is left at its last committed step, a held one.
+    fn snap_through<P: IncrementalProblem>(
+        &mut self,
+        problem: &mut P,
+        newton: &mut NewtonSolver,
+        t0: f64,
+        t1: f64,
+        on_increment: &mut impl FnMut(&P, &IncrementRecord),
+        records: &mut Vec<IncrementRecord>,
+    ) -> Result<bool, SolverError> {
+        let Some(step) = newton.settings.max_step else {
+            return Ok(false);
+        };
+        let mut x = Vec::new();
+        for (index, sign) in problem.force_driven(t1) {
+            problem.begin_increment(t0, &mut x)?;
+            let start = x[index];
+            let mut held_steps = 0;
+            for i in 1..=self.control.max_snap_steps {
+                problem.hold_unknown(index, Some(start + sign * step * i as f64));
+                let held = problem.begin_increment(t0, &mut x).map_err(SolverError::from).and_then(|_| newton.solve(problem, &mut x));
+                problem.hold_unknown(index, None);
+                let report = held?;
+                // What the load leaves unbalanced there, negative where it exceeds what the
+                // workpiece carries. The first step must find the force fallen (the far side of
+                // a maximum), or there is no limit point to cross: nothing committed then.
+                let unbalanced = sign * problem.unbalanced(index);
+                if i == 1 && unbalanced >= 0.0 {
+                    break;
+                }
+                problem.commit(&x);
+                let rec = IncrementRecord { time: t0, increment: 0.0, newton: report, cutbacks: 0 };
+                on_increment(problem, &rec);
+                records.push(rec);
+                held_steps += 1;
+                if unbalanced >= 0.0 {
+                    break;
+                }
+            }
+            if held_steps == 0 {
+                continue;
+            }
+            // Released: the equilibrium under the load lies between the last two held steps (if
+            // the steps ran out first, wherever the release finds one, or none).
+            problem.begin_increment(t0, &mut x)?;
+            let report = newton.solve(problem, &mut x)?;
+            problem.commit(&x);
+            let rec = IncrementRecord { time: t0, increment: 0.0, newton: report, cutbacks: 0 };
+            on_increment(problem, &rec);
+            records.push(rec);
+            return Ok(true);
+        }
+        Ok(false)
     }
 }
 
@@ -233,6 +321,100 @@ mod tests {
         // Each attempt evaluates at its start and after each of its 5 iterations; the budget is
         // checked after each attempt: at most one attempt (6 evaluations) beyond it.
         assert_eq!(n.timings.evaluations, 18);
+    }
+
+    /// One unknown q pressed by the load L = 0.5 t against a carried force with a maximum,
+    /// C(q) = q − 1.5 q² + 0.6 q³: C' = 0 at q = 0.4607 (C = 0.2010) and at q = 1.2060
+    /// (C = 0.0768). Past t = 0.402 the load has no equilibrium next to the path; the next one
+    /// is on the rising branch beyond q = 1.206. Residual C(q) − L, plus a hold's spring.
+    struct LimitPoint {
+        driven: bool,
+        time: f64,
+        trial_time: f64,
+        q: f64,
+        trial_unbalanced: f64,
+        held: Option<f64>,
+        pattern: SymbolicSparseColMat<usize>,
+        values: [f64; 1],
+    }
+
+    const HOLD_STIFFNESS: f64 = 1e6;
+
+    fn carried(q: f64) -> f64 {
+        q - 1.5 * q * q + 0.6 * q * q * q
+    }
+
+    impl LimitPoint {
+        fn new(driven: bool) -> Self {
+            let pattern = SymbolicSparseColMat::new_checked(1, 1, vec![0, 1], None, vec![0]);
+            LimitPoint { driven, time: 0.0, trial_time: 0.0, q: 0.0, trial_unbalanced: 0.0, held: None, pattern, values: [1.0] }
+        }
+    }
+
+    impl NonlinearProblem for LimitPoint {
+        fn size(&self) -> usize {
+            1
+        }
+        fn evaluate(&mut self, x: &[f64], r: &mut [f64], _: bool) -> Result<Evaluation, ProblemError> {
+            let q = x[0];
+            self.trial_unbalanced = carried(q) - 0.5 * self.trial_time;
+            let spring = self.held.map_or(0.0, |v| HOLD_STIFFNESS * (q - v));
+            r[0] = self.trial_unbalanced + spring;
+            self.values[0] = 1.0 - 3.0 * q + 1.8 * q * q + if self.held.is_some() { HOLD_STIFFNESS } else { 0.0 };
+            Ok(Evaluation { force_scale: 1.0, noise: 0.0 })
+        }
+        fn tangent(&self) -> TangentRef<'_> {
+            TangentRef { version: 0, symbolic: self.pattern.as_ref(), values: &self.values, border: 0 }
+        }
+    }
+
+    impl IncrementalProblem for LimitPoint {
+        fn time(&self) -> f64 {
+            self.time
+        }
+        fn begin_increment(&mut self, time: f64, x: &mut Vec<f64>) -> Result<(), ProblemError> {
+            self.trial_time = time;
+            *x = vec![self.q];
+            Ok(())
+        }
+        fn commit(&mut self, x: &[f64]) {
+            (self.time, self.q) = (self.trial_time, x[0]);
+        }
+        fn hold(&mut self, time: f64) {
+            self.time = time;
+        }
+        fn force_driven(&self, _time: f64) -> Vec<(usize, f64)> {
+            if self.driven { vec![(0, 1.0)] } else { Vec::new() }
+        }
+        fn hold_unknown(&mut self, _index: usize, value: Option<f64>) {
+            self.held = value;
+        }
+        fn unbalanced(&self, _index: usize) -> f64 {
+            self.trial_unbalanced
+        }
+    }
+
+    #[test]
+    fn a_force_past_the_limit_point_of_what_it_presses_snaps_to_the_far_branch_cubic() {
+        // Reference: the real root of C(q) = 0.5 beyond the minimum, q = 1.8404429536 (bisection
+        // of the cubic to 1e-15); Newton's tolerance 1e-10 on a slope C'(1.84) = 1.57 puts q
+        // within 1e-10 of it, 1e-8 leaves room.
+        let settings = NewtonSettings { max_iterations: 20, line_search: false, max_step: Some(0.05), residual_tolerance: 1e-10, ..Default::default() };
+        let control = StepControl { initial_increment: 0.05, max_increment: 0.05, min_increment: 1e-6, ..Default::default() };
+        let (mut p, mut n) = (LimitPoint::new(true), NewtonSolver::new(settings.clone()));
+        let records = Stepper::new(control.clone()).advance(&mut p, &mut n, 1.0, |_, _| {}).unwrap();
+        assert!((p.q - 1.8404429536104496).abs() < 1e-8, "q = {}", p.q);
+        assert_eq!(p.time, 1.0);
+        assert!(p.held.is_none());
+        // The snap: held steps of 0.05 from q = 0.46 past the minimum at 1.206 to where C is
+        // back above the load 0.201 (q = 1.579: 23 steps), then the release; all at one time.
+        let snap = records.iter().filter(|r| r.increment == 0.0).count();
+        assert!((20..=26).contains(&snap), "{snap} increments of the snap");
+        // Without the force-driven unknown declared, the same ramp stops at the maximum.
+        let (mut q, mut n) = (LimitPoint::new(false), NewtonSolver::new(settings));
+        let e = Stepper::new(control).advance(&mut q, &mut n, 1.0, |_, _| {}).unwrap_err();
+        assert!(matches!(e, SolverError::StepTooSmall { .. }), "{e}");
+        assert!(q.time < 0.403 && q.time > 0.35, "stopped at t = {}", q.time);
     }
 
     #[test]
