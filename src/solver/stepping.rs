@@ -249,30 +249,44 @@ mod tests {
     use crate::solver::{Evaluation, NewtonSettings, NonlinearProblem, ProblemError, TangentRef};
     use faer::sparse::SymbolicSparseColMat;
 
-    /// One unknown whose residual r = x − t² Newton meets in one iteration, unless `stuck`:
-    /// then r = 1 whatever x (Newton's step never helps), so every attempt fails.
-    struct Scalar {
-        stuck: bool,
+    /// One unknown x whose residual is `law(x, t)` (with its slope), plus a hold's spring
+    /// (`hold_unknown`); `driven` declares it force driven.
+    struct OneUnknown {
+        law: fn(f64, f64) -> (f64, f64),
+        driven: bool,
         time: f64,
         trial_time: f64,
         x: f64,
+        trial_residual: f64,
+        held: Option<f64>,
         pattern: SymbolicSparseColMat<usize>,
         values: [f64; 1],
     }
 
-    impl Scalar {
-        fn new(stuck: bool) -> Self {
+    const HOLD_STIFFNESS: f64 = 1e6;
+
+    impl OneUnknown {
+        fn new(law: fn(f64, f64) -> (f64, f64), driven: bool) -> Self {
             let pattern = SymbolicSparseColMat::new_checked(1, 1, vec![0, 1], None, vec![0]);
-            Scalar { stuck, time: 0.0, trial_time: 0.0, x: 0.0, pattern, values: [1.0] }
+            OneUnknown { law, driven, time: 0.0, trial_time: 0.0, x: 0.0, trial_residual: 0.0, held: None, pattern, values: [1.0] }
+        }
+
+        /// r = x − t², which Newton meets in one iteration, or, `stuck`, r = 1 whatever x
+        /// (Newton's step never helps), so that every attempt fails.
+        fn scalar(stuck: bool) -> Self {
+            Self::new(if stuck { |_, _| (1.0, 1.0) } else { |x, t| (x - t * t, 1.0) }, false)
         }
     }
 
-    impl NonlinearProblem for Scalar {
+    impl NonlinearProblem for OneUnknown {
         fn size(&self) -> usize {
             1
         }
         fn evaluate(&mut self, x: &[f64], r: &mut [f64], _: bool) -> Result<Evaluation, ProblemError> {
-            r[0] = if self.stuck { 1.0 } else { x[0] - self.trial_time.powi(2) };
+            let (residual, slope) = (self.law)(x[0], self.trial_time);
+            self.trial_residual = residual;
+            r[0] = residual + self.held.map_or(0.0, |v| HOLD_STIFFNESS * (x[0] - v));
+            self.values[0] = slope + if self.held.is_some() { HOLD_STIFFNESS } else { 0.0 };
             Ok(Evaluation { force_scale: 1.0, noise: 0.0 })
         }
         fn tangent(&self) -> TangentRef<'_> {
@@ -280,7 +294,7 @@ mod tests {
         }
     }
 
-    impl IncrementalProblem for Scalar {
+    impl IncrementalProblem for OneUnknown {
         fn time(&self) -> f64 {
             self.time
         }
@@ -295,6 +309,15 @@ mod tests {
         fn hold(&mut self, time: f64) {
             self.time = time;
         }
+        fn force_driven(&self, _time: f64) -> Vec<(usize, f64)> {
+            if self.driven { vec![(0, 1.0)] } else { Vec::new() }
+        }
+        fn hold_unknown(&mut self, _index: usize, value: Option<f64>) {
+            self.held = value;
+        }
+        fn unbalanced(&self, _index: usize) -> f64 {
+            self.trial_residual
+        }
     }
 
     fn newton() -> NewtonSolver {
@@ -303,7 +326,7 @@ mod tests {
 
     #[test]
     fn a_hopeless_increment_gives_up_after_the_cutbacks_in_a_row() {
-        let (mut p, mut n) = (Scalar::new(true), newton());
+        let (mut p, mut n) = (OneUnknown::scalar(true), newton());
         let control = StepControl { max_cutbacks_in_row: 4, ..Default::default() };
         let e = Stepper::new(control).advance(&mut p, &mut n, 1.0, |_, _| {}).unwrap_err();
         assert!(matches!(e, SolverError::TooManyCutbacks { cutbacks: 4, .. }), "{e}");
@@ -314,7 +337,7 @@ mod tests {
 
     #[test]
     fn the_evaluation_budget_bounds_a_call_that_cannot_succeed() {
-        let (mut p, mut n) = (Scalar::new(true), newton());
+        let (mut p, mut n) = (OneUnknown::scalar(true), newton());
         let control = StepControl { max_evaluations: 14, ..Default::default() };
         let e = Stepper::new(control).advance(&mut p, &mut n, 1.0, |_, _| {}).unwrap_err();
         assert!(matches!(e, SolverError::WorkLimit { last: Some(_), evaluations: 18, iterations: 15, .. }), "{e}");
@@ -323,95 +346,32 @@ mod tests {
         assert_eq!(n.timings.evaluations, 18);
     }
 
-    /// One unknown q pressed by the load L = 0.5 t against a carried force with a maximum,
-    /// C(q) = q − 1.5 q² + 0.6 q³: C' = 0 at q = 0.4607 (C = 0.2010) and at q = 1.2060
+    /// x pressed by the load L = 0.5 t against a carried force with a maximum,
+    /// C(x) = x − 1.5 x² + 0.6 x³: C' = 0 at x = 0.4607 (C = 0.2010) and at x = 1.2060
     /// (C = 0.0768). Past t = 0.402 the load has no equilibrium next to the path; the next one
-    /// is on the rising branch beyond q = 1.206. Residual C(q) − L, plus a hold's spring.
-    struct LimitPoint {
-        driven: bool,
-        time: f64,
-        trial_time: f64,
-        q: f64,
-        trial_unbalanced: f64,
-        held: Option<f64>,
-        pattern: SymbolicSparseColMat<usize>,
-        values: [f64; 1],
-    }
-
-    const HOLD_STIFFNESS: f64 = 1e6;
-
-    fn carried(q: f64) -> f64 {
-        q - 1.5 * q * q + 0.6 * q * q * q
-    }
-
-    impl LimitPoint {
-        fn new(driven: bool) -> Self {
-            let pattern = SymbolicSparseColMat::new_checked(1, 1, vec![0, 1], None, vec![0]);
-            LimitPoint { driven, time: 0.0, trial_time: 0.0, q: 0.0, trial_unbalanced: 0.0, held: None, pattern, values: [1.0] }
-        }
-    }
-
-    impl NonlinearProblem for LimitPoint {
-        fn size(&self) -> usize {
-            1
-        }
-        fn evaluate(&mut self, x: &[f64], r: &mut [f64], _: bool) -> Result<Evaluation, ProblemError> {
-            let q = x[0];
-            self.trial_unbalanced = carried(q) - 0.5 * self.trial_time;
-            let spring = self.held.map_or(0.0, |v| HOLD_STIFFNESS * (q - v));
-            r[0] = self.trial_unbalanced + spring;
-            self.values[0] = 1.0 - 3.0 * q + 1.8 * q * q + if self.held.is_some() { HOLD_STIFFNESS } else { 0.0 };
-            Ok(Evaluation { force_scale: 1.0, noise: 0.0 })
-        }
-        fn tangent(&self) -> TangentRef<'_> {
-            TangentRef { version: 0, symbolic: self.pattern.as_ref(), values: &self.values, border: 0 }
-        }
-    }
-
-    impl IncrementalProblem for LimitPoint {
-        fn time(&self) -> f64 {
-            self.time
-        }
-        fn begin_increment(&mut self, time: f64, x: &mut Vec<f64>) -> Result<(), ProblemError> {
-            self.trial_time = time;
-            *x = vec![self.q];
-            Ok(())
-        }
-        fn commit(&mut self, x: &[f64]) {
-            (self.time, self.q) = (self.trial_time, x[0]);
-        }
-        fn hold(&mut self, time: f64) {
-            self.time = time;
-        }
-        fn force_driven(&self, _time: f64) -> Vec<(usize, f64)> {
-            if self.driven { vec![(0, 1.0)] } else { Vec::new() }
-        }
-        fn hold_unknown(&mut self, _index: usize, value: Option<f64>) {
-            self.held = value;
-        }
-        fn unbalanced(&self, _index: usize) -> f64 {
-            self.trial_unbalanced
-        }
+    /// is on the rising branch beyond x = 1.206. Residual C(x) − L.
+    fn limit_point(x: f64, t: f64) -> (f64, f64) {
+        (x - 1.5 * x * x + 0.6 * x * x * x - 0.5 * t, 1.0 - 3.0 * x + 1.8 * x * x)
     }
 
     #[test]
     fn a_force_past_the_limit_point_of_what_it_presses_snaps_to_the_far_branch_cubic() {
-        // Reference: the real root of C(q) = 0.5 beyond the minimum, q = 1.8404429536 (bisection
-        // of the cubic to 1e-15); Newton's tolerance 1e-10 on a slope C'(1.84) = 1.57 puts q
+        // Reference: the real root of C(x) = 0.5 beyond the minimum, x = 1.8404429536 (bisection
+        // of the cubic to 1e-15); Newton's tolerance 1e-10 on a slope C'(1.84) = 1.57 puts x
         // within 1e-10 of it, 1e-8 leaves room.
         let settings = NewtonSettings { max_iterations: 20, line_search: false, max_step: Some(0.05), residual_tolerance: 1e-10, ..Default::default() };
         let control = StepControl { initial_increment: 0.05, max_increment: 0.05, min_increment: 1e-6, ..Default::default() };
-        let (mut p, mut n) = (LimitPoint::new(true), NewtonSolver::new(settings.clone()));
+        let (mut p, mut n) = (OneUnknown::new(limit_point, true), NewtonSolver::new(settings.clone()));
         let records = Stepper::new(control.clone()).advance(&mut p, &mut n, 1.0, |_, _| {}).unwrap();
-        assert!((p.q - 1.8404429536104496).abs() < 1e-8, "q = {}", p.q);
+        assert!((p.x - 1.8404429536104496).abs() < 1e-8, "x = {}", p.x);
         assert_eq!(p.time, 1.0);
         assert!(p.held.is_none());
-        // The snap: held steps of 0.05 from q = 0.46 past the minimum at 1.206 to where C is
-        // back above the load 0.201 (q = 1.579: 23 steps), then the release; all at one time.
+        // The snap: held steps of 0.05 from x = 0.46 past the minimum at 1.206 to where C is
+        // back above the load 0.201 (x = 1.579: 23 steps), then the release; all at one time.
         let snap = records.iter().filter(|r| r.increment == 0.0).count();
         assert!((20..=26).contains(&snap), "{snap} increments of the snap");
         // Without the force-driven unknown declared, the same ramp stops at the maximum.
-        let (mut q, mut n) = (LimitPoint::new(false), NewtonSolver::new(settings));
+        let (mut q, mut n) = (OneUnknown::new(limit_point, false), NewtonSolver::new(settings));
         let e = Stepper::new(control).advance(&mut q, &mut n, 1.0, |_, _| {}).unwrap_err();
         assert!(matches!(e, SolverError::StepTooSmall { .. }), "{e}");
         assert!(q.time < 0.403 && q.time > 0.35, "stopped at t = {}", q.time);
@@ -419,7 +379,7 @@ mod tests {
 
     #[test]
     fn the_budget_leaves_a_call_within_it_alone() {
-        let (mut p, mut n) = (Scalar::new(false), newton());
+        let (mut p, mut n) = (OneUnknown::scalar(false), newton());
         let control = StepControl { initial_increment: 0.25, max_increment: 0.25, max_evaluations: 8, max_cutbacks_in_row: 1, ..Default::default() };
         let records = Stepper::new(control).advance(&mut p, &mut n, 1.0, |_, _| {}).unwrap();
         assert_eq!(records.len(), 4);
