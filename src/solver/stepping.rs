@@ -201,6 +201,13 @@ impl Stepper {
             return Ok(false);
         };
         let mut x = Vec::new();
+        // A step of the crossing, committed at t0 and reported like any increment.
+        let mut commit = |problem: &mut P, x: &[f64], newton: NewtonReport| {
+            problem.commit(x);
+            let rec = IncrementRecord { time: t0, increment: 0.0, newton, cutbacks: 0 };
+            on_increment(problem, &rec);
+            records.push(rec);
+        };
         for (index, sign) in problem.force_driven(t1) {
             problem.begin_increment(t0, &mut x)?;
             let start = x[index];
@@ -217,10 +224,7 @@ impl Stepper {
                 if i == 1 && unbalanced >= 0.0 {
                     break;
                 }
-                problem.commit(&x);
-                let rec = IncrementRecord { time: t0, increment: 0.0, newton: report, cutbacks: 0 };
-                on_increment(problem, &rec);
-                records.push(rec);
+                commit(problem, &x, report);
                 held_steps += 1;
                 if unbalanced >= 0.0 {
                     break;
@@ -233,10 +237,7 @@ impl Stepper {
             // the steps ran out first, wherever the release finds one, or none).
             problem.begin_increment(t0, &mut x)?;
             let report = newton.solve(problem, &mut x)?;
-            problem.commit(&x);
-            let rec = IncrementRecord { time: t0, increment: 0.0, newton: report, cutbacks: 0 };
-            on_increment(problem, &rec);
-            records.push(rec);
+            commit(problem, &x, report);
             return Ok(true);
         }
         Ok(false)
