@@ -1,6 +1,6 @@
 //! FMU packager: `package_fmu --write-model-descriptions` regenerates modelDescription/<Id>.xml
 //! and the FMU reference docs/fmus/<Id>.html; `package_fmu --out dist [--lib
-//! target/fmu/libwearsim.so]` writes dist/<Id>.fmu for every FMU, with the reference as its
+//! target/release/libwearsim.so]` writes dist/<Id>.fmu for every FMU, with the reference as its
 //! documentation/index.html (both refused when the checked-in copies are stale).
 
 use std::io::Write;
@@ -84,7 +84,7 @@ fn main() -> ExitCode {
         write_model_descriptions()
     } else {
         let out = value("--out").unwrap_or_else(|| root().join("dist"));
-        let lib = value("--lib").unwrap_or_else(|| root().join("target/fmu/libwearsim.so"));
+        let lib = value("--lib").unwrap_or_else(|| root().join("target/release/libwearsim.so"));
         package(&out, &lib)
     };
     match result {
