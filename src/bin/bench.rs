@@ -580,6 +580,24 @@ fn draw_bead(args: &[String]) {
         format!("{:.1} at {:.2}°", w, dbs.layout.angles[k][i])
     }).collect();
     println!("  largest wear per roller (left lower, upper, right lower): {}", peaks.join(", "));
+    // Each roller's wear integral Σ w_i·A_i over its nodes' tributary arcs [N]: what the
+    // peaks' one or two nodes under a line contact do not show.
+    let integrals = dbs.layout.pairs.map(|p| m.contact_states(p).iter().zip(&m.contacts()[p].slaves).map(|(s, n)| s.wear_measure * n.area).sum::<f64>());
+    println!("  wear integral per roller [N]: {:?}", integrals.map(|v| (v * 10.0).round() / 10.0));
+    // Each roller's largest mean wear over an arc as long as the sheet is thick, centred at a
+    // node: a line contact spreads over about an element there, so its nodal peak follows the
+    // mesh where a mean over a fixed length need not.
+    let window: Vec<String> = (0..3).map(|k| {
+        let (states, slaves, angles) = (m.contact_states(dbs.layout.pairs[k]), &m.contacts()[dbs.layout.pairs[k]].slaves, &dbs.layout.angles[k]);
+        let half = 0.5 * config.sheet_thickness / config.roller_radius;
+        let (at, best) = angles.iter().fold((0.0, 0.0f64), |b, &c| {
+            let near = |a: f64| ((a - c).to_radians() + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
+            let (wa, a) = states.iter().zip(slaves).zip(angles).filter(|(_, &a)| near(a).abs() <= half).fold((0.0, 0.0), |s, ((st, n), _)| (s.0 + st.wear_measure * n.area, s.1 + n.area));
+            if a > 0.0 && wa / a > b.1 { (c, wa / a) } else { b }
+        });
+        format!("{best:.1} at {at:.2}°")
+    }).collect();
+    println!("  largest mean wear over {} mm of arc per roller: {}", config.sheet_thickness, window.join(", "));
     let n = steady.2.max(1e-12);
     println!("  last quarter of the draw: mean F_D {:.3} N/mm, mean F_C {:.3} N/mm; bead travel {:.3} mm, roller turns {:?} rad", steady.0 / n, steady.1 / n, o.bead_displacement, o.roller_rotations);
 }
