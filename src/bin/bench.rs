@@ -588,12 +588,14 @@ fn draw_bead(args: &[String]) {
     // node: a line contact spreads over about an element there, so its nodal peak follows the
     // mesh where a mean over a fixed length need not.
     let window: Vec<String> = (0..3).map(|k| {
-        let (states, slaves, angles) = (m.contact_states(dbs.layout.pairs[k]), &m.contacts()[dbs.layout.pairs[k]].slaves, &dbs.layout.angles[k]);
+        let pair = dbs.layout.pairs[k];
+        let nodes: Vec<(f64, f64, f64)> = m.contact_states(pair).iter().zip(&m.contacts()[pair].slaves).zip(&dbs.layout.angles[k]).map(|((st, n), &angle)| (angle, st.wear_measure * n.area, n.area)).collect();
         let half = 0.5 * config.sheet_thickness / config.roller_radius;
-        let (at, best) = angles.iter().fold((0.0, 0.0f64), |b, &c| {
-            let near = |a: f64| ((a - c).to_radians() + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
-            let (wa, a) = states.iter().zip(slaves).zip(angles).filter(|(_, &a)| near(a).abs() <= half).fold((0.0, 0.0), |s, ((st, n), _)| (s.0 + st.wear_measure * n.area, s.1 + n.area));
-            if a > 0.0 && wa / a > b.1 { (c, wa / a) } else { b }
+        // Angle between two nodes [rad], in (−π, π].
+        let apart = |a: f64, b: f64| ((a - b).to_radians() + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
+        let (at, best) = nodes.iter().fold((0.0, 0.0f64), |best, &(centre, ..)| {
+            let (wear, arc) = nodes.iter().filter(|n| apart(n.0, centre).abs() <= half).fold((0.0, 0.0), |s, n| (s.0 + n.1, s.1 + n.2));
+            if arc > 0.0 && wear / arc > best.1 { (centre, wear / arc) } else { best }
         });
         format!("{best:.1} at {at:.2}°")
     }).collect();
