@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wearsim cutting test" guid="{d631072b-be43-5587-bfd1-752b65e306d2}" description="Report 3.4: a sheet sheared between a fixed die and a punch moving down, both rigid with sharp edges 0.05 mm apart, with mu(alpha) friction and Archard wear on both tools" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wearsim cutting test" guid="{406d249e-115b-87b8-4e5d-5a079e8e5a37}" description="Report 3.4: a sheet sheared between a fixed die and a punch moving down, both rigid with sharp edges 0.05 mm apart, with mu(alpha) friction and Archard wear on both tools" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Cutting" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/Pa">
@@ -1979,10 +1979,10 @@
       <Real unit="1/Pa" start="1.56e-14"/>
     </ScalarVariable>
     <ScalarVariable name="penalty_normal" valueReference="650" description="normal penalty" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa/m" start="1e16"/>
+      <Real unit="Pa/m" start="3e17"/>
     </ScalarVariable>
     <ScalarVariable name="penalty_tangential" valueReference="651" description="tangential penalty" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa/m" start="100000000000000.0"/>
+      <Real unit="Pa/m" start="3000000000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="E" valueReference="652" description="Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" start="210000000000.0"/>

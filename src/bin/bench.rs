@@ -682,7 +682,7 @@ fn debug_failed_increment(dbs: &mut wearsim::scenarios::draw_bead::DrawBead, sta
 }
 
 /// `cutting [layers=n] [h=mm] [zone=mm] [coarse=n] [he=mm] [ezone=mm] [radius=mm] [eps_n=N/mm³] [cap=mm]
-/// [steps=n] [travel=mm] [seg=mm] [edge=n] [mortar] [predictor=committed|extrapolated] [pad=N/mm]`: the report's cutting test (§3.4) with the defaults of
+/// [steps=n] [travel=mm] [seg=mm] [edge=n] [face=n] [flank=n] [mortar] [predictor=committed|extrapolated] [pad=N/mm]`: the report's cutting test (§3.4) with the defaults of
 /// resources/cutting.json: wall time, increments, Newton iterations, punch force at a quarter,
 /// half, three quarters and the end of the travel against the shear estimate k·(t − travel),
 /// k = sigma_y(eps_p)/sqrt 3 at the mean eps_p of the Gauss points between the two edges, the
@@ -718,6 +718,10 @@ fn cutting(args: &[String]) {
             config.tool_edge_segment = v;
         } else if let Some(v) = keyed(a, "edge", "segments of a rounded edge") {
             config.edge_segments = v;
+        } else if let Some(v) = keyed(a, "face", "segments of each tool's face") {
+            config.tool_face_segments = v;
+        } else if let Some(v) = keyed(a, "flank", "segments of each tool's flank") {
+            config.tool_flank_segments = v;
         } else if a == "mortar" {
             config.contact.discretization = wearsim::contact::ContactDiscretization::Mortar;
         } else if let Some(v) = predictor_arg(a) {

@@ -228,8 +228,8 @@ thickness), which puts the largest wear at the edge and makes it converge far be
 The tools are the slave sides, as in the report, so the wear history lives on them: each is a polyline of 124 segments (90 on
 the face, 4 on the edge's arc, 30 on a flank 0.3 mm long), graded from 2.5 µm at the edge, finer than the sheet's elements
 there. Contact is node-to-segment. Friction follows mu(alpha) = mu0 + a1 alpha, with mu0 = 0.144 and a1 = -6.66e-7 mm/N (the report's 0.666e-3 per
-kN/mm). The penalties are 1e7 / 1e5 N/mm^3 (1e16 / 1e14 Pa/m), the report's ratio of 100: ten times those of the other rigs, since
-the sheet presses on the tools' edges with a few GPa over elements of 10 µm.
+kN/mm). The penalties are 3e8 / 3e6 N/mm^3 (3e17 / 3e15 Pa/m), the report's ratio of 100: the sheet presses on the tools' edges with
+several GPa, and below these the wear at the edge still grows with the penalties (docs/cutting.md).
 
 With the parameter hold_down_pad = 1 (pad) a hold-down pad lies under the sheet's left part, under the punch: a rigid tool with
 the punch's profile mirrored (its face y = 0 from x = 0 to the punch's edge, the same rounded edge), free to move in y.

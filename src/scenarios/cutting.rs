@@ -106,14 +106,16 @@ impl Default for CuttingConfig {
             pad_force: 0.0,
             material: J2Plasticity::default(),
             formulation: Formulation::MixedQ1P0,
-            // The report's 5e14 / 5e12, scaled as for the BUT and the DBS (docs/conventions.md),
-            // but 10 times their 1e6 N/mm³: cutting presses with ~1000 MPa on elements of 10 µm,
-            // and 1e7 N/mm³ keeps t_N/eps_N at 1e-4 mm (1 % of the element) there. The report's
-            // ratio of 100 for the tangential penalty. mu = 0.144 − 0.666e-3·alpha with alpha in
-            // kN/mm, i.e. a1 = −6.66e-7 mm/N.
+            // The report's ratio of 100 (its 5e14 / 5e12 Pa/m), at the size where the edge's wear
+            // no longer depends on them: the sheet presses on the 5 µm arc with several GPa, and
+            // at 1e7 / 1e5 N/mm³ the arc's nodes sank 0.6 µm into the sheet and the tangential
+            // spring held up to 4 µm of the sliding as stick, which then wore nothing (the
+            // largest wear rose 2.2 times from 1e7 to 3e8, then 6 % more to 1e9; the wear over
+            // 20 µm of the edge by 2.8 %, the punch force by 0.1 %: docs/cutting.md).
+            // mu = 0.144 − 0.666e-3·alpha with alpha in kN/mm, i.e. a1 = −6.66e-7 mm/N.
             contact: ContactParameters {
-                penalty_normal: 1e7,
-                penalty_tangential: 1e5,
+                penalty_normal: 3e8,
+                penalty_tangential: 3e6,
                 friction: FrictionLaw { mu0: 0.144, ..Default::default() },
                 wear_coefficient: crate::contact::pair::TOOL_STEEL_K_OVER_H,
                 wear_multiplier: 1.0,
@@ -690,8 +692,11 @@ mod tests {
             cut.run(|_, o, _| worst = worst.max((o.tool_forces[0].y + o.tool_forces[1].y + o.pad_force.y).abs() / o.punch_force.abs().max(1e-9))).unwrap();
             (cut.outputs(), worst)
         };
-        let (bare, _) = run(short());
-        let (idle, _) = run(CuttingConfig { hold_down_pad: true, ..short() });
+        // In 10 steps neither run cuts back, so both take the same increments: friction and
+        // plasticity depend on the path, and in 4 steps the two cut back differently (7 and 8
+        // increments), which moved the punch force by 2e-5 (measured).
+        let (bare, _) = run(CuttingConfig { steps: 10, ..short() });
+        let (idle, _) = run(CuttingConfig { hold_down_pad: true, steps: 10, ..short() });
         // At zero force the pad only follows the sheet: what holds it is the free coordinate's
         // spring, 2e-4 N/mm per mm of travel, and its contact then carries no more than that.
         // The punch force must agree to Newton's tolerance (1e-9 of the force scale, here

@@ -172,7 +172,7 @@ def test_cutting_report_run_converges_through_fmpy_without_inverting_an_element(
     # Strain hardening outweighs the thinning ligament over most of the stroke: the force grows to
     # 0.075 mm of travel (it peaks near 0.09 mm, measured).
     assert np.all(np.diff(f[1:77]) > 0.0)
-    # Against the shear estimate k (t - travel): at 0.1 mm the model gives 15 % more (bench -- cutting,
+    # Against the shear estimate k (t - travel): at 0.1 mm the model gives 18 % more (bench -- cutting,
     # docs/cutting.md: the shear band is not pure shear, the tools also bend and compress the sheet).
     # 1.0 to 1.3 is the bracket of that explanation, not a fit.
     ratio = f[-1] / cut.shear_estimate(result)[-1]
