@@ -454,7 +454,7 @@ fn output_sweep() {
     println!("  DrawBead, {} outputs read after each step: {:8.3} ms per sweep (step with no change {:.3} ms; checksum {sum:.3})", outputs.len(), (with_reads - idle) * 1e3, idle * 1e3);
 }
 
-/// `dbs [mortar] [free] [force] [bead_force=N/mm] [bead=mm] [roller_ratio=] [mu0=] [layers=] [h=] [cap=] [its=] [draw=] [predictor=]
+/// `dbs [mortar] [free] [force] [bead_force=N/mm] [bead=mm] [roller_ratio=] [mu0=] [eps_n=] [layers=] [h=] [cap=] [its=] [draw=] [predictor=]
 /// [bead_steps=] [no-guides] [condensed]` (`condensed`: the free rollers' turns solved locally in
 /// every Newton iteration, `LocalSolve::Always`): the report's draw bead run (6.35 mm of bead in 20 steps, 20 mm of
 /// draw in 200), by default with fixed rollers in displacement control; drawing and clamping
@@ -479,6 +479,9 @@ fn draw_bead(args: &[String]) {
             config.newton.max_step = Some(v).filter(|c| *c > 0.0);
         } else if let Some(v) = keyed(a, "mu0", "friction coefficient") {
             config.contact.friction.mu0 = v;
+        } else if let Some(v) = keyed::<f64>(a, "eps_n", "normal penalty, N/mm³ (the tangential one keeps its ratio)") {
+            config.contact.penalty_tangential *= v / config.contact.penalty_normal;
+            config.contact.penalty_normal = v;
         } else if let Some(v) = keyed(a, "layers", "n") {
             config.sheet_layers = v;
         } else if let Some(v) = keyed(a, "h", "element length, mm") {
