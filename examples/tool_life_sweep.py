@@ -44,8 +44,11 @@ def cases(bhf, mu0, mu_a1, k_over_h):
 
 
 def run_case(case, wear_limit, stop_time=1.05, fmu=FMU, load_program=LOAD_PROGRAM, max_strokes=4, per_simulated=40,
-             update_geometry=False):
-    """Strokes of one case on one die; returns its table row. Runs in a Dask worker or locally."""
+             update_geometry=False, threads=1):
+    """Strokes of one case on one die; returns its table row. Runs in a Dask worker or locally.
+
+    threads: the FMU's kernel threads (its `threads` parameter; 0 for all cores). One by default,
+    since each single-threaded worker runs one case; the answers do not depend on it."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 
@@ -59,11 +62,11 @@ def run_case(case, wear_limit, stop_time=1.05, fmu=FMU, load_program=LOAD_PROGRA
     wear_refs = [vr[n.replace("wear_station_s", "wear_depth")] for n in stations]
     slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="tool_life")
     slave.instantiate()
-    params = {"mu0": case["mu0"], "mu_a1": case["mu_a1"], "strokes_per_simulated_stroke": per_simulated}
+    params = {"mu0": case["mu0"], "mu_a1": case["mu_a1"], "strokes_per_simulated_stroke": per_simulated, "threads": threads}
     if case["k_over_h"] is not None:
         params["K_over_H"] = case["k_over_h"]
     for name, value in params.items():
-        (slave.setInteger if name == "strokes_per_simulated_stroke" else slave.setReal)([vr[name]], [value])
+        (slave.setInteger if name in ("strokes_per_simulated_stroke", "threads") else slave.setReal)([vr[name]], [value])
     slave.setBoolean([vr["update_tool_geometry"]], [update_geometry])
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wearsim cutting test" guid="{406d249e-115b-87b8-4e5d-5a079e8e5a37}" description="Report 3.4: a sheet sheared between a fixed die and a punch moving down, both rigid with sharp edges 0.05 mm apart, with mu(alpha) friction and Archard wear on both tools" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wearsim cutting test" guid="{f769b374-f1d8-3d46-eba4-d53f6f742537}" description="Report 3.4: a sheet sheared between a fixed die and a punch moving down, both rigid with sharp edges 0.05 mm apart, with mu(alpha) friction and Archard wear on both tools" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Cutting" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/Pa">
@@ -2022,6 +2022,9 @@
     </ScalarVariable>
     <ScalarVariable name="hold_down_pad" valueReference="664" description="no hold-down pad (the report), or the pad under the sheet&apos;s left part that blank_holder_force presses up: 0 (none), 1 (pad)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="threads" valueReference="665" description="threads of each step&apos;s element and contact kernels, 0 for all the cores the process may use; the answers are the same bit for bit for any number: set 1 where a study runs one FMU per core" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="256" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

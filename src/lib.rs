@@ -9,5 +9,6 @@ pub mod output;
 pub mod scenarios;
 pub mod contact;
 pub mod dual;
+pub mod parallel;
 pub mod cosim;
 pub mod press_line;

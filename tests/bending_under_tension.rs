@@ -231,3 +231,28 @@ fn mortar_meets_the_wrapped_strip_without_force_and_releases_its_interference_as
     but.run(|_, _, _| {}).expect("every increment converges");
     assert!(largest(&but) < 0.05 * initial, "{} mm left", largest(&but));
 }
+
+#[test]
+fn the_answers_do_not_depend_on_the_number_of_threads_bit_for_bit() {
+    // The element kernels and the mortar segments' kernels run over `newton.threads`, each into
+    // its own slot, and are summed in a fixed order (crate::parallel): the run must be the same
+    // to the last bit with 1, 2 and 3 threads. The default BUT (mortar, ~1000 elements, 450 die
+    // segments per evaluation) is above both thresholds for a thread of its own.
+    let run = |threads: usize| {
+        let mut c = BendingUnderTensionConfig { pull_distance: 1.0, pull_steps: 10, ..Default::default() };
+        assert_eq!(c.contact.discretization, ContactDiscretization::Mortar, "the default contact is what this test must cover");
+        c.newton.threads = threads;
+        let mut but = build(&c).expect("builds");
+        let mut iterations = 0;
+        but.run(|_, _, rec| iterations += rec.newton.iterations).expect("every increment converges");
+        let o = but.outputs();
+        let bits: Vec<u64> = [o.pulling_reaction, o.back_tension].into_iter().chain(o.die.iter().chain(&o.blank_holder).flat_map(|s| [s.wear_measure, s.t_n, s.t_t, s.slip])).map(f64::to_bits).collect();
+        (bits, iterations)
+    };
+    let one = run(1);
+    for threads in [2, 3] {
+        let other = run(threads);
+        assert_eq!(one.1, other.1, "Newton iterations with {threads} threads");
+        assert!(one.0 == other.0, "outputs with {threads} threads differ from one thread's");
+    }
+}

@@ -233,3 +233,21 @@ fn outputs_are_those_of_the_current_model_after_a_step_a_restored_state_and_a_fa
     let fresh = BendingUnderTensionFmu::new(&resource(RESOURCE_FILE)).unwrap();
     assert_eq!(all_outputs(&fresh), all_outputs(&fmu), "reset: the outputs of a fresh instance");
 }
+
+#[test]
+fn threads_parameter_changes_no_output_bit_and_refuses_what_is_not_a_thread_count() {
+    // The `threads` parameter reaches the solver's kernels (crate::parallel); every output after
+    // the load program is the same to the last bit with 1 and 2 threads as with the default
+    // (0: all cores). Negative, fractional and absurd counts are refused at set time.
+    let default = all_outputs(&loaded());
+    for threads in [1.0, 2.0] {
+        let fmu = loaded_with(&[("threads", threads)]);
+        assert_eq!(fmu.get(vr(&fmu, "threads")), threads);
+        assert!(all_outputs(&fmu) == default, "outputs with threads = {threads} differ from the default's");
+    }
+    let mut fresh = BendingUnderTensionFmu::new(&resource(RESOURCE_FILE)).unwrap();
+    let k = vr(&fresh, "threads");
+    for bad in [-1.0, 1.5, 1e6, f64::NAN] {
+        assert!(fresh.set(k, bad).is_err(), "threads = {bad} was accepted");
+    }
+}

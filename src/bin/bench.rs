@@ -160,7 +160,7 @@ fn print_mortar_counts(model: &wearsim::model::Model) {
     }
 }
 
-/// `but-mesh [nts|mortar] [chords] [noframe] [penalty=X] [layers=N] [corner=N] [die=N] [chorddie] [bh=NX] [pressure] [cap=MM] [pull=MM] [predictor=committed|extrapolated] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
+/// `but-mesh [nts|mortar] [chords] [noframe] [penalty=X] [layers=N] [corner=N] [die=N] [chorddie] [bh=NX] [pressure] [cap=MM] [pull=MM] [predictor=committed|extrapolated] [threads=N] [1,2,4]`: the report's BUT run (30 mm in 300 steps) at each mesh
 /// refinement; F2, the die wear profile's peak, place, total and roughness, the L1 distance
 /// between refinements, the cost. Writes docs/figures/but_die_wear_<contact>_r<refinement>.csv
 /// and the plots of every refinement on file, but_die_wear_<contact>{,_corner}.png.
@@ -184,9 +184,12 @@ fn but_mesh(args: &[String]) {
     let mut chord_die = false;
     let mut pull: Option<f64> = None;
     let mut cap: Option<f64> = None;
+    let mut threads: Option<usize> = None;
     for a in args {
         if let Some(v) = keyed(a, "cap", "largest Newton step, mm; 0: none") {
             cap = Some(v);
+        } else if let Some(v) = keyed(a, "threads", "kernel threads, 0: all cores") {
+            threads = Some(v);
         } else if let Some(v) = keyed(a, "pull", "mm") {
             pull = Some(v);
         } else if let Some(v) = keyed(a, "penalty", "N/mm³") {
@@ -228,6 +231,10 @@ fn but_mesh(args: &[String]) {
     base.die_master_smoothing = !chords;
     base.sliding_frame = !noframe;
     base.die_exact_surface = !chord_die;
+    // The answers do not depend on the threads (crate::parallel): the same files.
+    if let Some(n) = threads {
+        base.newton.threads = n;
+    }
     let name = if chord_die { format!("{name}_chorddie") } else { name.to_string() };
     let name = if noframe { format!("{name}_noframe") } else { name.to_string() };
     let name = match predictor {
@@ -454,7 +461,7 @@ fn output_sweep() {
     println!("  DrawBead, {} outputs read after each step: {:8.3} ms per sweep (step with no change {:.3} ms; checksum {sum:.3})", outputs.len(), (with_reads - idle) * 1e3, idle * 1e3);
 }
 
-/// `dbs [mortar] [free] [force] [bead_force=N/mm] [bead=mm] [roller_ratio=] [mu0=] [eps_n=] [layers=] [h=] [cap=] [its=] [draw=] [predictor=]
+/// `dbs [mortar] [free] [force] [bead_force=N/mm] [bead=mm] [roller_ratio=] [mu0=] [eps_n=] [layers=] [h=] [cap=] [its=] [draw=] [predictor=] [threads=]
 /// [bead_steps=] [no-guides] [condensed]` (`condensed`: the free rollers' turns solved locally in
 /// every Newton iteration, `LocalSolve::Always`): the report's draw bead run (6.35 mm of bead in 20 steps, 20 mm of
 /// draw in 200), by default with fixed rollers in displacement control; drawing and clamping
@@ -496,6 +503,8 @@ fn draw_bead(args: &[String]) {
             config.bead_force = v;
         } else if let Some(v) = keyed(a, "its", "Newton iterations") {
             config.newton.max_iterations = v;
+        } else if let Some(v) = keyed(a, "threads", "kernel threads, 0: all cores") {
+            config.newton.threads = v;
         } else if let Some(v) = keyed::<f64>(a, "draw", "mm") {
             config.draw_distance = v;
             config.draw_steps = (v / 0.1).round().max(1.0) as usize;
@@ -685,7 +694,7 @@ fn debug_failed_increment(dbs: &mut wearsim::scenarios::draw_bead::DrawBead, sta
 }
 
 /// `cutting [layers=n] [h=mm] [zone=mm] [coarse=n] [he=mm] [ezone=mm] [radius=mm] [eps_n=N/mm³] [cap=mm]
-/// [steps=n] [travel=mm] [seg=mm] [edge=n] [face=n] [flank=n] [mortar] [predictor=committed|extrapolated] [pad=N/mm]`: the report's cutting test (§3.4) with the defaults of
+/// [steps=n] [travel=mm] [seg=mm] [edge=n] [face=n] [flank=n] [mortar] [predictor=committed|extrapolated] [pad=N/mm] [threads=n]`: the report's cutting test (§3.4) with the defaults of
 /// resources/cutting.json: wall time, increments, Newton iterations, punch force at a quarter,
 /// half, three quarters and the end of the travel against the shear estimate k·(t − travel),
 /// k = sigma_y(eps_p)/sqrt 3 at the mean eps_p of the Gauss points between the two edges, the
@@ -715,6 +724,8 @@ fn cutting(args: &[String]) {
             config.newton.max_step = Some(v).filter(|c| *c > 0.0);
         } else if let Some(v) = keyed(a, "steps", "n") {
             config.steps = v;
+        } else if let Some(v) = keyed(a, "threads", "kernel threads, 0: all cores") {
+            config.newton.threads = v;
         } else if let Some(v) = keyed(a, "travel", "mm") {
             config.punch_travel = v;
         } else if let Some(v) = keyed(a, "seg", "tool edge segment, mm") {

@@ -85,6 +85,58 @@ pub struct MortarScratch {
     nodes: Vec<NodeRef>,
     dense_gap: Vec<f64>,
     dense_slip: Vec<f64>,
+    /// Pass 2's segments with an active slave node, and their derivatives.
+    jobs: Vec<SegmentJob>,
+    derivatives: Vec<Option<SegmentDerivatives>>,
+}
+
+/// Fewest mortar segments worth a thread of their own (each 20 µs or more with the Hessian).
+const SEGMENTS_PER_THREAD: usize = 8;
+
+/// Which coordinates of a mortar segment are seeded (`segment_derivatives`).
+#[derive(Clone, Copy, Debug)]
+enum Seeding {
+    AllButA,
+    AllSmoothButA,
+    Master,
+    SmoothMaster,
+    Slave,
+    All,
+    AllSmooth,
+}
+
+/// One mortar segment of pass 2, gathered: what its derivatives need and where they go.
+#[derive(Clone, Debug)]
+struct SegmentJob {
+    /// Its slave segment's nodes a, b (slave indices).
+    ends: [usize; 2],
+    nodes: SegmentNodes,
+    topology: Topology,
+    x: [f64; MORTAR_COORDS],
+    u: [f64; MORTAR_COORDS],
+    un: [f64; MORTAR_COORDS],
+    /// [t_N,a, t_N,b, −t_T,a, −t_T,b].
+    weights: [f64; 4],
+    seeding: Seeding,
+}
+
+impl SegmentJob {
+    fn derivatives(&self, hessian: bool) -> Option<SegmentDerivatives> {
+        let Self { x, u, un, weights, .. } = self;
+        let t = &self.topology;
+        // A side without dofs is one rigid tool (slave or master surface): its resultant goes
+        // on its first slot.
+        let (slave_rigid, master_rigid) = (Some(SLOT_A), Some(4));
+        match self.seeding {
+            Seeding::AllButA => segment_derivatives::<10, 55>(ALL_BUT_A, Some(SLOT_A), x, u, un, t, *weights, hessian),
+            Seeding::AllSmoothButA => segment_derivatives::<14, 105>(ALL_SMOOTH_BUT_A, Some(SLOT_A), x, u, un, t, *weights, hessian),
+            Seeding::Master => segment_derivatives::<4, 10>(MASTER_FREE, slave_rigid, x, u, un, t, *weights, hessian),
+            Seeding::SmoothMaster => segment_derivatives::<8, 36>(SMOOTH_MASTER_FREE, slave_rigid, x, u, un, t, *weights, hessian),
+            Seeding::Slave => segment_derivatives::<8, 36>(SLAVE_FREE, master_rigid, x, u, un, t, *weights, hessian),
+            Seeding::All => segment_derivatives::<12, 78>(ALL_FREE, None, x, u, un, t, *weights, hessian),
+            Seeding::AllSmooth => segment_derivatives::<16, 136>(ALL_SMOOTH_FREE, None, x, u, un, t, *weights, hessian),
+        }
+    }
 }
 
 impl MortarScratch {
@@ -108,6 +160,7 @@ impl MortarScratch {
 
 /// Value gradients of [g̃_a, g̃_b, s̃_a, s̃_b] and the Hessian of φ = Σ λ_j·g̃_j + μ_j·s̃_j of one
 /// mortar segment, in its 16 coordinates.
+#[derive(Clone, Debug)]
 struct SegmentDerivatives {
     grad: [[f64; MORTAR_COORDS]; 4],
     hessian: [[f64; MORTAR_COORDS]; MORTAR_COORDS],
@@ -295,7 +348,7 @@ impl ContactPair {
         Ok(gaps)
     }
 
-    pub(super) fn evaluate_mortar(&mut self, at: &impl Fn(NodeRef) -> NodeKinematics, with_tangent: bool, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
+    pub(super) fn evaluate_mortar(&mut self, at: &impl Fn(NodeRef) -> NodeKinematics, with_tangent: bool, threads: usize, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
         if self.slave_segments.is_empty() && !self.slaves.is_empty() {
             return Err(FrictionError::InvalidParameter(format!("contact pair '{}': mortar contact needs the slave surface's segments", self.name)));
         }
@@ -350,7 +403,10 @@ impl ContactPair {
             self.trial[j] = st;
         }
 
-        // Pass 2: forces and the Hessian part of the tangent per mortar segment.
+        // Pass 2: forces and the Hessian part of the tangent per mortar segment. The segments'
+        // kernels (20 to 26 µs each with the Hessian, most of a BUT evaluation) run over the
+        // threads, each into its own slot; their sums below go in pair order, as one thread's.
+        s.jobs.clear();
         for pi in 0..s.pairs.len() {
             let (k, m) = s.pairs[pi];
             let [a, b] = self.slave_segments[k];
@@ -358,14 +414,8 @@ impl ContactPair {
                 continue;
             }
             let (nodes, topology) = self.segment_nodes(k, m);
-            let [x, u, un] = gather(&nodes);
-            let weights = [s.t_n[a], s.t_n[b], -s.t_t[a], -s.t_t[b]];
             let slave_free = nodes[..4].iter().any(|n| matches!(n, NodeRef::Mesh(_)));
             let master_free = nodes[4..].iter().any(|n| matches!(n, NodeRef::Mesh(_)));
-            let t = &topology;
-            // A side without dofs is one rigid tool (slave or master surface): its resultant
-            // goes on its first slot.
-            let (slave_rigid, master_rigid) = (Some(SLOT_A), Some(4));
             // A tool that turns needs its own nodes' derivatives (a rotation is not a
             // translation): all coordinates seeded. One that translates under force control gets
             // them from the translation invariance, on its slot, as a fixed tool (a pressed
@@ -373,22 +423,32 @@ impl ContactPair {
             // two deformable bodies (the BUT blank holder on the strip) slave node a's do.
             let turns = self.rigid_derivatives;
             let (slave_free, master_free) = if turns { (true, true) } else { (slave_free, master_free) };
-            let d = match (slave_free, master_free, topology.smooth_master) {
+            let seeding = match (slave_free, master_free, topology.smooth_master) {
                 (false, false, _) => continue,
-                (true, true, false) if !turns => segment_derivatives::<10, 55>(ALL_BUT_A, Some(SLOT_A), &x, &u, &un, t, weights, with_tangent),
-                (true, true, true) if !turns => segment_derivatives::<14, 105>(ALL_SMOOTH_BUT_A, Some(SLOT_A), &x, &u, &un, t, weights, with_tangent),
-                (false, true, false) => segment_derivatives::<4, 10>(MASTER_FREE, slave_rigid, &x, &u, &un, t, weights, with_tangent),
-                (false, true, true) => segment_derivatives::<8, 36>(SMOOTH_MASTER_FREE, slave_rigid, &x, &u, &un, t, weights, with_tangent),
-                (true, false, _) => segment_derivatives::<8, 36>(SLAVE_FREE, master_rigid, &x, &u, &un, t, weights, with_tangent),
-                (true, true, false) => segment_derivatives::<12, 78>(ALL_FREE, None, &x, &u, &un, t, weights, with_tangent),
-                (true, true, true) => segment_derivatives::<16, 136>(ALL_SMOOTH_FREE, None, &x, &u, &un, t, weights, with_tangent),
+                (true, true, false) if !turns => Seeding::AllButA,
+                (true, true, true) if !turns => Seeding::AllSmoothButA,
+                (false, true, false) => Seeding::Master,
+                (false, true, true) => Seeding::SmoothMaster,
+                (true, false, _) => Seeding::Slave,
+                (true, true, false) => Seeding::All,
+                (true, true, true) => Seeding::AllSmooth,
             };
-            if with_tangent {
-                s.counts.hessians += 1;
-            } else {
-                s.counts.gradients += 1;
-            }
-            let Some(d) = d else { continue };
+            let [x, u, un] = gather(&nodes);
+            let weights = [s.t_n[a], s.t_n[b], -s.t_t[a], -s.t_t[b]];
+            s.jobs.push(SegmentJob { ends: [a, b], nodes, topology, x, u, un, weights, seeding });
+        }
+        if with_tangent {
+            s.counts.hessians += s.jobs.len();
+        } else {
+            s.counts.gradients += s.jobs.len();
+        }
+        let (jobs, derivatives) = (&s.jobs, &mut s.derivatives);
+        derivatives.clear();
+        derivatives.resize_with(jobs.len(), || None);
+        crate::parallel::for_each_slot(threads, SEGMENTS_PER_THREAD, derivatives, |i, slot| *slot = jobs[i].derivatives(with_tangent));
+        for ji in 0..s.jobs.len() {
+            let SegmentJob { ends: [a, b], nodes, weights, .. } = s.jobs[ji];
+            let Some(d) = s.derivatives[ji].take() else { continue };
             let c = out.push(&nodes);
             for i in 0..MORTAR_COORDS {
                 c.forces[i] = (0..4).map(|q| weights[q] * d.grad[q][i]).sum();
@@ -508,7 +568,7 @@ mod tests {
                 NodeRef::Rigid { .. } => unreachable!(),
             };
             let mut out = ContactBuffer::default();
-            pair.evaluate(at, tangent, &mut out).unwrap();
+            pair.evaluate(at, tangent, 1, &mut out).unwrap();
             let mut f = vec![0.0; 2 * n_nodes];
             let mut k = vec![0.0; 4 * n_nodes * n_nodes];
             for c in out.iter() {
@@ -600,7 +660,7 @@ mod tests {
                 };
                 for tangent in [true, false] {
                     let mut out = ContactBuffer::default();
-                    pair.evaluate(at, tangent, &mut out).unwrap();
+                    pair.evaluate(at, tangent, 1, &mut out).unwrap();
                     let mut f = Vector2::zeros();
                     for c in out.iter() {
                         for (k, n) in c.nodes.iter().enumerate() {
@@ -698,7 +758,7 @@ mod tests {
             NodeRef::Rigid { .. } => unreachable!(),
         };
         let mut out = ContactBuffer::default();
-        pair.evaluate(at, false, &mut out).unwrap();
+        pair.evaluate(at, false, 1, &mut out).unwrap();
         let mut fx = 0.0;
         for c in out.iter() {
             for k in 0..c.coordinates() {
@@ -762,7 +822,7 @@ mod tests {
         let edges: Vec<[NodeRef; 2]> = (0..ns).map(|k| [NodeRef::Rigid { tool: 0, node: k }, NodeRef::Rigid { tool: 0, node: k + 1 }]).collect();
         let mut pair = ContactPair::new("die", slaves, master, params, position).unwrap().with_slave_surface(&edges).unwrap().with_exact_slave_normals(normals).unwrap();
         let at = |n: NodeRef| (position(n), Vector2::zeros(), Vector2::zeros());
-        pair.evaluate(at, false, &mut ContactBuffer::default()).unwrap();
+        pair.evaluate(at, false, 1, &mut ContactBuffer::default()).unwrap();
         let mut gap = vec![0.0; ns + 1];
         let mut overlapping = 0;
         for k in 0..ns {

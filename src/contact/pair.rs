@@ -395,12 +395,13 @@ impl ContactPair {
 
     /// Contact forces for nodes at reference position + displacement, `(X, u, u_committed) =
     /// at(node)`, appended to `out`; the trial history is updated. Returns the round-off noise
-    /// of the forces.
-    pub fn evaluate(&mut self, at: impl Fn(NodeRef) -> NodeKinematics, with_tangent: bool, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
+    /// of the forces. `threads` share the mortar segments' kernels (the answers do not depend on
+    /// it).
+    pub fn evaluate(&mut self, at: impl Fn(NodeRef) -> NodeKinematics, with_tangent: bool, threads: usize, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
         self.rebuild_search(&at);
         match self.params.discretization {
             ContactDiscretization::NodeToSegment => self.evaluate_node_to_segment(&at, with_tangent, out),
-            ContactDiscretization::Mortar => self.evaluate_mortar(&at, with_tangent, out),
+            ContactDiscretization::Mortar => self.evaluate_mortar(&at, with_tangent, threads, out),
         }
     }
 
@@ -529,7 +530,7 @@ mod tests {
             NodeRef::Rigid { .. } => (Vector2::zeros(), Vector2::zeros(), Vector2::zeros()),
             NodeRef::Mesh(_) => (slave, Vector2::zeros(), Vector2::zeros()),
         };
-        p.evaluate(at, false, &mut out).unwrap();
+        p.evaluate(at, false, 1, &mut out).unwrap();
         out.len()
     }
 
@@ -578,7 +579,7 @@ mod coupling_window_tests {
                 NodeRef::Mesh(i) => (strip[i], Vector2::zeros(), Vector2::zeros()),
             };
             let mut out = ContactBuffer::default();
-            pair.evaluate(at, true, &mut out).unwrap();
+            pair.evaluate(at, true, 1, &mut out).unwrap();
             for c in out.iter() {
                 let mesh: Vec<NodeRef> = c.nodes.iter().copied().filter(|n| matches!(n, NodeRef::Mesh(_))).collect();
                 assert!(windows.iter().any(|w| mesh.iter().all(|n| w.contains(n))), "{discretization:?}, slide {}: {mesh:?} in no window", slide.x);

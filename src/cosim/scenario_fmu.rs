@@ -176,6 +176,7 @@ pub enum Param {
     MaxTravelIncrement,
     MaxIncrementsPerStep,
     NewtonTolerance,
+    Threads,
     ContactDiscretization,
     /// The rig's switch k (`FmuScenario::SWITCHES`).
     Switch(usize),
@@ -225,6 +226,10 @@ pub struct Parameters {
     pub max_travel_increment: f64,
     pub max_increments_per_step: i32,
     pub newton_tolerance: f64,
+    /// Threads of each evaluation's kernels, 0 for as many as the process may run
+    /// (`NewtonSettings::threads`). States of older versions have none.
+    #[serde(default)]
+    pub threads: i32,
     /// 0 node-to-segment, 1 mortar (`ContactDiscretization::code`).
     #[serde(default)]
     pub contact_discretization: i32,
@@ -238,6 +243,9 @@ pub struct Parameters {
     #[serde(default)]
     pub update_tool_geometry: i32,
 }
+
+/// Most threads the `threads` parameter may ask for.
+const MAX_THREADS: usize = 256;
 
 fn one() -> i32 {
     1
@@ -253,6 +261,7 @@ impl Parameters {
         };
         let (young, poisson) = (S::material(&mut c).young, S::material(&mut c).poisson);
         let newton_tolerance = S::newton(&mut c).residual_tolerance;
+        let threads = S::newton(&mut c).threads.min(MAX_THREADS) as i32;
         let contact = S::contact(&mut c);
         let f = &contact.friction;
         // alpha: N/mm -> N/m (x1e3) for omega = 1, mm -> m (x1e3) for omega = 0, so a_k scales by 1e-3k.
@@ -275,6 +284,7 @@ impl Parameters {
             max_travel_increment: S::MAX_TRAVEL_INCREMENT,
             max_increments_per_step: 10_000,
             newton_tolerance,
+            threads,
             contact_discretization: contact.discretization.code(),
             switches: (0..S::SWITCHES.len()).map(|k| S::switch(&c, k) as i32).collect(),
             strokes_per_simulated_stroke: 1,
@@ -300,6 +310,7 @@ impl Parameters {
         m.poisson = self.poisson;
         m.hardening = Hardening::PowerLaw { k: self.hardening_k * 1e-6, eps0: self.hardening_eps0, n: self.hardening_n };
         S::newton(&mut c).residual_tolerance = self.newton_tolerance;
+        S::newton(&mut c).threads = self.threads as usize;
         for (k, v) in self.switches.iter().enumerate() {
             S::set_switch(&mut c, k, *v as usize);
         }
@@ -329,6 +340,7 @@ impl Parameters {
             }
             Param::MaxIncrementsPerStep => self.max_increments_per_step = if v.fract() == 0.0 && v >= 1.0 && v <= i32::MAX as f64 { v as i32 } else { return Err(format!("max_increments_per_step must be an integer >= 1 (got {v})")) },
             Param::NewtonTolerance => self.newton_tolerance = if v.is_finite() && v > 0.0 && v < 0.1 { v } else { return Err(format!("newton_tolerance must lie in (0, 0.1) (got {v})")) },
+            Param::Threads => self.threads = if v.fract() == 0.0 && v >= 0.0 && v <= MAX_THREADS as f64 { v as i32 } else { return Err(format!("threads must be an integer in [0, {MAX_THREADS}] (got {v})")) },
             Param::ContactDiscretization => self.contact_discretization = if v == 0.0 || v == 1.0 { v as i32 } else { return Err(format!("contact_discretization must be 0 (node-to-segment) or 1 (mortar) (got {v})")) },
             Param::Switch(k) => {
                 let d = &S::SWITCHES[k];
@@ -364,6 +376,7 @@ impl Parameters {
             Param::MaxTravelIncrement => self.max_travel_increment,
             Param::MaxIncrementsPerStep => self.max_increments_per_step as f64,
             Param::NewtonTolerance => self.newton_tolerance,
+            Param::Threads => self.threads as f64,
             Param::ContactDiscretization => self.contact_discretization as f64,
             Param::Switch(k) => self.switches[k] as f64,
             Param::StrokesPerSimulatedStroke => self.strokes_per_simulated_stroke as f64,
@@ -433,6 +446,8 @@ pub fn variables<S: FmuScenario>(base: &S::Config, defaults: &Parameters, wear_s
             t.push(decl(&format!("wear_depth_last_stroke[{}]", k + 1), Real, Output, Discrete, None, Some("m"), Some("mm"), "wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)", Binding::LastStrokeWear(k)));
         }
     }
+    // Last, so that adding it moved no earlier value reference.
+    t.push(integer("threads", p.threads as f64, 0.0, Some(MAX_THREADS as f64), "threads of each step's element and contact kernels, 0 for all the cores the process may use; the answers are the same bit for bit for any number: set 1 where a study runs one FMU per core", Param::Threads));
     t
 }
 

@@ -80,6 +80,9 @@ const FREE_COORDINATE_STIFFNESS: f64 = 1e-9;
 /// contact coupling ahead of the sliding when it first appears (`Model::reservations`).
 const COUPLING_REACH: isize = 2;
 
+/// Fewest elements worth a thread of their own: one costs 1 to 3 µs, a thread tens to start.
+const ELEMENTS_PER_THREAD: usize = 128;
+
 /// Buffers of `Model::append_free_coordinates`, reused from one contribution to the next.
 #[derive(Clone, Debug, Default)]
 struct FreeCoordinateScratch {
@@ -150,6 +153,12 @@ pub struct Model {
     prescribed: Vec<f64>,
     trial_history: Vec<[PlasticState; 4]>,
     trial_points: Vec<[PointResult; 4]>,
+    /// Each element's output of the last evaluation, computed over `threads` and summed in
+    /// element order (not part of the state).
+    element_outputs: Vec<Option<Result<crate::fe::solid::SolidElementOutput, crate::material::MaterialError>>>,
+    /// Threads of the element and contact kernels (`NewtonSettings::threads`, resolved); the
+    /// answers do not depend on it.
+    threads: usize,
     trial_residual: Vec<f64>,
     trial_tool_forces: Vec<Vector2<f64>>,
     trial_max_penetration: f64,
@@ -234,6 +243,8 @@ impl Model {
             constraint_stiffness: material.young,
             trial_history: committed.history.clone(),
             trial_points: vec![[PointResult::default(); 4]; n_el],
+            element_outputs: Vec::new(),
+            threads: 1,
             trial_residual: vec![0.0; 2 * n_nodes],
             committed,
             mesh,
@@ -666,10 +677,23 @@ impl NonlinearProblem for Model {
             self.tangent_values.iter_mut().for_each(|v| *v = 0.0);
         }
         let mut internal_sq = 0.0;
-        for e in 0..self.mesh.elements.len() {
+        // The elements' kernels over the threads, each into its own slot; then summed in
+        // element order, as one thread would.
+        let mut outputs = std::mem::take(&mut self.element_outputs);
+        outputs.clear();
+        outputs.resize_with(self.mesh.elements.len(), || None);
+        crate::parallel::for_each_slot(self.threads, ELEMENTS_PER_THREAD, &mut outputs, |e, slot| {
             let u = self.element_displacement(e);
-            let out = solid_q4(self.formulation, &self.material, &self.geometry[e], &u, &self.committed.history[e], with_tangent)
-                .map_err(|source| ProblemError::Element { element: e, source })?;
+            *slot = Some(solid_q4(self.formulation, &self.material, &self.geometry[e], &u, &self.committed.history[e], with_tangent));
+        });
+        for e in 0..self.mesh.elements.len() {
+            let out = match outputs[e].take().expect("every element evaluated") {
+                Ok(out) => out,
+                Err(source) => {
+                    self.element_outputs = outputs;
+                    return Err(ProblemError::Element { element: e, source });
+                }
+            };
             for (a, n) in self.mesh.elements[e].iter().enumerate() {
                 self.trial_residual[2 * n] += out.residual[2 * a];
                 self.trial_residual[2 * n + 1] += out.residual[2 * a + 1];
@@ -682,6 +706,7 @@ impl NonlinearProblem for Model {
             self.trial_history[e] = out.points.map(|p| p.state);
             self.trial_points[e] = out.points.map(|p| PointResult { cauchy: p.cauchy, von_mises: crate::material::j2::von_mises(&p.cauchy), eps_p: p.state.eps_p });
         }
+        self.element_outputs = outputs;
 
         let t = self.trial_time;
         let mut external_sq = 0.0;
@@ -790,6 +815,10 @@ impl NonlinearProblem for Model {
 
     fn locally_solved(&self) -> &[usize] {
         &self.rotation_dofs
+    }
+
+    fn set_threads(&mut self, threads: usize) {
+        self.threads = threads.max(1);
     }
 }
 
@@ -901,7 +930,7 @@ impl Model {
         let mut result = Ok(());
         self.contact_pair_ends.clear();
         for pair in contacts.iter_mut() {
-            match pair.evaluate(|n| self.trial_position(n), with_tangent, &mut buffer) {
+            match pair.evaluate(|n| self.trial_position(n), with_tangent, self.threads, &mut buffer) {
                 Ok(n) => noise_sq += n * n,
                 Err(e) => {
                     result = Err(ProblemError::Other(format!("contact pair '{}': {e}", pair.name)));

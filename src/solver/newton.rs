@@ -32,6 +32,11 @@ pub struct NewtonSettings {
     pub predictor: Predictor,
     /// When the problem's own rows are solved locally (`LocalSolve`).
     pub local_solve: LocalSolve,
+    /// Threads of each evaluation's element and contact kernels (0: as many as the process may
+    /// run at once). The answers are the same bit for bit for any number
+    /// (`crate::parallel`); set 1 where other work shares the cores (one FMU per core in a
+    /// study's workers).
+    pub threads: usize,
 }
 
 /// When Newton lets the problem solve its own rows (`NonlinearProblem::solve_local`: the free
@@ -76,6 +81,7 @@ impl Default for NewtonSettings {
             max_step: None,
             predictor: Predictor::Committed,
             local_solve: LocalSolve::OnFailure,
+            threads: 0,
         }
     }
 }
@@ -197,6 +203,7 @@ impl NewtonSolver {
     /// problem's last evaluation was at it; on failure `x` is unspecified.
     pub fn solve<P: NonlinearProblem + ?Sized>(&mut self, p: &mut P, x: &mut Vec<f64>) -> Result<NewtonReport, SolverError> {
         self.settings.validate().map_err(SolverError::Settings)?;
+        p.set_threads(crate::parallel::resolve(self.settings.threads));
         let local = !p.locally_solved().is_empty();
         self.condensing = local && self.settings.local_solve == LocalSolve::Always;
         if !local || self.condensing {

@@ -60,6 +60,8 @@ pub trait NonlinearProblem {
     fn locally_solved(&self) -> &[usize] {
         &[]
     }
+    /// The threads its evaluations may use (`NewtonSettings::threads`); the default uses one.
+    fn set_threads(&mut self, _threads: usize) {}
 }
 
 /// out = x + step·dx, the default of `NonlinearProblem::step_to`.

@@ -124,7 +124,7 @@ impl Model {
                 continue;
             }
             buffer.clear();
-            if let Err(e) = pair.evaluate(|n| self.trial_position(n), true, &mut buffer) {
+            if let Err(e) = pair.evaluate(|n| self.trial_position(n), true, self.threads, &mut buffer) {
                 result = Err(ProblemError::Other(format!("contact pair '{}': {e}", pair.name)));
                 break;
             }
