@@ -67,7 +67,8 @@ pub struct MortarScratch {
     pub counts: MortarCounts,
     /// (slave segment, master segment) pairs that overlap in the last evaluation.
     pairs: Vec<(usize, usize)>,
-    candidates: Vec<usize>,
+    /// Pass 1's finds, one slot per slave segment.
+    overlaps: Vec<SlaveSegmentOverlaps>,
     gap: Vec<f64>,
     slip: Vec<f64>,
     overlap: Vec<f64>,
@@ -89,6 +90,30 @@ pub struct MortarScratch {
     jobs: Vec<SegmentJob>,
     derivatives: Vec<Option<SegmentDerivatives>>,
 }
+
+/// Pass 1's finds for one slave segment: the master segments the grid offered (after the box
+/// test) and the integrals of those it overlaps within the search radius.
+#[derive(Clone, Debug, Default)]
+struct SlaveSegmentOverlaps {
+    candidates: Vec<usize>,
+    hits: Vec<OverlapIntegrals>,
+}
+
+/// One overlapping (slave, master) segment pair of pass 1, in plain numbers.
+#[derive(Clone, Copy, Debug)]
+struct OverlapIntegrals {
+    master: usize,
+    gap: [f64; 2],
+    slip: [f64; 2],
+    overlap: [f64; 2],
+    tangent: [[f64; 2]; 2],
+    /// Largest coordinate difference or displacement of the segment pair [mm] (round-off).
+    scale: f64,
+}
+
+/// Fewest slave segments worth a thread of their own in pass 1 (a few µs each: some candidates
+/// of 0.6 µs).
+const SLAVE_SEGMENTS_PER_THREAD: usize = 32;
 
 /// Fewest mortar segments worth a thread of their own (each 20 µs or more with the Hessian).
 const SEGMENTS_PER_THREAD: usize = 8;
@@ -279,76 +304,90 @@ impl ContactPair {
 
     /// Pass 1 of a mortar evaluation: each slave node's weighted gap, slip and overlap, summed
     /// over the mortar segments of its support (plain f64), and the segment pairs that touch.
-    fn mortar_integrals(&self, at: &impl Fn(NodeRef) -> NodeKinematics, s: &mut MortarScratch) {
-        let gather = |nodes: &SegmentNodes| gather_coordinates(at, nodes);
-        let radius = self.params.search_radius;
-        for k in 0..self.slave_segments.len() {
+    /// The slave segments' overlaps are found over `threads`, each into its own slot, and summed
+    /// in slave segment order, as one thread would.
+    fn mortar_integrals(&self, at: &(impl Fn(NodeRef) -> NodeKinematics + Sync), threads: usize, s: &mut MortarScratch) {
+        let mut found = std::mem::take(&mut s.overlaps);
+        found.resize_with(self.slave_segments.len(), SlaveSegmentOverlaps::default);
+        crate::parallel::for_each_slot(threads, SLAVE_SEGMENTS_PER_THREAD, &mut found, |k, slot| self.slave_segment_overlaps(at, k, slot));
+        for (k, f) in found.iter().enumerate() {
             let [a, b] = self.slave_segments[k];
-            let pos = |j: usize| {
-                let (x, u, _) = at(self.slaves[j].node);
-                x + u
-            };
-            let (xa, xb) = (pos(a), pos(b));
-            self.grid.candidates(&xa.inf(&xb), &xa.sup(&xb), &mut s.candidates);
-            // The grid's cells hold every master segment of a few element lengths around: those
-            // whose curve lies farther than the search radius from this slave segment's in x or
-            // y are dropped before their integrals. Their gap is the distance along the ray
-            // (|g| = |x_m − x_s|), of one sign over the overlap (a sign change would be a point in
-            // common), so the radius test below drops them too; except an "overlap" met through a
-            // Hermite master curve extrapolated far beyond its ends, which the test below can
-            // pass (a gap of 0.45 mm from a segment 5 mm away, in this file's tests): the box
-            // keeps that out by distance, the grid only by its cell size. Each curve's box is its chord's
-            // grown by the chord's length: that holds a Hermite curve's bulge (at most 0.6 of the
-            // chord: |h10|, |h11| <= 4/27, tangents at most 2 apart) and a master point met a
-            // little beyond the segment's end (a free end's extension, rays of a curved normal
-            // field).
-            let slave_margin = (xb - xa).norm();
-            let (lo, hi) = (xa.inf(&xb).add_scalar(-slave_margin), xa.sup(&xb).add_scalar(slave_margin));
-            s.candidates.retain(|m| {
-                let [c, d] = self.ends[*m];
-                let margin = radius + (d - c).norm();
-                let (mlo, mhi) = (c.inf(&d).add_scalar(-margin), c.sup(&d).add_scalar(margin));
-                mlo.x <= hi.x && lo.x <= mhi.x && mlo.y <= hi.y && lo.y <= mhi.y
-            });
-            s.counts.candidates += s.candidates.len();
-            for ci in 0..s.candidates.len() {
-                let m = s.candidates[ci];
-                let (nodes, topology) = self.segment_nodes(k, m);
-                let [x, u, un] = gather(&nodes);
-                let Some(r) = mortar_segment::<f64>(&x, &u, &un, &topology) else { continue };
-                let length = r.overlap[0] + r.overlap[1];
-                // Facing surface farther than the search radius: not this contact.
-                if length > 0.0 && ((r.gap[0] + r.gap[1]) / length).abs() > radius {
-                    continue;
-                }
-                let scale = (0..MORTAR_COORDS).map(|i| u[i].abs().max((x[i] - x[2 * SLOT_A + i % 2]).abs())).fold(0.0, f64::max);
+            s.counts.candidates += f.candidates.len();
+            for hit in &f.hits {
                 for (q, j) in [a, b].into_iter().enumerate() {
-                    s.gap[j] += r.gap[q];
-                    s.slip[j] += r.slip[q];
-                    s.overlap[j] += r.overlap[q];
-                    s.tangent[j] = r.tangent[q];
-                    s.scale[j] = s.scale[j].max(scale);
+                    s.gap[j] += hit.gap[q];
+                    s.slip[j] += hit.slip[q];
+                    s.overlap[j] += hit.overlap[q];
+                    s.tangent[j] = hit.tangent[q];
+                    s.scale[j] = s.scale[j].max(hit.scale);
                 }
-                s.pairs.push((k, m));
+                s.pairs.push((k, hit.master));
             }
+        }
+        s.overlaps = found;
+    }
+
+    /// The master segments that slave segment k overlaps within the search radius, and their
+    /// integrals (pass 1, for one slave segment).
+    fn slave_segment_overlaps(&self, at: &impl Fn(NodeRef) -> NodeKinematics, k: usize, out: &mut SlaveSegmentOverlaps) {
+        let radius = self.params.search_radius;
+        let [a, b] = self.slave_segments[k];
+        let pos = |j: usize| {
+            let (x, u, _) = at(self.slaves[j].node);
+            x + u
+        };
+        let (xa, xb) = (pos(a), pos(b));
+        self.grid.candidates(&xa.inf(&xb), &xa.sup(&xb), &mut out.candidates);
+        // The grid's cells hold every master segment of a few element lengths around: those
+        // whose curve lies farther than the search radius from this slave segment's in x or
+        // y are dropped before their integrals. Their gap is the distance along the ray
+        // (|g| = |x_m − x_s|), of one sign over the overlap (a sign change would be a point in
+        // common), so the radius test below drops them too; except an "overlap" met through a
+        // Hermite master curve extrapolated far beyond its ends, which the test below can
+        // pass (a gap of 0.45 mm from a segment 5 mm away, in this file's tests): the box
+        // keeps that out by distance, the grid only by its cell size. Each curve's box is its chord's
+        // grown by the chord's length: that holds a Hermite curve's bulge (at most 0.6 of the
+        // chord: |h10|, |h11| <= 4/27, tangents at most 2 apart) and a master point met a
+        // little beyond the segment's end (a free end's extension, rays of a curved normal
+        // field).
+        let slave_margin = (xb - xa).norm();
+        let (lo, hi) = (xa.inf(&xb).add_scalar(-slave_margin), xa.sup(&xb).add_scalar(slave_margin));
+        out.candidates.retain(|m| {
+            let [c, d] = self.ends[*m];
+            let margin = radius + (d - c).norm();
+            let (mlo, mhi) = (c.inf(&d).add_scalar(-margin), c.sup(&d).add_scalar(margin));
+            mlo.x <= hi.x && lo.x <= mhi.x && mlo.y <= hi.y && lo.y <= mhi.y
+        });
+        out.hits.clear();
+        for &m in &out.candidates {
+            let (nodes, topology) = self.segment_nodes(k, m);
+            let [x, u, un] = gather_coordinates(at, &nodes);
+            let Some(r) = mortar_segment::<f64>(&x, &u, &un, &topology) else { continue };
+            let length = r.overlap[0] + r.overlap[1];
+            // Facing surface farther than the search radius: not this contact.
+            if length > 0.0 && ((r.gap[0] + r.gap[1]) / length).abs() > radius {
+                continue;
+            }
+            let scale = (0..MORTAR_COORDS).map(|i| u[i].abs().max((x[i] - x[2 * SLOT_A + i % 2]).abs())).fold(0.0, f64::max);
+            out.hits.push(OverlapIntegrals { master: m, gap: r.gap, slip: r.slip, overlap: r.overlap, tangent: r.tangent, scale });
         }
     }
 
     /// Each slave node's weighted gap g̃/A at the positions `at` (None where its support does
     /// not overlap the master), for `ContactPair::take_initial_interference`.
-    pub(super) fn mortar_weighted_gaps(&mut self, at: &impl Fn(NodeRef) -> NodeKinematics) -> Result<Vec<Option<f64>>, FrictionError> {
+    pub(super) fn mortar_weighted_gaps(&mut self, at: &(impl Fn(NodeRef) -> NodeKinematics + Sync)) -> Result<Vec<Option<f64>>, FrictionError> {
         if self.slave_segments.is_empty() {
             return Err(FrictionError::InvalidParameter(format!("contact pair '{}': mortar contact needs the slave surface's segments", self.name)));
         }
         let mut s = std::mem::take(&mut self.mortar);
         s.reset(self.slaves.len());
-        self.mortar_integrals(at, &mut s);
+        self.mortar_integrals(at, 1, &mut s);
         let gaps = self.slaves.iter().enumerate().map(|(j, slave)| (s.overlap[j] > 1e-9 * slave.area).then(|| s.gap[j] / slave.area)).collect();
         self.mortar = s;
         Ok(gaps)
     }
 
-    pub(super) fn evaluate_mortar(&mut self, at: &impl Fn(NodeRef) -> NodeKinematics, with_tangent: bool, threads: usize, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
+    pub(super) fn evaluate_mortar(&mut self, at: &(impl Fn(NodeRef) -> NodeKinematics + Sync), with_tangent: bool, threads: usize, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
         if self.slave_segments.is_empty() && !self.slaves.is_empty() {
             return Err(FrictionError::InvalidParameter(format!("contact pair '{}': mortar contact needs the slave surface's segments", self.name)));
         }
@@ -356,7 +395,7 @@ impl ContactPair {
         let mut s = std::mem::take(&mut self.mortar);
         s.reset(n);
         s.counts.evaluations += 1;
-        self.mortar_integrals(at, &mut s);
+        self.mortar_integrals(at, threads, &mut s);
         let gather = |nodes: &SegmentNodes| gather_coordinates(at, nodes);
 
         // Nodal pressures and the frictional return mapping at the slave nodes.

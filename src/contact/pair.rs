@@ -397,7 +397,7 @@ impl ContactPair {
     /// at(node)`, appended to `out`; the trial history is updated. Returns the round-off noise
     /// of the forces. `threads` share the mortar segments' kernels (the answers do not depend on
     /// it).
-    pub fn evaluate(&mut self, at: impl Fn(NodeRef) -> NodeKinematics, with_tangent: bool, threads: usize, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
+    pub fn evaluate(&mut self, at: impl Fn(NodeRef) -> NodeKinematics + Sync, with_tangent: bool, threads: usize, out: &mut ContactBuffer) -> Result<f64, FrictionError> {
         self.rebuild_search(&at);
         match self.params.discretization {
             ContactDiscretization::NodeToSegment => self.evaluate_node_to_segment(&at, with_tangent, out),
@@ -423,7 +423,7 @@ impl ContactPair {
     /// die overlaps it by 4e-4 mm at the ends of the wrap (docs/contact.md), which would press
     /// with 400 MPa before any load. Node to segment: nothing to do (its nodes start on the
     /// master).
-    pub fn take_initial_interference(&mut self, at: impl Fn(NodeRef) -> NodeKinematics) -> Result<(), FrictionError> {
+    pub fn take_initial_interference(&mut self, at: impl Fn(NodeRef) -> NodeKinematics + Sync) -> Result<(), FrictionError> {
         if self.params.discretization != ContactDiscretization::Mortar || self.slaves.is_empty() {
             return Ok(());
         }
