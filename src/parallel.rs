@@ -1,10 +1,11 @@
-//! Independent work items spread over threads in fixed contiguous chunks. Each item's result is
+//! Independent work items spread over threads in contiguous runs. Each item's result is
 //! computed alone and written to its own slot; the caller then sums the slots in item order, as
 //! a serial loop would. So the answers are the same bit for bit whatever the number of threads
 //! (`parallel_tests`), and two models in two threads stay independent: nothing is shared but the
 //! read-only inputs.
 
 use std::num::NonZeroUsize;
+use std::sync::{Mutex, PoisonError};
 
 /// The threads that `requested` asks for: 0 means as many as this process may run at once.
 pub fn resolve(requested: usize) -> usize {
@@ -15,9 +16,12 @@ pub fn resolve(requested: usize) -> usize {
     }
 }
 
-/// Calls `f(i, &mut slots[i])` for every slot, over at most `threads` scoped threads, each with
-/// a contiguous run of at least `min_per_thread` slots (fewer slots than two runs: on this
-/// thread alone, since a thread costs tens of microseconds to start).
+/// Calls `f(i, &mut slots[i])` for every slot, over at most `threads` scoped threads when there
+/// are at least `min_per_thread` slots for each (fewer: on this thread alone, since a thread
+/// costs tens of microseconds to start). The slots go in contiguous runs, a few per thread,
+/// which the threads take from a shared list as they finish the last (an uneven run or a
+/// busy core does not hold up the others). A thread the system refuses to start is done
+/// without: its share falls to the others, this thread included.
 pub fn for_each_slot<R: Send>(threads: usize, min_per_thread: usize, slots: &mut [R], f: impl Fn(usize, &mut R) + Sync) {
     let n = slots.len();
     let threads = threads.min(n / min_per_thread.max(1)).max(1);
@@ -27,26 +31,29 @@ pub fn for_each_slot<R: Send>(threads: usize, min_per_thread: usize, slots: &mut
         }
         return;
     }
-    let chunk = n.div_ceil(threads);
-    let f = &f;
-    std::thread::scope(|scope| {
-        let mut chunks = slots.chunks_mut(chunk).enumerate();
-        // This thread takes the first run itself.
-        let first = chunks.next();
-        for (c, run) in chunks {
-            scope.spawn(move || {
-                for (k, slot) in run.iter_mut().enumerate() {
-                    f(c * chunk + k, slot);
-                }
-            });
+    let chunk = n.div_ceil(RUNS_PER_THREAD * threads);
+    let runs = Mutex::new(slots.chunks_mut(chunk).enumerate().collect::<Vec<_>>());
+    let work = || loop {
+        // A poisoned list still holds runs that are whole: a panic in `f` is re-raised by the scope.
+        let next = runs.lock().unwrap_or_else(PoisonError::into_inner).pop();
+        let Some((c, run)) = next else { break };
+        for (k, slot) in run.iter_mut().enumerate() {
+            f(c * chunk + k, slot);
         }
-        if let Some((_, run)) = first {
-            for (k, slot) in run.iter_mut().enumerate() {
-                f(k, slot);
+    };
+    std::thread::scope(|scope| {
+        for _ in 1..threads {
+            if std::thread::Builder::new().spawn_scoped(scope, &work).is_err() {
+                break;
             }
         }
+        work();
     });
 }
+
+/// Runs each thread takes on average from the shared list: enough for an uneven share to even
+/// out, few enough that taking one (a lock) is nothing beside its work.
+const RUNS_PER_THREAD: usize = 4;
 
 #[cfg(test)]
 mod parallel_tests {
