@@ -172,6 +172,9 @@ pub struct NewtonSolver {
     condensing: bool,
     /// The increment's start, kept for the condensed second attempt.
     retry_start: Vec<f64>,
+    /// `settings.threads` and what it resolved to: resolving 0 reads the process's CPU quota
+    /// (files under /sys and /proc), so it is done once, not at every increment.
+    threads: Option<(usize, usize)>,
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -203,7 +206,13 @@ impl NewtonSolver {
     /// problem's last evaluation was at it; on failure `x` is unspecified.
     pub fn solve<P: NonlinearProblem + ?Sized>(&mut self, p: &mut P, x: &mut Vec<f64>) -> Result<NewtonReport, SolverError> {
         self.settings.validate().map_err(SolverError::Settings)?;
-        p.set_threads(crate::parallel::resolve(self.settings.threads));
+        let requested = self.settings.threads;
+        let threads = match self.threads {
+            Some((r, t)) if r == requested => t,
+            _ => crate::parallel::resolve(requested),
+        };
+        self.threads = Some((requested, threads));
+        p.set_threads(threads);
         let local = !p.locally_solved().is_empty();
         self.condensing = local && self.settings.local_solve == LocalSolve::Always;
         if !local || self.condensing {
