@@ -53,6 +53,7 @@ pub struct Dual<const N: usize> {
 
 impl<const N: usize> Dual<N> {
     /// The seed variable k with value v (∂/∂x_k = 1).
+    #[inline(always)]
     pub fn variable(v: f64, k: usize) -> Self {
         let mut eps = [0.0; N];
         eps[k] = 1.0;
@@ -101,6 +102,7 @@ impl<const N: usize, const M: usize> Dual2<N, M> {
     const PACKED: () = assert!(M == N * (N + 1) / 2, "Dual2<N, M> needs M = N(N+1)/2");
 
     /// The seed variable k with value v.
+    #[inline(always)]
     pub fn variable(v: f64, k: usize) -> Self {
         let mut d = <Self as Scalar>::from(v);
         d.grad[k] = 1.0;
@@ -109,6 +111,7 @@ impl<const N: usize, const M: usize> Dual2<N, M> {
     }
 
     /// ∂²/∂x_i∂x_j.
+    #[inline(always)]
     pub fn hessian(&self, i: usize, j: usize) -> f64 {
         let (i, j) = (i.min(j), i.max(j));
         // Row i starts after the rows r < i of N − r entries each.

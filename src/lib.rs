@@ -10,5 +10,6 @@ pub mod scenarios;
 pub mod contact;
 pub mod dual;
 pub mod parallel;
+pub mod simd;
 pub mod cosim;
 pub mod press_line;

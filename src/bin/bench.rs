@@ -1039,7 +1039,7 @@ fn mortar_kernel() {
         }
         println!("  {label:40} {:8.2} us  (checksum {sum:.6e})", t0.elapsed().as_secs_f64() * 1e6 / reps as f64);
     };
-    println!("mortar segment kinematics (3 Gauss points, Hermite master):");
+    println!("mortar segment kinematics (3 Gauss points, Hermite master); vectorized with {}:", wearsim::simd::extensions());
     time("f64", &mut || mortar_segment::<f64>(&x, &u, &un, &topology).map_or(0.0, |r| r.gap[0]));
     time("first order, 16 coordinates", &mut || {
         let ud: [Dual<MORTAR_COORDS>; MORTAR_COORDS] = std::array::from_fn(|i| Dual::variable(u[i], i));
@@ -1059,17 +1059,28 @@ fn mortar_kernel() {
     // bodies, chord master, all but slave node a seeded: 10).
     let unit = |x: f64, y: f64| [x / (x * x + y * y).sqrt(), y / (x * x + y * y).sqrt()];
     let die = Topology { slave_normals: Some([unit(0.02, -1.0), unit(-0.03, -1.0)]), ..topology };
-    let checksum = |g: &[f64], h: &dyn Fn(usize, usize) -> f64, n: usize| (0..n).map(|i| g[i] + (0..n).map(|j| h(i, j)).sum::<f64>()).sum::<f64>();
-    time("second order, 8: the BUT die", &mut || {
+    // The kernels as plain functions, so that they can be inlined into the vectorized copy.
+    #[inline(always)]
+    fn die_kernel(x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], die: &Topology) -> f64 {
         let ud: [Dual2<8, 36>; MORTAR_COORDS] = std::array::from_fn(|i| if i >= 8 { Dual2::variable(u[i], i - 8) } else { Scalar::from(u[i]) });
-        mortar_segment(&x, &ud, &un, &die).map_or(0.0, |r| checksum(&r.gap[0].grad, &|i, j| r.gap[0].hessian(i, j), 8))
-    });
-    let holder = Topology { smooth_master: false, ..topology };
-    time("second order, 10: the BUT blank holder", &mut || {
+        mortar_segment(x, &ud, un, die).map_or(0.0, |r| checksum(&r.gap[0].grad, &|i, j| r.gap[0].hessian(i, j), 8))
+    }
+    #[inline(always)]
+    fn holder_kernel(x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], holder: &Topology) -> f64 {
         let ud: [Dual2<10, 55>; MORTAR_COORDS] = std::array::from_fn(|i| match wearsim::contact::mortar_pair::ALL_BUT_A.iter().position(|f| *f == i) {
             Some(k) => Dual2::variable(u[i], k),
             None => Scalar::from(u[i]),
         });
-        mortar_segment(&x, &ud, &un, &holder).map_or(0.0, |r| checksum(&r.gap[0].grad, &|i, j| r.gap[0].hessian(i, j), 10))
-    });
+        mortar_segment(x, &ud, un, holder).map_or(0.0, |r| checksum(&r.gap[0].grad, &|i, j| r.gap[0].hessian(i, j), 10))
+    }
+    #[inline(always)]
+    fn checksum(g: &[f64], h: &dyn Fn(usize, usize) -> f64, n: usize) -> f64 {
+        (0..n).map(|i| g[i] + (0..n).map(|j| h(i, j)).sum::<f64>()).sum::<f64>()
+    }
+    time("second order, 8: the BUT die", &mut || die_kernel(&x, &u, &un, &die));
+    let holder = Topology { smooth_master: false, ..topology };
+    time("second order, 10: the BUT blank holder", &mut || holder_kernel(&x, &u, &un, &holder));
+    // What the contact pairs run: the same kernels compiled for the CPU's vector extensions.
+    time("  the BUT die, vectorized", &mut || wearsim::simd::vectorized(#[inline(always)] || die_kernel(&x, &u, &un, &die)));
+    time("  the BUT blank holder, vectorized", &mut || wearsim::simd::vectorized(#[inline(always)] || holder_kernel(&x, &u, &un, &holder)));
 }

@@ -303,6 +303,9 @@ impl<T: Scalar> MasterCurve<T> {
 ///
 /// Positions are formed relative to node a's reference position, (X_i − X_a) + u_i, so that the
 /// gaps carry the round-off of the local distances rather than of absolute coordinates.
+// Inlined so that `simd::vectorized` compiles it for AVX2 (its helpers are left to the
+// compiler: forcing them inline too was slower).
+#[inline(always)]
 pub fn mortar_segment<T: Scalar>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COORDS], u_n: &[f64; MORTAR_COORDS], topology: &Topology) -> Option<MortarIntegrals<T>> {
     let Topology { slave_neighbours: neighbours, free_ends, master_neighbours, smooth_master, slave_normals } = *topology;
     let p = |i: usize| (u[2 * i] + (x_ref[2 * i] - x_ref[2 * SLOT_A]), u[2 * i + 1] + (x_ref[2 * i + 1] - x_ref[2 * SLOT_A + 1]));

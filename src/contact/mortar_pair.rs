@@ -211,7 +211,9 @@ fn segment_derivatives<const N: usize, const M: usize>(free: [usize; N], summed_
             Some(k) => Dual2::variable(u[i], k),
             None => <Dual2<N, M> as crate::dual::Scalar>::from(u[i]),
         });
-        let r = mortar_segment(x, &ud, un, topology)?;
+        // The kernel in its copy for the CPU's vector extensions: the duals' gradient and
+        // Hessian rows fill them (1.4x on the BUT's segments, docs/verification.md).
+        let r = crate::simd::vectorized(#[inline(always)] || mortar_segment(x, &ud, un, topology))?;
         let mut phi = <Dual2<N, M> as crate::dual::Scalar>::from(0.0);
         for (q, v) in outputs(&r).iter().enumerate() {
             phi += *v * weights[q];
@@ -229,7 +231,7 @@ fn segment_derivatives<const N: usize, const M: usize>(free: [usize; N], summed_
             Some(k) => Dual::variable(u[i], k),
             None => <Dual<N> as crate::dual::Scalar>::from(u[i]),
         });
-        let r = mortar_segment(x, &ud, un, topology)?;
+        let r = crate::simd::vectorized(#[inline(always)] || mortar_segment(x, &ud, un, topology))?;
         for (q, v) in outputs(&r).iter().enumerate() {
             for (k, fk) in free.iter().enumerate() {
                 d.grad[q][*fk] = v.eps[k];
