@@ -11,7 +11,7 @@
 //! `#[inline(always)]` for that reason, and pass an `#[inline(always)]` closure. Forcing the
 //! kernel's helpers inline as well and wrapping the whole segment routine with its seven
 //! seedings gained nothing on the BUT run (0.99 of the time before, paired) and made the
-//! library's build 6.7 instead of 4.7 minutes. The results are the same
+//! build of the library and the benchmark 6.7 instead of 4.7 minutes. The results are the same
 //! bits on every path: Rust contracts no `a*b + c` into a fused multiply-add and reorders no
 //! sums, so the wider registers only do the same operations side by side (tested below).
 
