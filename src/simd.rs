@@ -54,7 +54,8 @@ mod tests {
     fn the_vectorized_mortar_kernel_gives_the_baselines_bits() {
         println!("extensions: {}", extensions());
         // A curved slave over a bent, smoothed master with its neighbours (every branch of the
-        // kinematics: both projections, the Hermite meet), all 16 coordinates seeded.
+        // kinematics: both projections, the Hermite meet), all 16 coordinates seeded, then the
+        // master's 8 as for the BUT die.
         let x = [-1.0, 0.1, 0.0, 0.0, 1.0, 0.0, 2.0, 0.1, 0.8, -0.05, -0.3, -0.02, 1.9, -0.15, -1.4, -0.1];
         let u = [0.01, -0.02, 0.003, 0.001, -0.002, 0.004, 0.0, 0.01, 0.02, 0.01, -0.01, 0.0, 0.003, -0.002, 0.001, 0.004];
         let un = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.03, 0.0, -0.05, 0.01, -0.02, 0.0, -0.04, 0.0];
@@ -67,6 +68,14 @@ mod tests {
             for (p, q) in base.gap.iter().chain(&base.slip).zip(wide.gap.iter().chain(&wide.slip)) {
                 let all = |d: &Dual2<16, 136>| bits([d.re].into_iter().chain(d.grad).chain((0..16).flat_map(|i| (i..16).map(move |j| (i, j))).map(|(i, j)| d.hessian(i, j))));
                 assert_eq!(all(p), all(q), "smooth master {smooth_master}, exact normals {}", slave_normals.is_some());
+            }
+            // The BUT die's kind: only the master's 8 coordinates seeded (the others constant).
+            let master: [Dual2<8, 36>; MORTAR_COORDS] = std::array::from_fn(|i| if i >= 8 { Dual2::variable(u[i], i - 8) } else { crate::dual::Scalar::from(u[i]) });
+            let base = mortar_segment(&x, &master, &un, &topology).unwrap();
+            let wide = vectorized(#[inline(always)] || mortar_segment(&x, &master, &un, &topology)).unwrap();
+            for (p, q) in base.gap.iter().chain(&base.slip).zip(wide.gap.iter().chain(&wide.slip)) {
+                let all = |d: &Dual2<8, 36>| bits([d.re].into_iter().chain(d.grad).chain((0..8).flat_map(|i| (i..8).map(move |j| (i, j))).map(|(i, j)| d.hessian(i, j))));
+                assert_eq!(all(p), all(q), "8 seeds, smooth master {smooth_master}, exact normals {}", slave_normals.is_some());
             }
         }
     }
