@@ -4,7 +4,7 @@
 //! baseline (SSE2). `vectorized` runs a kernel inside a copy of itself compiled for AVX2 and
 //! FMA where the CPU has them: pulp (which faer's LU already uses for the same purpose) detects
 //! the extensions once and calls the kernel through a function with those target features. The
-//! mortar segment's second-order duals fill the wider registers: 1.4x on the BUT's segment
+//! mortar segment's second-order duals fill the wider registers: 1.25 to 1.4x on the BUT's segment
 //! kernels, 0.89 of a BUT run's time (docs/verification.md, "The mortar kernels in AVX2").
 //!
 //! Only the code inlined into the kernel's closure gets the features: the kernel is

@@ -212,7 +212,7 @@ fn segment_derivatives<const N: usize, const M: usize>(free: [usize; N], summed_
             None => <Dual2<N, M> as crate::dual::Scalar>::from(u[i]),
         });
         // The kernel in its copy for the CPU's vector extensions: the duals' gradient and
-        // Hessian rows fill them (1.4x on the BUT's segments, docs/verification.md).
+        // Hessian rows fill them (1.25 to 1.4x on the BUT's segments, docs/verification.md).
         let r = crate::simd::vectorized(#[inline(always)] || mortar_segment(x, &ud, un, topology))?;
         let mut phi = <Dual2<N, M> as crate::dual::Scalar>::from(0.0);
         for (q, v) in outputs(&r).iter().enumerate() {
