@@ -30,6 +30,11 @@ pub trait Scalar:
     /// The value.
     fn re(&self) -> f64;
     fn sqrt(self) -> Self;
+    /// h(self) for a function h of one variable, from its value, first and second derivatives
+    /// at `self.re()`: one operation where h's own arithmetic would take many.
+    fn compose(self, h: f64, dh: f64, d2h: f64) -> Self;
+    /// Carries no derivatives (a plain number, or a dual number that is not seeded).
+    fn is_constant(&self) -> bool;
 }
 
 impl Scalar for f64 {
@@ -41,6 +46,13 @@ impl Scalar for f64 {
     }
     fn sqrt(self) -> Self {
         f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn compose(self, h: f64, _: f64, _: f64) -> Self {
+        h
+    }
+    fn is_constant(&self) -> bool {
+        true
     }
 }
 
@@ -80,6 +92,14 @@ impl<const N: usize> Scalar for Dual<N> {
     fn sqrt(self) -> Self {
         let s = self.re.sqrt();
         self.chain(s, 0.5 / s)
+    }
+    #[inline(always)]
+    fn compose(self, h: f64, dh: f64, _: f64) -> Self {
+        self.chain(h, dh)
+    }
+    #[inline(always)]
+    fn is_constant(&self) -> bool {
+        self.eps.iter().all(|e| *e == 0.0)
     }
 }
 
@@ -150,6 +170,14 @@ impl<const N: usize, const M: usize> Scalar for Dual2<N, M> {
     fn sqrt(self) -> Self {
         let s = self.re.sqrt();
         self.chain(s, 0.5 / s, -0.25 / (s * self.re))
+    }
+    #[inline(always)]
+    fn compose(self, h: f64, dh: f64, d2h: f64) -> Self {
+        self.chain(h, dh, d2h)
+    }
+    #[inline(always)]
+    fn is_constant(&self) -> bool {
+        self.constant
     }
 }
 

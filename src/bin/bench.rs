@@ -1063,6 +1063,12 @@ fn mortar_kernel() {
     #[inline(always)]
     fn die_kernel(x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], die: &Topology) -> f64 {
         let ud: [Dual2<8, 36>; MORTAR_COORDS] = std::array::from_fn(|i| if i >= 8 { Dual2::variable(u[i], i - 8) } else { Scalar::from(u[i]) });
+        wearsim::contact::mortar::mortar_segment_fixed_slave(x, &ud, un, die).map_or(0.0, |r| checksum(&r.gap[0].grad, &|i, j| r.gap[0].hessian(i, j), 8))
+    }
+    // The same segment through the kernel for any slave (before 2026-12-25 the die's).
+    #[inline(always)]
+    fn die_kernel_general(x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], die: &Topology) -> f64 {
+        let ud: [Dual2<8, 36>; MORTAR_COORDS] = std::array::from_fn(|i| if i >= 8 { Dual2::variable(u[i], i - 8) } else { Scalar::from(u[i]) });
         mortar_segment(x, &ud, un, die).map_or(0.0, |r| checksum(&r.gap[0].grad, &|i, j| r.gap[0].hessian(i, j), 8))
     }
     #[inline(always)]
@@ -1082,5 +1088,6 @@ fn mortar_kernel() {
     time("second order, 10: the BUT blank holder", &mut || holder_kernel(&x, &u, &un, &holder));
     // What the contact pairs run: the same kernels compiled for the CPU's vector extensions.
     time("  the BUT die, vectorized", &mut || wearsim::simd::vectorized(#[inline(always)] || die_kernel(&x, &u, &un, &die)));
+    time("  the BUT die, general kernel, vectorized", &mut || wearsim::simd::vectorized(#[inline(always)] || die_kernel_general(&x, &u, &un, &die)));
     time("  the BUT blank holder, vectorized", &mut || wearsim::simd::vectorized(#[inline(always)] || holder_kernel(&x, &u, &un, &holder)));
 }

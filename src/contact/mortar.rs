@@ -231,6 +231,22 @@ fn project_on_smooth_slave<T: Scalar>(x: (T, T), slave: &SlaveCubic<T>, start: f
     Some(implicit_root(root, f, df, d2f)).filter(|r| r.re().is_finite())
 }
 
+/// ν(ξ) = n/|n| of the normal field n(ξ) = n_a + ξ·(n_b − n_a) and its first and second
+/// derivatives in ξ: with m = n_b − n_a, l = |n|, l' = ν·m, ν' = (m − ν·l')/l and
+/// ν'' = −(2ν'·l' + ν·(ν'·m))/l.
+#[inline(always)]
+fn unit_normal_field(na: (f64, f64), nb: (f64, f64), xi: f64) -> [(f64, f64); 3] {
+    let m = (nb.0 - na.0, nb.1 - na.1);
+    let n = (na.0 + m.0 * xi, na.1 + m.1 * xi);
+    let l = (n.0 * n.0 + n.1 * n.1).sqrt();
+    let nu = (n.0 / l, n.1 / l);
+    let dl = nu.0 * m.0 + nu.1 * m.1;
+    let dnu = ((m.0 - nu.0 * dl) / l, (m.1 - nu.1 * dl) / l);
+    let d2l = dnu.0 * m.0 + dnu.1 * m.1;
+    let d2nu = (-(2.0 * dnu.0 * dl + nu.0 * d2l) / l, -(2.0 * dnu.1 * dl + nu.1 * d2l) / l);
+    [nu, dnu, d2nu]
+}
+
 /// The master segment: the chord from c by tm, or the cubic Hermite curve through c and d with
 /// end tangents tc, td (each scaled by the chord length).
 #[derive(Clone, Copy)]
@@ -249,17 +265,24 @@ impl<T: Scalar> MasterCurve<T> {
         MasterCurve { pc: re(self.pc), pd: re(self.pd), tm: re(self.tm), tc: re(self.tc), td: re(self.td), smooth: self.smooth }
     }
 
-    /// The cubic's x_m, dx_m/dη and d²x_m/dη² at a plain η (Hermite basis and its derivatives).
+    /// The Hermite basis [h00, h10, h01, h11] at a plain η (`derivative` 0), and its first and
+    /// second derivatives in η (1, 2).
     #[inline(always)]
-    fn hermite(&self, eta: f64) -> [(T, T); 3] {
-        let MasterCurve { pc, pd, tc, td, .. } = *self;
+    fn basis(eta: f64, derivative: usize) -> [f64; 4] {
         let (e2, e3) = (eta * eta, eta * eta * eta);
-        let basis = [
-            [2.0 * e3 - 3.0 * e2 + 1.0, e3 - 2.0 * e2 + eta, 3.0 * e2 - 2.0 * e3, e3 - e2],
-            [6.0 * e2 - 6.0 * eta, 3.0 * e2 - 4.0 * eta + 1.0, 6.0 * eta - 6.0 * e2, 3.0 * e2 - 2.0 * eta],
-            [12.0 * eta - 6.0, 6.0 * eta - 4.0, 6.0 - 12.0 * eta, 6.0 * eta - 2.0],
-        ];
-        basis.map(|[h00, h10, h01, h11]| (pc.0 * h00 + tc.0 * h10 + pd.0 * h01 + td.0 * h11, pc.1 * h00 + tc.1 * h10 + pd.1 * h01 + td.1 * h11))
+        match derivative {
+            0 => [2.0 * e3 - 3.0 * e2 + 1.0, e3 - 2.0 * e2 + eta, 3.0 * e2 - 2.0 * e3, e3 - e2],
+            1 => [6.0 * e2 - 6.0 * eta, 3.0 * e2 - 4.0 * eta + 1.0, 6.0 * eta - 6.0 * e2, 3.0 * e2 - 2.0 * eta],
+            _ => [12.0 * eta - 6.0, 6.0 * eta - 4.0, 6.0 - 12.0 * eta, 6.0 * eta - 2.0],
+        }
+    }
+
+    /// The cubic's x_m (`derivative` 0), dx_m/dη (1) or d²x_m/dη² (2) at a plain η.
+    #[inline(always)]
+    fn hermite(&self, eta: f64, derivative: usize) -> (T, T) {
+        let [h00, h10, h01, h11] = Self::basis(eta, derivative);
+        let (pc, pd, tc, td) = (&self.pc, &self.pd, &self.tc, &self.td);
+        (pc.0 * h00 + tc.0 * h10 + pd.0 * h01 + td.0 * h11, pc.1 * h00 + tc.1 * h10 + pd.1 * h01 + td.1 * h11)
     }
 
     /// η where the ray x_s + λ·ν meets the master, and x_m(η): exact for the chord; for the
@@ -276,18 +299,21 @@ impl<T: Scalar> MasterCurve<T> {
         }
         let (plain, xsr, nur) = (self.re(), re(xs), re(nu));
         let root = newton(chord.re(), |e| {
-            let [x, dx, _] = plain.hermite(e);
+            let (x, dx) = (plain.hermite(e, 0), plain.hermite(e, 1));
             (cross((x.0 - xsr.0, x.1 - xsr.1), nur), cross(dx, nur))
         })?;
-        let [x, dx, ddx] = self.hermite(root);
-        let d2f = cross(plain.hermite(root)[2], nur);
+        let (x, dx) = (self.hermite(root, 0), self.hermite(root, 1));
+        // δ = η − η* vanishes at the plain root (to its round-off), so x_m'' multiplies δ², whose
+        // value and gradient vanish there too: only x_m''s value enters to second order.
+        let ddx = plain.hermite(root, 2);
+        let d2f = cross(ddx, nur);
         let eta = implicit_root(root, cross((x.0 - xs.0, x.1 - xs.1), nu), cross(dx, nu), d2f);
         if !eta.re().is_finite() {
             return None;
         }
         let delta = eta - root;
         let half_sq = delta * delta * 0.5;
-        Some((eta, (x.0 + dx.0 * delta + ddx.0 * half_sq, x.1 + dx.1 * delta + ddx.1 * half_sq)))
+        Some((eta, (x.0 + dx.0 * delta + half_sq * ddx.0, x.1 + dx.1 * delta + half_sq * ddx.1)))
     }
 }
 
@@ -307,6 +333,24 @@ impl<T: Scalar> MasterCurve<T> {
 // compiler: forcing them inline too was slower).
 #[inline(always)]
 pub fn mortar_segment<T: Scalar>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COORDS], u_n: &[f64; MORTAR_COORDS], topology: &Topology) -> Option<MortarIntegrals<T>> {
+    mortar_segment_on::<T, false>(x_ref, u, u_n, topology)
+}
+
+/// `mortar_segment_on` with `FIXED_SLAVE` (the kernel the BUT die runs; public for the benchmark).
+#[inline(always)]
+pub fn mortar_segment_fixed_slave<T: Scalar>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COORDS], u_n: &[f64; MORTAR_COORDS], topology: &Topology) -> Option<MortarIntegrals<T>> {
+    mortar_segment_on::<T, true>(x_ref, u, u_n, topology)
+}
+
+/// `mortar_segment`, or with `FIXED_SLAVE` its version for a slave with exact normals
+/// (`Topology::slave_normals`) whose coordinates carry no derivatives (a rigid tool's profile,
+/// seeded on the master only; a translating tool's derivatives follow from the master's,
+/// `mortar_pair`). The shape of that slave's cubic past x_a and its normal field are fixed, so
+/// x_s − x_a and ν are functions of ξ alone: one operation on ξ each, instead of the cubic's
+/// and the normalization's arithmetic on the derivatives. (A const parameter, so that each
+/// kernel's copy has only its own path and stays as large as before.)
+#[inline(always)]
+pub(crate) fn mortar_segment_on<T: Scalar, const FIXED_SLAVE: bool>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COORDS], u_n: &[f64; MORTAR_COORDS], topology: &Topology) -> Option<MortarIntegrals<T>> {
     let Topology { slave_neighbours: neighbours, free_ends, master_neighbours, smooth_master, slave_normals } = *topology;
     let p = |i: usize| (u[2 * i] + (x_ref[2 * i] - x_ref[2 * SLOT_A]), u[2 * i + 1] + (x_ref[2 * i + 1] - x_ref[2 * SLOT_A + 1]));
     let du = |i: usize| (u[2 * i] - u_n[2 * i], u[2 * i + 1] - u_n[2 * i + 1]);
@@ -383,16 +427,30 @@ pub fn mortar_segment<T: Scalar>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_CO
     let zero = T::from(0.0);
     let mut out = MortarIntegrals { gap: [zero; 2], slip: [zero; 2], overlap: [0.0; 2], tangent: [[-na.1.re(), na.0.re()], [-nb.1.re(), nb.0.re()]] };
     let (dua, dub, duc, dud) = (du(SLOT_A), du(SLOT_B), du(SLOT_C), du(SLOT_D));
+    // `mortar_segment_fixed_slave`: the shape of the slave's cubic past x_a.
+    let rigid_shape = slave_curve.as_ref().filter(|_| FIXED_SLAVE && [pa.0, pa.1, pb.0, pb.1].iter().all(|v| v.is_constant())).map(|curve| {
+        let [_, c1, c2, c3] = curve.re().c;
+        SlaveCubic { c: [(0.0, 0.0), c1, c2, c3] }
+    });
     for (zeta, w) in GAUSS {
         let xi = lo + (hi - lo) * zeta;
         let wk = (hi - lo) * ls * w;
-        let xs = match &slave_curve {
-            None => (pa.0 + ts.0 * xi, pa.1 + ts.1 * xi),
-            Some(curve) => curve.at(xi)[0],
+        let (xs, nu) = match &rigid_shape {
+            None => {
+                let nt = (na.0 + (nb.0 - na.0) * xi, na.1 + (nb.1 - na.1) * xi);
+                let nl = (nt.0 * nt.0 + nt.1 * nt.1).sqrt();
+                let xs = match &slave_curve {
+                    None => (pa.0 + ts.0 * xi, pa.1 + ts.1 * xi),
+                    Some(curve) => curve.at(xi)[0],
+                };
+                (xs, (nt.0 / nl, nt.1 / nl))
+            }
+            Some(shape) => {
+                let [p, d, dd] = shape.at(xi.re());
+                let [n, dn, ddn] = unit_normal_field(re(na), re(nb), xi.re());
+                ((pa.0 + xi.compose(p.0, d.0, dd.0), pa.1 + xi.compose(p.1, d.1, dd.1)), (xi.compose(n.0, dn.0, ddn.0), xi.compose(n.1, dn.1, ddn.1)))
+            }
         };
-        let nt = (na.0 + (nb.0 - na.0) * xi, na.1 + (nb.1 - na.1) * xi);
-        let nl = (nt.0 * nt.0 + nt.1 * nt.1).sqrt();
-        let nu = (nt.0 / nl, nt.1 / nl);
         let (eta, xm) = curve.meet(xs, nu)?;
         let g = (xm.0 - xs.0) * nu.0 + (xm.1 - xs.1) * nu.1;
         let one = T::from(1.0);
@@ -443,6 +501,82 @@ mod tests {
         u[2 * SLOT_D] = 0.1;
         let r = mortar_segment::<f64>(&x, &u, &[0.0; MORTAR_COORDS], &Topology { slave_neighbours: [true, true], ..Default::default() }).unwrap();
         assert!((r.slip[0] / r.overlap[0] + 0.1).abs() < 1e-14 && (r.slip[1] / r.overlap[1] + 0.1).abs() < 1e-14);
+    }
+
+    #[test]
+    fn unit_normal_field_derivatives_match_central_differences() {
+        // ν(ξ) = n/|n| of n = n_a + ξ·(n_b − n_a) (unit end normals 20° apart, ξ past both
+        // ends too): ν' and ν'' against central differences of ν and of ν', h = 1e-5, whose
+        // truncation error is about h²·|ν'''| = 1e-10: agreement within 1e-8.
+        let unit = |x: f64, y: f64| {
+            let l = (x * x + y * y).sqrt();
+            (x / l, y / l)
+        };
+        let (na, nb) = (unit(0.06, -1.0), unit(-0.3, -0.94));
+        let h = 1e-5;
+        for xi in [-0.3, 0.0, 0.4, 1.0, 1.4] {
+            let [nu, d, dd] = unit_normal_field(na, nb, xi);
+            let ([p, dp, _], [m, dm, _]) = (unit_normal_field(na, nb, xi + h), unit_normal_field(na, nb, xi - h));
+            assert!((nu.0 * nu.0 + nu.1 * nu.1 - 1.0).abs() < 1e-15);
+            for (exact, fd) in [(d.0, (p.0 - m.0) / (2.0 * h)), (d.1, (p.1 - m.1) / (2.0 * h)), (dd.0, (dp.0 - dm.0) / (2.0 * h)), (dd.1, (dp.1 - dm.1) / (2.0 * h))] {
+                assert!((exact - fd).abs() < 1e-8, "ξ = {xi}: {exact:e} against {fd:e}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_fixed_slaves_kernel_gives_the_general_kernels_derivatives_and_central_differences() {
+        // The BUT die's case: a rigid slave with exact normals, only the master's 8 coordinates
+        // seeded. The fixed slave's kernel (x_s and ν as functions of ξ) against the general one
+        // on the same seeds (the same integrals by other arithmetic: within 1e-12 of the largest
+        // entry), and its Hessian against central differences of its gradient (h = 1e-6, 1e-6
+        // relative, as the test below). Chord and Hermite master; two master positions, one
+        // overlapping the slave segment's end.
+        type D = Dual2<8, 36>;
+        let unit = |x: f64, y: f64| {
+            let l = (x * x + y * y).sqrt();
+            [x / l, y / l]
+        };
+        let mut x = [-1.0, 0.1, 0.0, 0.0, 1.0, 0.0, 2.0, 0.1, 0.8, -0.05, -0.3, -0.02, 1.9, -0.15, -1.4, -0.1];
+        let un = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.03, 0.0, -0.05, 0.01, -0.02, 0.0, -0.04, 0.0];
+        let (lam, mu) = ([3.0, -2.0], [0.7, 1.3]);
+        for shift in [0.0, 0.45] {
+            for k in [8, 10, 12, 14] {
+                x[k] += shift;
+            }
+            let u0 = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.02, 0.01, -0.01, 0.0, 0.003, -0.002, 0.001, 0.004];
+            for smooth_master in [false, true] {
+                let topology = Topology { slave_neighbours: [true, true], master_neighbours: [true, true], smooth_master, slave_normals: Some([unit(-0.06, -1.0), unit(0.04, -1.0)]), ..Default::default() };
+                let seed = |u: [f64; MORTAR_COORDS]| -> [D; MORTAR_COORDS] { std::array::from_fn(|i| if i >= 2 * SLOT_C { D::variable(u[i], i - 2 * SLOT_C) } else { Scalar::from(u[i]) }) };
+                let phi = |u: [f64; MORTAR_COORDS], fixed: bool| {
+                    let d = seed(u);
+                    let r = if fixed { mortar_segment_on::<D, true>(&x, &d, &un, &topology) } else { mortar_segment(&x, &d, &un, &topology) }.unwrap();
+                    r.gap[0] * lam[0] + r.gap[1] * lam[1] + r.slip[0] * mu[0] + r.slip[1] * mu[1]
+                };
+                let (fixed, general) = (phi(u0, true), phi(u0, false));
+                let largest = (0..8).flat_map(|i| (0..8).map(move |j| (i, j))).fold(0.0f64, |m, (i, j)| m.max(general.hessian(i, j).abs()));
+                let largest_g = general.grad.iter().fold(0.0f64, |m, g| m.max(g.abs()));
+                assert!((fixed.re - general.re).abs() <= 1e-12 * general.re.abs().max(1e-12));
+                for i in 0..8 {
+                    assert!((fixed.grad[i] - general.grad[i]).abs() <= 1e-12 * largest_g, "smooth {smooth_master}, shift {shift}: gradient {i}");
+                    for j in 0..8 {
+                        assert!((fixed.hessian(i, j) - general.hessian(i, j)).abs() <= 1e-12 * largest, "smooth {smooth_master}, shift {shift}: Hessian {i} {j}");
+                    }
+                }
+                let h = 1e-6;
+                let mut worst = 0.0f64;
+                for k in 0..8 {
+                    let (mut up, mut um) = (u0, u0);
+                    up[2 * SLOT_C + k] += h;
+                    um[2 * SLOT_C + k] -= h;
+                    let (gp, gm) = (phi(up, true).grad, phi(um, true).grad);
+                    for i in 0..8 {
+                        worst = worst.max(((gp[i] - gm[i]) / (2.0 * h) - fixed.hessian(i, k)).abs());
+                    }
+                }
+                assert!(worst < 1e-6 * largest, "smooth {smooth_master}, shift {shift}: Hessian error {worst:e} of {largest:e}");
+            }
+        }
     }
 
     #[test]

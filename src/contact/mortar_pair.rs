@@ -22,7 +22,7 @@ use crate::dual::{Dual, Dual2};
 
 use super::contribution::ContactBuffer;
 use super::friction::FrictionError;
-use super::mortar::{mortar_segment, MortarIntegrals, Topology, MORTAR_COORDS, SLOT_A};
+use super::mortar::{mortar_segment, mortar_segment_on, MortarIntegrals, Topology, MORTAR_COORDS, SLOT_A};
 use super::pair::{ContactPair, ContactPointState, ContactStatus, NodeKinematics};
 use super::surface::NodeRef;
 
@@ -153,13 +153,16 @@ impl SegmentJob {
         // on its first slot.
         let (slave_rigid, master_rigid) = (Some(SLOT_A), Some(4));
         match self.seeding {
-            Seeding::AllButA => segment_derivatives::<10, 55>(ALL_BUT_A, Some(SLOT_A), x, u, un, t, *weights, hessian),
-            Seeding::AllSmoothButA => segment_derivatives::<14, 105>(ALL_SMOOTH_BUT_A, Some(SLOT_A), x, u, un, t, *weights, hessian),
-            Seeding::Master => segment_derivatives::<4, 10>(MASTER_FREE, slave_rigid, x, u, un, t, *weights, hessian),
-            Seeding::SmoothMaster => segment_derivatives::<8, 36>(SMOOTH_MASTER_FREE, slave_rigid, x, u, un, t, *weights, hessian),
-            Seeding::Slave => segment_derivatives::<8, 36>(SLAVE_FREE, master_rigid, x, u, un, t, *weights, hessian),
-            Seeding::All => segment_derivatives::<12, 78>(ALL_FREE, None, x, u, un, t, *weights, hessian),
-            Seeding::AllSmooth => segment_derivatives::<16, 136>(ALL_SMOOTH_FREE, None, x, u, un, t, *weights, hessian),
+            Seeding::AllButA => segment_derivatives::<10, 55, false>(ALL_BUT_A, Some(SLOT_A), x, u, un, t, *weights, hessian),
+            Seeding::AllSmoothButA => segment_derivatives::<14, 105, false>(ALL_SMOOTH_BUT_A, Some(SLOT_A), x, u, un, t, *weights, hessian),
+            // A rigid slave with exact normals (the BUT die) takes the kernel for a fixed slave.
+            Seeding::Master if t.slave_normals.is_some() => segment_derivatives::<4, 10, true>(MASTER_FREE, slave_rigid, x, u, un, t, *weights, hessian),
+            Seeding::SmoothMaster if t.slave_normals.is_some() => segment_derivatives::<8, 36, true>(SMOOTH_MASTER_FREE, slave_rigid, x, u, un, t, *weights, hessian),
+            Seeding::Master => segment_derivatives::<4, 10, false>(MASTER_FREE, slave_rigid, x, u, un, t, *weights, hessian),
+            Seeding::SmoothMaster => segment_derivatives::<8, 36, false>(SMOOTH_MASTER_FREE, slave_rigid, x, u, un, t, *weights, hessian),
+            Seeding::Slave => segment_derivatives::<8, 36, false>(SLAVE_FREE, master_rigid, x, u, un, t, *weights, hessian),
+            Seeding::All => segment_derivatives::<12, 78, false>(ALL_FREE, None, x, u, un, t, *weights, hessian),
+            Seeding::AllSmooth => segment_derivatives::<16, 136, false>(ALL_SMOOTH_FREE, None, x, u, un, t, *weights, hessian),
         }
     }
 }
@@ -203,7 +206,9 @@ fn outputs<T: Copy>(r: &MortarIntegrals<T>) -> [T; 4] {
 /// Hessian's rows and columns of the same translation, are put on `summed_slot`. That is exact
 /// for a single node, and all that a tool's resultant and a translating tool's free
 /// coordinates need.
-fn segment_derivatives<const N: usize, const M: usize>(free: [usize; N], summed_slot: Option<usize>, x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], topology: &Topology, weights: [f64; 4], hessian: bool) -> Option<SegmentDerivatives> {
+/// With `FIXED_SLAVE` (only where `free` leaves out the slave's coordinates and the slave has
+/// exact normals) the kernel takes the slave as fixed (`mortar_segment_on`).
+fn segment_derivatives<const N: usize, const M: usize, const FIXED_SLAVE: bool>(free: [usize; N], summed_slot: Option<usize>, x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], topology: &Topology, weights: [f64; 4], hessian: bool) -> Option<SegmentDerivatives> {
     let mut d = SegmentDerivatives { grad: [[0.0; MORTAR_COORDS]; 4], hessian: [[0.0; MORTAR_COORDS]; MORTAR_COORDS] };
     let seeded = |i: usize| free.iter().position(|f| *f == i);
     if hessian {
@@ -213,7 +218,7 @@ fn segment_derivatives<const N: usize, const M: usize>(free: [usize; N], summed_
         });
         // The kernel in its copy for the CPU's vector extensions: the duals' gradient and
         // Hessian rows fill them (1.25 to 1.4x on the BUT's segments, docs/verification.md).
-        let r = crate::simd::vectorized(#[inline(always)] || mortar_segment(x, &ud, un, topology))?;
+        let r = crate::simd::vectorized(#[inline(always)] || mortar_segment_on::<_, FIXED_SLAVE>(x, &ud, un, topology))?;
         let mut phi = <Dual2<N, M> as crate::dual::Scalar>::from(0.0);
         for (q, v) in outputs(&r).iter().enumerate() {
             phi += *v * weights[q];
@@ -231,7 +236,7 @@ fn segment_derivatives<const N: usize, const M: usize>(free: [usize; N], summed_
             Some(k) => Dual::variable(u[i], k),
             None => <Dual<N> as crate::dual::Scalar>::from(u[i]),
         });
-        let r = crate::simd::vectorized(#[inline(always)] || mortar_segment(x, &ud, un, topology))?;
+        let r = crate::simd::vectorized(#[inline(always)] || mortar_segment_on::<_, FIXED_SLAVE>(x, &ud, un, topology))?;
         for (q, v) in outputs(&r).iter().enumerate() {
             for (k, fk) in free.iter().enumerate() {
                 d.grad[q][*fk] = v.eps[k];
@@ -735,9 +740,9 @@ mod tests {
         let weights = [3.0, -2.0, 0.7, 1.3];
         for smooth_master in [false, true] {
             let t = Topology { slave_neighbours: [true, true], master_neighbours: [true, true], smooth_master, ..Default::default() };
-            let all = segment_derivatives::<16, 136>(ALL_SMOOTH_FREE, None, &x, &u, &un, &t, weights, true).unwrap();
+            let all = segment_derivatives::<16, 136, false>(ALL_SMOOTH_FREE, None, &x, &u, &un, &t, weights, true).unwrap();
             let largest = all.hessian.iter().flatten().chain(all.grad.iter().flatten()).fold(0.0f64, |m, v| m.max(v.abs()));
-            let but_a = segment_derivatives::<14, 105>(ALL_SMOOTH_BUT_A, Some(SLOT_A), &x, &u, &un, &t, weights, true).unwrap();
+            let but_a = segment_derivatives::<14, 105, false>(ALL_SMOOTH_BUT_A, Some(SLOT_A), &x, &u, &un, &t, weights, true).unwrap();
             let worst = |d: &SegmentDerivatives, keep: &dyn Fn(usize) -> bool| {
                 let mut w = 0.0f64;
                 for i in (0..MORTAR_COORDS).filter(|i| keep(*i)) {
@@ -754,7 +759,7 @@ mod tests {
             assert!(e <= 1e-12 * largest, "smooth {smooth_master}: slave node a summed: {e:e} of {largest:e}");
             // The slave side summed on slot a: against the seeded derivatives summed the same way
             // (the translation of the slave's four nodes together).
-            let side = segment_derivatives::<8, 36>(SMOOTH_MASTER_FREE, Some(SLOT_A), &x, &u, &un, &t, weights, true).unwrap();
+            let side = segment_derivatives::<8, 36, false>(SMOOTH_MASTER_FREE, Some(SLOT_A), &x, &u, &un, &t, weights, true).unwrap();
             let slave_sum = |v: &dyn Fn(usize) -> f64, c: usize| (0..4).map(|n| v(2 * n + c)).sum::<f64>();
             for c in 0..2 {
                 for f in SMOOTH_MASTER_FREE {
