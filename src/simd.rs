@@ -40,7 +40,7 @@ pub fn extensions() -> &'static str {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::contact::mortar::{mortar_segment, Topology, MORTAR_COORDS};
+    use crate::contact::mortar::{mortar_segment, mortar_segment_fixed_slave, Topology, MORTAR_COORDS};
     use crate::dual::Dual2;
 
     fn bits(v: impl IntoIterator<Item = f64>) -> Vec<u64> {
@@ -69,10 +69,12 @@ mod tests {
                 let all = |d: &Dual2<16, 136>| bits([d.re].into_iter().chain(d.grad).chain((0..16).flat_map(|i| (i..16).map(move |j| (i, j))).map(|(i, j)| d.hessian(i, j))));
                 assert_eq!(all(p), all(q), "smooth master {smooth_master}, exact normals {}", slave_normals.is_some());
             }
-            // The BUT die's kind: only the master's 8 coordinates seeded (the others constant).
+            // The BUT die's kind: only the master's 8 coordinates seeded (the others constant),
+            // through the kernel for a fixed slave that the die takes (with exact normals its own
+            // path, otherwise the general one).
             let master: [Dual2<8, 36>; MORTAR_COORDS] = std::array::from_fn(|i| if i >= 8 { Dual2::variable(u[i], i - 8) } else { crate::dual::Scalar::from(u[i]) });
-            let base = mortar_segment(&x, &master, &un, &topology).unwrap();
-            let wide = vectorized(#[inline(always)] || mortar_segment(&x, &master, &un, &topology)).unwrap();
+            let base = mortar_segment_fixed_slave(&x, &master, &un, &topology).unwrap();
+            let wide = vectorized(#[inline(always)] || mortar_segment_fixed_slave(&x, &master, &un, &topology)).unwrap();
             for (p, q) in base.gap.iter().chain(&base.slip).zip(wide.gap.iter().chain(&wide.slip)) {
                 let all = |d: &Dual2<8, 36>| bits([d.re].into_iter().chain(d.grad).chain((0..8).flat_map(|i| (i..8).map(move |j| (i, j))).map(|(i, j)| d.hessian(i, j))));
                 assert_eq!(all(p), all(q), "8 seeds, smooth master {smooth_master}, exact normals {}", slave_normals.is_some());

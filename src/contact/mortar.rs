@@ -336,7 +336,7 @@ pub fn mortar_segment<T: Scalar>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_CO
     mortar_segment_on::<T, false>(x_ref, u, u_n, topology)
 }
 
-/// `mortar_segment_on` with `FIXED_SLAVE` (the kernel the BUT die runs; public for the benchmark).
+/// `mortar_segment_on` with `FIXED_SLAVE`: the kernel the BUT die runs (public for the benchmark).
 #[inline(always)]
 pub fn mortar_segment_fixed_slave<T: Scalar>(x_ref: &[f64; MORTAR_COORDS], u: &[T; MORTAR_COORDS], u_n: &[f64; MORTAR_COORDS], topology: &Topology) -> Option<MortarIntegrals<T>> {
     mortar_segment_on::<T, true>(x_ref, u, u_n, topology)
