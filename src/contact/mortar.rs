@@ -540,6 +540,7 @@ mod tests {
         let mut x = [-1.0, 0.1, 0.0, 0.0, 1.0, 0.0, 2.0, 0.1, 0.8, -0.05, -0.3, -0.02, 1.9, -0.15, -1.4, -0.1];
         let un = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.03, 0.0, -0.05, 0.01, -0.02, 0.0, -0.04, 0.0];
         let (lam, mu) = ([3.0, -2.0], [0.7, 1.3]);
+        let mut differing = 0;
         for shift in [0.0, 0.45] {
             for k in [8, 10, 12, 14] {
                 x[k] += shift;
@@ -554,6 +555,12 @@ mod tests {
                     r.gap[0] * lam[0] + r.gap[1] * lam[1] + r.slip[0] * mu[0] + r.slip[1] * mu[1]
                 };
                 let (fixed, general) = (phi(u0, true), phi(u0, false));
+                // Other arithmetic, other round-off: equal bits would mean the fixed slave's path
+                // was not taken.
+                // Other arithmetic, other round-off: if no case's integrals differed in a bit, the
+                // fixed slave's path would not have run.
+                let (r, q) = (mortar_segment_on::<D, true>(&x, &seed(u0), &un, &topology).unwrap(), mortar_segment(&x, &seed(u0), &un, &topology).unwrap());
+                differing += usize::from(r.gap != q.gap || r.slip != q.slip);
                 let largest = (0..8).flat_map(|i| (0..8).map(move |j| (i, j))).fold(0.0f64, |m, (i, j)| m.max(general.hessian(i, j).abs()));
                 let largest_g = general.grad.iter().fold(0.0f64, |m, g| m.max(g.abs()));
                 assert!((fixed.re - general.re).abs() <= 1e-12 * general.re.abs().max(1e-12));
@@ -577,6 +584,7 @@ mod tests {
                 assert!(worst < 1e-6 * largest, "smooth {smooth_master}, shift {shift}: Hessian error {worst:e} of {largest:e}");
             }
         }
+        assert!(differing > 0, "the fixed slave's kernel gave the general one's bits in every case");
     }
 
     #[test]
