@@ -51,6 +51,7 @@ impl Scalar for f64 {
     fn compose(self, h: f64, _: f64, _: f64) -> Self {
         h
     }
+    #[inline(always)]
     fn is_constant(&self) -> bool {
         true
     }

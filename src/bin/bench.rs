@@ -1061,15 +1061,17 @@ fn mortar_kernel() {
     let die = Topology { slave_normals: Some([unit(0.02, -1.0), unit(-0.03, -1.0)]), ..topology };
     // The kernels as plain functions, so that they can be inlined into the vectorized copy.
     #[inline(always)]
+    fn die_seeds(u: &[f64; MORTAR_COORDS]) -> [Dual2<8, 36>; MORTAR_COORDS] {
+        std::array::from_fn(|i| if i >= 8 { Dual2::variable(u[i], i - 8) } else { Scalar::from(u[i]) })
+    }
+    #[inline(always)]
     fn die_kernel(x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], die: &Topology) -> f64 {
-        let ud: [Dual2<8, 36>; MORTAR_COORDS] = std::array::from_fn(|i| if i >= 8 { Dual2::variable(u[i], i - 8) } else { Scalar::from(u[i]) });
-        wearsim::contact::mortar::mortar_segment_fixed_slave(x, &ud, un, die).map_or(0.0, |r| checksum(&r.gap[0].grad, &|i, j| r.gap[0].hessian(i, j), 8))
+        wearsim::contact::mortar::mortar_segment_fixed_slave(x, &die_seeds(u), un, die).map_or(0.0, |r| checksum(&r.gap[0].grad, &|i, j| r.gap[0].hessian(i, j), 8))
     }
     // The same segment through the kernel for any slave (before 2026-12-25 the die's).
     #[inline(always)]
     fn die_kernel_general(x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], die: &Topology) -> f64 {
-        let ud: [Dual2<8, 36>; MORTAR_COORDS] = std::array::from_fn(|i| if i >= 8 { Dual2::variable(u[i], i - 8) } else { Scalar::from(u[i]) });
-        mortar_segment(x, &ud, un, die).map_or(0.0, |r| checksum(&r.gap[0].grad, &|i, j| r.gap[0].hessian(i, j), 8))
+        mortar_segment(x, &die_seeds(u), un, die).map_or(0.0, |r| checksum(&r.gap[0].grad, &|i, j| r.gap[0].hessian(i, j), 8))
     }
     #[inline(always)]
     fn holder_kernel(x: &[f64; MORTAR_COORDS], u: &[f64; MORTAR_COORDS], un: &[f64; MORTAR_COORDS], holder: &Topology) -> f64 {

@@ -549,18 +549,17 @@ mod tests {
             for smooth_master in [false, true] {
                 let topology = Topology { slave_neighbours: [true, true], master_neighbours: [true, true], smooth_master, slave_normals: Some([unit(-0.06, -1.0), unit(0.04, -1.0)]), ..Default::default() };
                 let seed = |u: [f64; MORTAR_COORDS]| -> [D; MORTAR_COORDS] { std::array::from_fn(|i| if i >= 2 * SLOT_C { D::variable(u[i], i - 2 * SLOT_C) } else { Scalar::from(u[i]) }) };
-                let phi = |u: [f64; MORTAR_COORDS], fixed: bool| {
+                let integrals = |u: [f64; MORTAR_COORDS], fixed: bool| {
                     let d = seed(u);
-                    let r = if fixed { mortar_segment_on::<D, true>(&x, &d, &un, &topology) } else { mortar_segment(&x, &d, &un, &topology) }.unwrap();
-                    r.gap[0] * lam[0] + r.gap[1] * lam[1] + r.slip[0] * mu[0] + r.slip[1] * mu[1]
+                    if fixed { mortar_segment_on::<D, true>(&x, &d, &un, &topology) } else { mortar_segment(&x, &d, &un, &topology) }.unwrap()
                 };
-                let (fixed, general) = (phi(u0, true), phi(u0, false));
-                // Other arithmetic, other round-off: equal bits would mean the fixed slave's path
-                // was not taken.
+                let weighted = |r: MortarIntegrals<D>| r.gap[0] * lam[0] + r.gap[1] * lam[1] + r.slip[0] * mu[0] + r.slip[1] * mu[1];
+                let phi = |u: [f64; MORTAR_COORDS], fixed: bool| weighted(integrals(u, fixed));
+                let (r, q) = (integrals(u0, true), integrals(u0, false));
                 // Other arithmetic, other round-off: if no case's integrals differed in a bit, the
                 // fixed slave's path would not have run.
-                let (r, q) = (mortar_segment_on::<D, true>(&x, &seed(u0), &un, &topology).unwrap(), mortar_segment(&x, &seed(u0), &un, &topology).unwrap());
                 differing += usize::from(r.gap != q.gap || r.slip != q.slip);
+                let (fixed, general) = (weighted(r), weighted(q));
                 let largest = (0..8).flat_map(|i| (0..8).map(move |j| (i, j))).fold(0.0f64, |m, (i, j)| m.max(general.hessian(i, j).abs()));
                 let largest_g = general.grad.iter().fold(0.0f64, |m, g| m.max(g.abs()));
                 assert!((fixed.re - general.re).abs() <= 1e-12 * general.re.abs().max(1e-12));
