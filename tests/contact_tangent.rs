@@ -140,7 +140,8 @@ fn newton_converges_quadratically_with_mortar_contact_while_sliding() {
 
 /// A strip (bottom held) under a full rigid roller of radius 4 (slave, 96 segments) pressed down by
 /// a force (its y a free coordinate) and dragged in x, turning freely or not.
-fn roller_on_strip(free_rotation: bool, discretization: ContactDiscretization) -> (Model, usize) {
+/// `master_smoothing`: the strip's top as Hermite curves (`ContactParameters::master_smoothing`).
+fn roller_on_strip(free_rotation: bool, discretization: ContactDiscretization, master_smoothing: bool) -> (Model, usize) {
     use wearsim::contact::{FreeCoordinate, ProfilePiece, RigidMotion, RigidTool};
     let mesh = Mesh::rectangle(Vector2::new(0.0, 0.0), 8.0, 1.0, 32, 2, Spacing::Uniform, Spacing::Uniform).unwrap();
     let bcs = vec![Dirichlet::fixed(&mesh.node_sets["bottom"], 0), Dirichlet::fixed(&mesh.node_sets["bottom"], 1)];
@@ -166,6 +167,7 @@ fn roller_on_strip(free_rotation: bool, discretization: ContactDiscretization) -
         friction: FrictionLaw { mu0: 0.15, alpha_coefficients: [-2e-3, 0.0, 0.0, 0.0, 0.0], omega: 1.0, ..Default::default() },
         search_radius: 0.5,
         discretization,
+        master_smoothing,
         ..Default::default()
     };
     let pair = ContactPair::new("roller_on_strip", slaves, master, params, |n| model.node_position(n)).unwrap().with_slave_surface(&edges).unwrap();
@@ -180,12 +182,13 @@ fn assembled_tangent_with_free_rigid_tool_coordinates_matches_central_difference
     // derivative: the whole assembled tangent against central differences, 1e-6 relative to
     // the largest entry as above, at trial states two Newton iterations into the dragging
     // increment to t = 1.02, 1.03 and 1.04, where at least three roller nodes touch; entries at a
-    // contact switch are left out (see `tangent_error`).
-    for discretization in [ContactDiscretization::NodeToSegment, ContactDiscretization::Mortar] {
+    // contact switch are left out (see `tangent_error`). Node to segment with the strip's top as
+    // chords and as Hermite curves (the draw bead's default), and mortar.
+    for (discretization, master_smoothing) in [(ContactDiscretization::NodeToSegment, false), (ContactDiscretization::NodeToSegment, true), (ContactDiscretization::Mortar, false)] {
         for free_rotation in [false, true] {
             let mut checked = 0;
             for probe_time in [1.02, 1.03, 1.04] {
-                let (mut model, tool) = roller_on_strip(free_rotation, discretization);
+                let (mut model, tool) = roller_on_strip(free_rotation, discretization, master_smoothing);
                 // The step cap lets the contact engage before the force-controlled roller moves far.
                 let mut solver = NewtonSolver::new(NewtonSettings { max_iterations: 40, max_step: Some(0.01), ..Default::default() });
                 let control = StepControl { initial_increment: 0.25, max_increment: 0.25, min_increment: 1e-4, ..Default::default() };
@@ -202,7 +205,7 @@ fn assembled_tangent_with_free_rigid_tool_coordinates_matches_central_difference
                     continue;
                 }
                 let (err, non_smooth) = tangent_error(&mut model, probe_time, &x);
-                println!("{discretization:?}, free rotation {free_rotation}, t = {probe_time}: pressed to {q:?}, {closed} nodes in contact, tangent error {err:.2e} ({non_smooth} non-smooth entries left out)");
+                println!("{discretization:?}, smoothed master {master_smoothing}, free rotation {free_rotation}, t = {probe_time}: pressed to {q:?}, {closed} nodes in contact, tangent error {err:.2e} ({non_smooth} non-smooth entries left out)");
                 // A contact switch within h touches a few columns; all the rest is checked. A
                 // state whose residual is non-smooth in as many entries as it has unknowns (a switch
                 // within h that the free rotation's column carries into every row; it depends on the
@@ -210,10 +213,10 @@ fn assembled_tangent_with_free_rigid_tool_coordinates_matches_central_difference
                 if non_smooth >= x.len() {
                     continue;
                 }
-                assert!(err < 1e-6, "{discretization:?}, rotation {free_rotation}, t = {probe_time}: relative tangent error {err}");
+                assert!(err < 1e-6, "{discretization:?}, smoothed master {master_smoothing}, rotation {free_rotation}, t = {probe_time}: relative tangent error {err}");
                 checked += 1;
             }
-            assert!(checked > 0, "{discretization:?}, rotation {free_rotation}: no probe state with three nodes in contact");
+            assert!(checked > 0, "{discretization:?}, smoothed master {master_smoothing}, rotation {free_rotation}: no probe state with three nodes in contact");
         }
     }
 }
@@ -221,7 +224,7 @@ fn assembled_tangent_with_free_rigid_tool_coordinates_matches_central_difference
 /// Presses the roller (t = 1) and drags it 0.8 mm (t = 2); returns the contact force on it, its
 /// free coordinates and their residuals, and the largest slip of its nodes at the end.
 fn press_and_drag(free_rotation: bool) -> (Vector2<f64>, Vec<f64>, Vec<f64>, f64) {
-    let (mut model, tool) = roller_on_strip(free_rotation, ContactDiscretization::NodeToSegment);
+    let (mut model, tool) = roller_on_strip(free_rotation, ContactDiscretization::NodeToSegment, false);
     let mut solver = NewtonSolver::new(NewtonSettings { max_iterations: 40, max_step: Some(0.01), ..Default::default() });
     let control = StepControl { initial_increment: 0.05, max_increment: 0.05, min_increment: 1e-5, ..Default::default() };
     Stepper::new(control).advance(&mut model, &mut solver, 2.0, |_, _| {}).unwrap();
@@ -262,7 +265,7 @@ fn free_roller_turn_is_solved_from_its_zero_moment_from_either_side() {
     // contact forces; Newton's tolerance is 1e-6). The moment rises monotonically with the turn
     // (stick nodes add their tangential penalty), so the root is unique and both starts must
     // agree.
-    let (mut model, _) = roller_on_strip(true, ContactDiscretization::NodeToSegment);
+    let (mut model, _) = roller_on_strip(true, ContactDiscretization::NodeToSegment, false);
     let mut solver = NewtonSolver::new(NewtonSettings { max_iterations: 40, max_step: Some(0.01), ..Default::default() });
     let control = StepControl { initial_increment: 0.05, max_increment: 0.05, min_increment: 1e-5, ..Default::default() };
     Stepper::new(control).advance(&mut model, &mut solver, 1.05, |_, _| {}).unwrap();
@@ -304,22 +307,26 @@ fn newton_converges_quadratically_with_a_free_roller_whose_turn_is_solved_locall
     // superlinear rate fails it on the way down (its C grows like 1/r_k^(2-p)): at least 10
     // pairs (12 measured) must start from r_k < 1e-4. The constant, not log(r_{k+1}) / log(r_k) >= 1.8 as above:
     // that ratio reads r_{k+1} = 25·r_k² at r_k = 4e-6 as an order of 1.75.
-    let (mut model, _) = roller_on_strip(true, ContactDiscretization::NodeToSegment);
-    let mut solver = NewtonSolver::new(NewtonSettings { max_iterations: 40, max_step: Some(0.01), ..Default::default() });
-    let control = StepControl { initial_increment: 0.05, max_increment: 0.05, min_increment: 1e-5, ..Default::default() };
-    Stepper::new(control.clone()).advance(&mut model, &mut solver, 1.0, |_, _| {}).unwrap();
-    let settings = NewtonSettings { residual_tolerance: 1e-11, line_search: false, max_iterations: 40, local_solve: wearsim::solver::LocalSolve::Always, ..Default::default() };
-    let mut solver = NewtonSolver::new(settings);
-    let records = Stepper::new(control).advance(&mut model, &mut solver, 1.3, |_, _| {}).unwrap();
-    let mut constants = Vec::new();
-    for rec in records.iter().filter(|r| r.time > 1.0) {
-        let r = &rec.newton.relative_residuals;
-        println!("t = {:.3}: relative residuals {:?}", rec.time, r.iter().map(|v| format!("{v:.1e}")).collect::<Vec<_>>());
-        constants.extend(r.windows(2).filter(|w| w[0] < 1e-2 && w[1] > 1e-10).map(|w| (w[0], w[1] / (w[0] * w[0]))));
+    // The same with the strip's top as Hermite curves (`master_smoothing`, the draw bead's default;
+    // measured 2026-12-25: 46 of 51 pairs with chords, 91 of 100 with the Hermite master).
+    for master_smoothing in [false, true] {
+        let (mut model, _) = roller_on_strip(true, ContactDiscretization::NodeToSegment, master_smoothing);
+        let mut solver = NewtonSolver::new(NewtonSettings { max_iterations: 40, max_step: Some(0.01), ..Default::default() });
+        let control = StepControl { initial_increment: 0.05, max_increment: 0.05, min_increment: 1e-5, ..Default::default() };
+        Stepper::new(control.clone()).advance(&mut model, &mut solver, 1.0, |_, _| {}).unwrap();
+        let settings = NewtonSettings { residual_tolerance: 1e-11, line_search: false, max_iterations: 40, local_solve: wearsim::solver::LocalSolve::Always, ..Default::default() };
+        let mut solver = NewtonSolver::new(settings);
+        let records = Stepper::new(control).advance(&mut model, &mut solver, 1.3, |_, _| {}).unwrap();
+        let mut constants = Vec::new();
+        for rec in records.iter().filter(|r| r.time > 1.0) {
+            let r = &rec.newton.relative_residuals;
+            println!("t = {:.3}: relative residuals {:?}", rec.time, r.iter().map(|v| format!("{v:.1e}")).collect::<Vec<_>>());
+            constants.extend(r.windows(2).filter(|w| w[0] < 1e-2 && w[1] > 1e-10).map(|w| (w[0], w[1] / (w[0] * w[0]))));
+        }
+        let held = constants.iter().filter(|(_, c)| *c <= 100.0).count();
+        let deep = constants.iter().filter(|(r, _)| *r < 1e-4).count();
+        println!("smoothed master {master_smoothing}: {held} of {} pairs with r_(k+1) <= 100 r_k², {deep} of them from r_k < 1e-4", constants.len());
+        assert!(held * 100 >= constants.len() * 85, "smoothed master {master_smoothing}: pairs (r_k, r_(k+1)/r_k²): {constants:?}");
+        assert!(deep >= 10, "smoothed master {master_smoothing}: too few pairs in the asymptotic range: {deep}");
     }
-    let held = constants.iter().filter(|(_, c)| *c <= 100.0).count();
-    let deep = constants.iter().filter(|(r, _)| *r < 1e-4).count();
-    println!("{held} of {} pairs with r_(k+1) <= 100 r_k², {deep} of them from r_k < 1e-4", constants.len());
-    assert!(held * 100 >= constants.len() * 85, "pairs (r_k, r_(k+1)/r_k²): {constants:?}");
-    assert!(deep >= 10, "too few pairs in the asymptotic range: {deep}");
 }

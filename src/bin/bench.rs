@@ -461,7 +461,7 @@ fn output_sweep() {
     println!("  DrawBead, {} outputs read after each step: {:8.3} ms per sweep (step with no change {:.3} ms; checksum {sum:.3})", outputs.len(), (with_reads - idle) * 1e3, idle * 1e3);
 }
 
-/// `dbs [mortar] [free] [force] [bead_force=N/mm] [bead=mm] [roller_ratio=] [mu0=] [eps_n=] [layers=] [h=] [cap=] [its=] [draw=] [predictor=] [threads=]
+/// `dbs [mortar] [chords] [free] [force] [bead_force=N/mm] [bead=mm] [roller_ratio=] [mu0=] [eps_n=] [layers=] [h=] [cap=] [its=] [draw=] [predictor=] [threads=] [wear_csv=path]
 /// [bead_steps=] [no-guides] [condensed]` (`condensed`: the free rollers' turns solved locally in
 /// every Newton iteration, `LocalSolve::Always`): the report's draw bead run (6.35 mm of bead in 20 steps, 20 mm of
 /// draw in 200), by default with fixed rollers in displacement control; drawing and clamping
@@ -473,10 +473,13 @@ fn draw_bead(args: &[String]) {
     use wearsim::contact::ContactDiscretization;
     use wearsim::scenarios::draw_bead::{build, DrawBeadConfig};
     let mut config = DrawBeadConfig::default();
+    let mut wear_csv: Option<String> = None;
     for a in args {
         match a.as_str() {
             "mortar" => config.contact.discretization = ContactDiscretization::Mortar,
             "no-guides" => config.guides = false,
+            // The strip's surfaces as chords, not Hermite curves (`roller_master_smoothing`).
+            "chords" => config.roller_master_smoothing = false,
             "free" => config.rollers = wearsim::scenarios::draw_bead::RollerSupport::Free,
             "force" => config.bead_control = wearsim::scenarios::draw_bead::BeadControl::Force,
             "condensed" => config.newton.local_solve = wearsim::solver::LocalSolve::Always,
@@ -510,6 +513,8 @@ fn draw_bead(args: &[String]) {
             config.draw_steps = (v / 0.1).round().max(1.0) as usize;
         } else if let Some(v) = predictor_arg(a) {
             config.newton.predictor = v;
+        } else if let Some(v) = keyed::<String>(a, "wear_csv", "path: each roller node's wear at the end") {
+            wear_csv = Some(v);
         }
     }
     let mut dbs = build(&config).expect("model");
@@ -612,6 +617,16 @@ fn draw_bead(args: &[String]) {
         format!("{best:.1} at {at:.2}°")
     }).collect();
     println!("  largest mean wear over {} mm of arc per roller: {}", config.sheet_thickness, window.join(", "));
+    if let Some(path) = wear_csv {
+        let mut csv = String::from("roller,angle_deg,wear_measure_n_per_mm,tributary_mm\n");
+        for (k, name) in ["left_lower", "upper", "right_lower"].iter().enumerate() {
+            let pair = dbs.layout.pairs[k];
+            for ((st, n), angle) in m.contact_states(pair).iter().zip(&m.contacts()[pair].slaves).zip(&dbs.layout.angles[k]) {
+                csv.push_str(&format!("{name},{angle},{},{}\n", st.wear_measure, n.area));
+            }
+        }
+        std::fs::write(&path, csv).expect("wear csv");
+    }
     let n = steady.2.max(1e-12);
     println!("  last quarter of the draw: mean F_D {:.3} N/mm, mean F_C {:.3} N/mm; bead travel {:.3} mm, roller turns {:?} rad", steady.0 / n, steady.1 / n, o.bead_displacement, o.roller_rotations);
 }

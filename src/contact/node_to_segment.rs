@@ -11,6 +11,14 @@
 //! faceted curved master the normal and the point turn continuously through a node, so a slave
 //! node passing a kink (h/R = 0.1 rad on a die corner) no longer flips between two normals
 //! within Newton's iterations. Without a neighbour the segment's own normal is used.
+//! Optionally (`NtsParameters::hermite_master`) the master point is on the cubic Hermite curve
+//!   x(ξ) = h00·x1 + h10·L·τ1 + h01·x2 + h11·L·τ2,  τ = (−N_y, N_x), L = |x2 − x1|,
+//! the C¹ curve through the nodes with the averaged normals' tangents (as mortar's smoothed
+//! master): a sheet wrapped on a roller of radius R then sags O(h⁴/R³) below the arc instead
+//! of the chord's h²/8R (5.7 µm for h = 0.5 mm, R = 5.5 mm, against a penalty penetration of
+//! 0.05 µm), so a tool node between two sheet nodes is not pressed in by the chord's sag. The
+//! forces still go to x1 and x2 with the linear weights: the load's line of action moves only
+//! along the normal, by the sag.
 //! The element is written once for any `Real`; evaluated with dual numbers over the ten
 //! coordinates it yields the exact (non-symmetric) tangent, neighbour terms included.
 
@@ -56,6 +64,9 @@ pub struct NtsParameters<'a> {
     pub friction: &'a FrictionLaw,
     /// Tributary length of the slave node [mm].
     pub area: f64,
+    /// The master segment as the cubic Hermite curve through x1 and x2 whose end tangents are
+    /// those of the averaged nodal normals (scaled by the chord), instead of the chord.
+    pub hermite_master: bool,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -94,6 +105,15 @@ fn average<T: Real>(a: (T, T), b: (T, T)) -> (T, T) {
     (x / l, y / l)
 }
 
+/// The cubic Hermite basis [h00, h10, h01, h11] at ξ (`derivative` 0) or its derivative in ξ (1).
+fn hermite_basis<T: Real>(xi: T, derivative: usize) -> [T; 4] {
+    let (x2, x3) = (xi * xi, xi * xi * xi);
+    match derivative {
+        0 => [x3 * 2.0 - x2 * 3.0 + 1.0, x3 - x2 * 2.0 + xi, x2 * 3.0 - x3 * 2.0, x3 - x2],
+        _ => [x2 * 6.0 - xi * 6.0, x2 * 3.0 - xi * 4.0 + 1.0, xi * 6.0 - x2 * 6.0, x2 * 3.0 - xi * 2.0],
+    }
+}
+
 /// The element for reference coordinates `x_ref` (slave, x0, x1, x2, x3) and displacements `u`
 /// (same order); `h.neighbours` says whether x0 and x3 exist (else they are ignored). `None` when
 /// the node is not in contact (p_N < 0). Differences are formed as (X_a − X_b) + (u_a − u_b):
@@ -108,10 +128,23 @@ pub fn nts_element<T: Real>(x_ref: [f64; NTS_COORDS], u: [T; NTS_COORDS], h: &Nt
     let n1 = if neighbours[0] { average(unit_normal(diff(4, 2), diff(5, 3)), n_seg) } else { n_seg };
     let n2 = if neighbours[1] { average(n_seg, unit_normal(diff(8, 6), diff(9, 7))) } else { n_seg };
     let (dx, dy) = (diff(0, 4), diff(1, 5));
-    // f(ξ) = (d − ξ·t) × ñ(ξ): zero where the gap vector is parallel to the normal field.
+    // The master point relative to x1, X(ξ) = h10·L·τ1 + h01·(x2 − x1) + h11·L·τ2 with τ the
+    // unit tangents (−n_y, n_x) of the nodal normals; with τ1 = τ2 = t/L this is ξ·t, the chord.
+    let (c1, c2) = if p.hermite_master { ((-n1.1 * l, n1.0 * l), (-n2.1 * l, n2.0 * l)) } else { ((tx, ty), (tx, ty)) };
+    let point = |xi: T, derivative: usize| {
+        let [_, h10, h01, h11] = hermite_basis(xi, derivative);
+        (c1.0 * h10 + tx * h01 + c2.0 * h11, c1.1 * h10 + ty * h01 + c2.1 * h11)
+    };
+    // f(ξ) = (d − X(ξ)) × ñ(ξ): zero where the gap vector is parallel to the normal field.
     let (mx, my) = (n2.0 - n1.0, n2.1 - n1.1);
-    let f = |xi: T| (dx - tx * xi) * (n1.1 + my * xi) - (dy - ty * xi) * (n1.0 + mx * xi);
-    let df = |xi: T| -tx * (n1.1 + my * xi) + (dx - tx * xi) * my + ty * (n1.0 + mx * xi) - (dy - ty * xi) * mx;
+    let f = |xi: T| {
+        let (px, py) = point(xi, 0);
+        (dx - px) * (n1.1 + my * xi) - (dy - py) * (n1.0 + mx * xi)
+    };
+    let df = |xi: T| {
+        let ((px, py), (qx, qy)) = (point(xi, 0), point(xi, 1));
+        -qx * (n1.1 + my * xi) + (dx - px) * my + qy * (n1.0 + mx * xi) - (dy - py) * mx
+    };
     // Newton on the real parts from the straight projection, then one correction in `T` that
     // carries the exact derivative of ξ (f has a simple root, f' ≈ −l).
     let mut xi_re = (dx.re() * tx.re() + dy.re() * ty.re()) / (l.re() * l.re());
@@ -132,7 +165,8 @@ pub fn nts_element<T: Real>(x_ref: [f64; NTS_COORDS], u: [T; NTS_COORDS], h: &Nt
     let nl = (nx_s * nx_s + ny_s * ny_s).sqrt();
     let (nx, ny) = (nx_s / nl, ny_s / nl);
     let (ex, ey) = (-ny, nx);
-    let (gx, gy) = (dx - tx * xi, dy - ty * xi);
+    let (px, py) = point(xi, 0);
+    let (gx, gy) = (dx - px, dy - py);
     let pen = -(gx * nx + gy * ny);
     // Touching (p_N = 0) counts as closed so that the penalty stiffness is there from the start.
     if pen.re() < 0.0 {
@@ -193,12 +227,17 @@ mod tests {
     use super::*;
 
     fn params(law: &FrictionLaw) -> NtsParameters<'_> {
-        NtsParameters { penalty_normal: 1e4, penalty_tangential: 2e3, friction: law, area: 0.8 }
+        NtsParameters { penalty_normal: 1e4, penalty_tangential: 2e3, friction: law, area: 0.8, hermite_master: false }
     }
 
-    /// Relative error of the dual-number Jacobian against central differences of the forces.
+    /// Relative error of the dual-number Jacobian against central differences of the forces,
+    /// for the chord master and the Hermite master (the larger of the two).
     fn jacobian_error(x: [f64; NTS_COORDS], neighbours: [bool; 2], origin: SlipOrigin, t_t_n: f64, alpha_n: f64, law: &FrictionLaw, expect_slip: bool) -> f64 {
-        let p = params(law);
+        [false, true].map(|hermite_master| jacobian_error_with(x, neighbours, origin, t_t_n, alpha_n, &NtsParameters { hermite_master, ..params(law) }, expect_slip)).into_iter().fold(0.0, f64::max)
+    }
+
+    fn jacobian_error_with(x: [f64; NTS_COORDS], neighbours: [bool; 2], origin: SlipOrigin, t_t_n: f64, alpha_n: f64, p: &NtsParameters<'_>, expect_slip: bool) -> f64 {
+        let p = *p;
         let state = NtsState { neighbours, origin, t_t_n, alpha_n, was_slipping: false };
         let (r, jac) = nts_element_with_tangent(x, [0.0; NTS_COORDS], &state, &p).unwrap().expect("in contact");
         assert_eq!(r.slip, expect_slip);
@@ -303,5 +342,70 @@ mod tests {
         let sl = nts_element(left, [0.0f64; NTS_COORDS], &first_touch(NONE), &p).unwrap().unwrap();
         let sr = nts_element(right, [0.0f64; NTS_COORDS], &first_touch(NONE), &p).unwrap().unwrap();
         assert!((sl.forces[0] - sr.forces[0]).abs() > 0.1 * sl.forces[1].abs());
+    }
+
+    /// Master nodes on a circle of radius `r` about the origin at angles `a0 + k·da` (k = 0..3;
+    /// da < 0 puts the master body outside the circle, on the segments' left); the slave at angle
+    /// a0 + (1 + s)·da, a fraction s into segment x1 -> x2, and radius `r_s`.
+    fn on_circle(r: f64, a0: f64, da: f64, s: f64, r_s: f64) -> [f64; NTS_COORDS] {
+        let at = |a: f64, rr: f64| [rr * a.cos(), rr * a.sin()];
+        let mut x = [0.0; NTS_COORDS];
+        x[..2].copy_from_slice(&at(a0 + (1.0 + s) * da, r_s));
+        for k in 0..4 {
+            x[2 + 2 * k..4 + 2 * k].copy_from_slice(&at(a0 + k as f64 * da, r));
+        }
+        x
+    }
+
+    #[test]
+    fn hermite_master_follows_a_circular_arc_where_the_chord_sags() {
+        // A sheet wrapped on a roller: master nodes on a circle of R = 5.5 mm every 0.5 mm of
+        // arc, clockwise, so that the sheet's body lies outside the circle. A slave node 1e-3 mm
+        // outside the arc halfway between two nodes is 1e-3 mm deep for the Hermite master, whose
+        // radial error against this arc is at most 2.9e-6 mm (h⁴/R³ order; computed apart from
+        // the code by sampling the same cubic), while the chord sags h²/8R = 5.68e-3 mm below the
+        // arc and puts the node that much deeper.
+        let law = FrictionLaw::default();
+        let (r, da) = (5.5, -0.5 / 5.5);
+        let x = on_circle(r, 1.0, da, 0.5, r + 1e-3);
+        let sagitta = 0.25 / (8.0 * r);
+        let chord = nts_element(x, [0.0f64; NTS_COORDS], &first_touch(BOTH), &params(&law)).unwrap().expect("in contact");
+        assert!((chord.penetration - 1e-3 - sagitta).abs() < 5e-5, "chord: penetration {} against {}", chord.penetration, 1e-3 + sagitta);
+        let hermite = NtsParameters { hermite_master: true, ..params(&law) };
+        let hr = nts_element(x, [0.0f64; NTS_COORDS], &first_touch(BOTH), &hermite).unwrap().expect("in contact");
+        assert!((hr.penetration - 1e-3).abs() < 5e-6, "Hermite: penetration {} against 1e-3", hr.penetration);
+        assert!((hr.xi - 0.5).abs() < 1e-3, "ξ {}", hr.xi);
+    }
+
+    #[test]
+    fn hermite_master_is_continuous_through_a_node_and_the_chord_without_neighbours() {
+        // The slave node just inside the sheet at a master node, seen from the segment that ends
+        // there and from the one that starts there: the same point, normal and force (the curve
+        // is C¹ there). Without neighbours the tangents are the chord's: the classical element.
+        let law = FrictionLaw::default();
+        let hermite = NtsParameters { hermite_master: true, ..params(&law) };
+        let (r, da) = (5.5, -0.5 / 5.5);
+        let before = on_circle(r, 1.0, da, 1.0, r + 1e-4);
+        let after = on_circle(r, 1.0 + da, da, 0.0, r + 1e-4);
+        let fb = nts_element(before, [0.0f64; NTS_COORDS], &first_touch(BOTH), &hermite).unwrap().unwrap();
+        let fa = nts_element(after, [0.0f64; NTS_COORDS], &first_touch(BOTH), &hermite).unwrap().unwrap();
+        assert!((fb.xi - 1.0).abs() < 1e-9 && fa.xi.abs() < 1e-9, "ξ {} and {}", fb.xi, fa.xi);
+        let (dx, dy) = (fb.forces[0] - fa.forces[0], fb.forces[1] - fa.forces[1]);
+        assert!(dx.hypot(dy) < 1e-9 * fb.forces[0].hypot(fb.forces[1]), "{:?} against {:?}", &fb.forces[..2], &fa.forces[..2]);
+        let a = nts_element(X, [0.0f64; NTS_COORDS], &first_touch(NONE), &hermite).unwrap().unwrap();
+        let b = nts_element(X, [0.0f64; NTS_COORDS], &first_touch(NONE), &params(&law)).unwrap().unwrap();
+        assert!((a.xi - b.xi).abs() < 1e-14 && (a.t_n - b.t_n).abs() < 1e-9 * b.t_n, "{} {} / {} {}", a.xi, b.xi, a.t_n, b.t_n);
+    }
+
+    #[test]
+    fn hermite_master_tangent_on_an_arc_matches_central_difference() {
+        // Stick and slip on the wrapped arc, the node a quarter into the segment.
+        let law = FrictionLaw { mu0: 0.1, alpha_coefficients: [-1e-2, 0.0, 0.0, 0.0, 0.0], ..Default::default() };
+        let x = on_circle(5.5, 1.0, -0.5 / 5.5, 0.25, 5.5 + 1e-3);
+        let p = NtsParameters { hermite_master: true, ..params(&law) };
+        for (t_t_n, slip) in [(0.0, false), (1.5, true)] {
+            let e = jacobian_error_with(x, BOTH, SlipOrigin::SameSegment { xi_n: 0.2499 }, t_t_n, 1.0, &p, slip);
+            assert!(e < 1e-6, "slip {slip}: {e}");
+        }
     }
 }

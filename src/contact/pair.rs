@@ -62,8 +62,10 @@ pub struct ContactParameters {
     /// Slave nodes farther than this from every master segment are not tracked [mm].
     pub search_radius: f64,
     pub discretization: ContactDiscretization,
-    /// Mortar only: the master surface as C¹ Hermite curves through its nodes instead of chords
-    /// (for a faceted master wrapped on a curved slave).
+    /// The master surface as C¹ Hermite curves through its nodes instead of chords, for a
+    /// faceted master wrapped on a curved slave: mortar's master segments, and node to
+    /// segment's closest point and gap (its forces still go to the segment's two nodes
+    /// linearly).
     #[serde(default)]
     pub master_smoothing: bool,
 }
@@ -453,7 +455,7 @@ impl ContactPair {
                 let nodes = [slave.node, before.unwrap_or(a), a, b, after.unwrap_or(b)];
                 st.reference = Some((c.segment, c.xi));
                 let origin = self.slip_origin(old.reference, c.segment);
-                let p = NtsParameters { penalty_normal: self.params.penalty_normal, penalty_tangential: self.params.penalty_tangential, friction: &self.params.friction, area: slave.area };
+                let p = NtsParameters { penalty_normal: self.params.penalty_normal, penalty_tangential: self.params.penalty_tangential, friction: &self.params.friction, area: slave.area, hermite_master: self.params.master_smoothing };
                 let (mut x, mut u) = ([0.0; NTS_COORDS], [0.0; NTS_COORDS]);
                 for (k, n) in nodes.iter().enumerate() {
                     let (xr, un, _) = at(*n);

@@ -396,7 +396,10 @@ pub fn build(config: &BendingUnderTensionConfig) -> Result<BendingUnderTension, 
     let die_slaves = (0..n_die).map(|k| SlaveNode { node: NodeRef::Rigid { tool: die_tool, node: k }, area: die_tributary[k] }).collect();
     let master = |edges: &[[usize; 2]]| MasterSurface::new(edges.iter().map(|[a, b]| [NodeRef::Mesh(*a), NodeRef::Mesh(*b)]).collect());
     let die_edges: Vec<[NodeRef; 2]> = (1..n_die).map(|k| [NodeRef::Rigid { tool: die_tool, node: k - 1 }, NodeRef::Rigid { tool: die_tool, node: k }]).collect();
-    let die_contact = ContactParameters { master_smoothing: c.die_master_smoothing, ..c.contact.clone() };
+    // Node to segment keeps the report's chords on the die side: its Hermite master was measured
+    // not to settle the entry peak (docs/contact.md), and the chords are its verified results.
+    let mortar = c.contact.discretization == ContactDiscretization::Mortar;
+    let die_contact = ContactParameters { master_smoothing: c.die_master_smoothing && mortar, ..c.contact.clone() };
     let mut die_pair = ContactPair::new("die_on_sheet", die_slaves, master(&bottom), die_contact, |n| model.node_position(n)).and_then(|p| p.with_slave_surface(&die_edges)).map_err(mesh_err)?;
     if c.die_exact_surface {
         die_pair = die_pair.with_exact_slave_normals(profile_normals(&pieces)).map_err(mesh_err)?;

@@ -81,7 +81,10 @@ pub struct DrawBeadConfig {
     pub material: J2Plasticity,
     pub formulation: Formulation,
     pub contact: ContactParameters,
-    /// Mortar contact: the strip's surfaces as C¹ Hermite curves where they wrap the rollers.
+    /// The strip's surfaces as C¹ Hermite curves where they wrap the rollers (node to segment
+    /// and mortar): the strip's 0.5 mm chords sag 5.7 µm below a wrap of 5.5 mm radius, a hundred
+    /// times the penalty penetration, and the rollers' nodes between two strip nodes would carry
+    /// that sag as load (docs/draw_bead.md).
     pub roller_master_smoothing: bool,
     /// Guides at the entry and the exit (the report's two guide rollers): both ends of the
     /// strip held at their height (y), free to move along it at the entry, so the strip runs in
