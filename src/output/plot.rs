@@ -46,7 +46,7 @@ pub fn line_plot(path: &Path, title: &str, x_label: &str, y_label: &str, series:
         .y_label_area_size(70)
         .build_cartesian_2d((x0 - px)..(x1 + px), (y0 - py)..(y1 + py))
         .map_err(|e| err(e.to_string()))?;
-    chart.configure_mesh().x_desc(x_label).y_desc(y_label).draw().map_err(|e| err(e.to_string()))?;
+    chart.configure_mesh().x_desc(x_label).y_desc(y_label).x_label_formatter(&|v| tick(*v)).y_label_formatter(&|v| tick(*v)).draw().map_err(|e| err(e.to_string()))?;
     for (i, s) in series.iter().enumerate() {
         let color = Palette99::pick(i).to_rgba();
         chart
@@ -58,6 +58,18 @@ pub fn line_plot(path: &Path, title: &str, x_label: &str, y_label: &str, series:
     chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(|e| err(e.to_string()))?;
     root.present().map_err(|e| err(e.to_string()))?;
     Ok(())
+}
+
+/// An axis tick's text: plain with up to four decimals in [1e-3, 1e5), else in exponent form
+/// (plotters' default prints a wear of 3e-5 mm as 0.0, or twice as 0.00003).
+fn tick(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || (1e-3..1e5).contains(&a) {
+        let s = format!("{v:.4}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        format!("{v:.2e}")
+    }
 }
 
 /// Colour of `t` in [0, 1] on the viridis scale.
@@ -110,4 +122,19 @@ pub fn mesh_plot(path: &Path, title: &str, quads: &[[(f64, f64); 4]], values: &[
     }
     root.present().map_err(|e| err(e.to_string()))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tick;
+
+    #[test]
+    fn ticks_keep_small_wear_values_apart() {
+        assert_eq!(tick(3e-5), "3.00e-5");
+        assert_eq!(tick(2.5e-5), "2.50e-5");
+        assert_eq!(tick(0.0), "0");
+        assert_eq!(tick(2.5), "2.5");
+        assert_eq!(tick(-100.0), "-100");
+        assert_eq!(tick(2e5), "2.00e5");
+    }
 }
