@@ -412,4 +412,40 @@ mod tests {
             assert!(states.iter().any(|s| s.status != crate::contact::ContactStatus::Open));
         }
     }
+
+    /// The longest run of consecutive upper-roller nodes in contact at the end of the report's
+    /// run on the default mesh, and its contact tractions.
+    fn upper_roller_longest_contact_run(master_smoothing: bool) -> (usize, Vec<f64>) {
+        let config = DrawBeadConfig { roller_master_smoothing: master_smoothing, ..Default::default() };
+        let mut dbs = build(&config).unwrap();
+        dbs.run(|_, _, _| {}).unwrap();
+        let states = &dbs.outputs().rollers[1];
+        let (mut best, mut run) = (0..0, 0..0);
+        for (i, s) in states.iter().enumerate() {
+            if s.status == crate::contact::ContactStatus::Open {
+                continue;
+            }
+            run = if run.end == i { run.start..i + 1 } else { i..i + 1 };
+            if run.len() > best.len() {
+                best = run.clone();
+            }
+        }
+        (best.len(), states[best].iter().map(|s| s.t_n).collect())
+    }
+
+    #[test]
+    fn the_strip_as_hermite_curves_rests_on_the_upper_roller_over_its_wrap_not_on_single_nodes() {
+        // At the end of the draw the strip presses on the upper roller where it enters the wrap
+        // and again over about 1.2 mm of arc further on (251 to 264°, under the wear's hump; on the
+        // meshes halved twice the hump is the same with chords and with Hermite curves,
+        // docs/draw_bead.md). The roller's nodes are 0.125 mm apart, so a strip resting on that
+        // zone keeps a run of at least 8 of them closed. As chords of 0.5 mm the strip sags
+        // h²/8R = 5.7 µm between its nodes, a hundred times the penalty penetration, and rests on
+        // single roller nodes with the gaps between them open (measured: runs of 1).
+        let (hermite, tractions) = upper_roller_longest_contact_run(true);
+        let (chords, chord_tractions) = upper_roller_longest_contact_run(false);
+        println!("longest run of closed roller nodes: Hermite {hermite} ({tractions:.1?} MPa), chords {chords} ({chord_tractions:.1?} MPa)");
+        assert!(hermite >= 8, "Hermite: the longest run of closed roller nodes is {hermite}");
+        assert!(chords <= 2, "chords: a run of {chords} closed nodes; the test would not see the sag");
+    }
 }
