@@ -21,3 +21,15 @@ pub use surface::{MasterSurface, NodeRef};
 /// carries the exact linearization (num-dual) used for the contact tangent.
 pub trait Real: num_dual::DualNum<Primitive = f64> + Copy {}
 impl<T: num_dual::DualNum<Primitive = f64> + Copy> Real for T {}
+
+/// The cubic Hermite basis [h00, h10, h01, h11] at t (`derivative` 0), and its first and second
+/// derivatives in t (1, 2): the master curves of node to segment and of mortar.
+#[inline(always)]
+pub(crate) fn hermite_basis<T: Real>(t: T, derivative: usize) -> [T; 4] {
+    let (t2, t3) = (t * t, t * t * t);
+    match derivative {
+        0 => [t3 * 2.0 - t2 * 3.0 + 1.0, t3 - t2 * 2.0 + t, t2 * 3.0 - t3 * 2.0, t3 - t2],
+        1 => [t2 * 6.0 - t * 6.0, t2 * 3.0 - t * 4.0 + 1.0, t * 6.0 - t2 * 6.0, t2 * 3.0 - t * 2.0],
+        _ => [t * 12.0 - 6.0, t * 6.0 - 4.0, -(t * 12.0) + 6.0, t * 6.0 - 2.0],
+    }
+}

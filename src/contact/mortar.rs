@@ -265,22 +265,10 @@ impl<T: Scalar> MasterCurve<T> {
         MasterCurve { pc: re(self.pc), pd: re(self.pd), tm: re(self.tm), tc: re(self.tc), td: re(self.td), smooth: self.smooth }
     }
 
-    /// The Hermite basis [h00, h10, h01, h11] at a plain η (`derivative` 0), and its first and
-    /// second derivatives in η (1, 2).
-    #[inline(always)]
-    fn basis(eta: f64, derivative: usize) -> [f64; 4] {
-        let (e2, e3) = (eta * eta, eta * eta * eta);
-        match derivative {
-            0 => [2.0 * e3 - 3.0 * e2 + 1.0, e3 - 2.0 * e2 + eta, 3.0 * e2 - 2.0 * e3, e3 - e2],
-            1 => [6.0 * e2 - 6.0 * eta, 3.0 * e2 - 4.0 * eta + 1.0, 6.0 * eta - 6.0 * e2, 3.0 * e2 - 2.0 * eta],
-            _ => [12.0 * eta - 6.0, 6.0 * eta - 4.0, 6.0 - 12.0 * eta, 6.0 * eta - 2.0],
-        }
-    }
-
     /// The cubic's x_m (`derivative` 0), dx_m/dη (1) or d²x_m/dη² (2) at a plain η.
     #[inline(always)]
     fn hermite(&self, eta: f64, derivative: usize) -> (T, T) {
-        let [h00, h10, h01, h11] = Self::basis(eta, derivative);
+        let [h00, h10, h01, h11] = super::hermite_basis(eta, derivative);
         let (pc, pd, tc, td) = (&self.pc, &self.pd, &self.tc, &self.td);
         (pc.0 * h00 + tc.0 * h10 + pd.0 * h01 + td.0 * h11, pc.1 * h00 + tc.1 * h10 + pd.1 * h01 + td.1 * h11)
     }

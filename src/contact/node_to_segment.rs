@@ -25,7 +25,7 @@
 use num_dual::DualSVec64;
 
 use super::friction::{FrictionError, FrictionLaw};
-use super::Real;
+use super::{hermite_basis, Real};
 
 /// Coordinates of one element: slave, previous neighbour node x0, segment nodes x1 and x2,
 /// next neighbour node x3 (x and y of each).
@@ -103,15 +103,6 @@ fn average<T: Real>(a: (T, T), b: (T, T)) -> (T, T) {
     let (x, y) = (a.0 + b.0, a.1 + b.1);
     let l = (x * x + y * y).sqrt();
     (x / l, y / l)
-}
-
-/// The cubic Hermite basis [h00, h10, h01, h11] at ξ (`derivative` 0) or its derivative in ξ (1).
-fn hermite_basis<T: Real>(xi: T, derivative: usize) -> [T; 4] {
-    let (x2, x3) = (xi * xi, xi * xi * xi);
-    match derivative {
-        0 => [x3 * 2.0 - x2 * 3.0 + 1.0, x3 - x2 * 2.0 + xi, x2 * 3.0 - x3 * 2.0, x3 - x2],
-        _ => [x2 * 6.0 - xi * 6.0, x2 * 3.0 - xi * 4.0 + 1.0, xi * 6.0 - x2 * 6.0, x2 * 3.0 - xi * 2.0],
-    }
 }
 
 /// The element for reference coordinates `x_ref` (slave, x0, x1, x2, x3) and displacements `u`
