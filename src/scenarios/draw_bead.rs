@@ -420,17 +420,19 @@ mod tests {
         let mut dbs = build(&config).unwrap();
         dbs.run(|_, _, _| {}).unwrap();
         let states = &dbs.outputs().rollers[1];
+        // The roller is a closed circle: runs continue over its last node to its first.
+        let n = states.len();
         let (mut best, mut run) = (0..0, 0..0);
-        for (i, s) in states.iter().enumerate() {
-            if s.status == crate::contact::ContactStatus::Open {
+        for i in 0..2 * n {
+            if states[i % n].status == crate::contact::ContactStatus::Open {
                 continue;
             }
             run = if run.end == i { run.start..i + 1 } else { i..i + 1 };
-            if run.len() > best.len() {
+            if run.len() > best.len() && run.len() <= n {
                 best = run.clone();
             }
         }
-        (best.len(), states[best].iter().map(|s| s.t_n).collect())
+        (best.len(), best.map(|i| states[i % n].t_n).collect())
     }
 
     #[test]
