@@ -105,6 +105,43 @@ fn average<T: Real>(a: (T, T), b: (T, T)) -> (T, T) {
     (x / l, y / l)
 }
 
+/// The slave's offset d = x_s − x1 against the master point X(ξ) − x1 = h10·c1 + h01·t + h11·c2
+/// (c1 = c2 = t: the chord) and the normal field ñ(ξ) = n1 + ξ·m.
+#[derive(Clone, Copy)]
+struct RayOnMaster<T> {
+    d: (T, T),
+    t: (T, T),
+    c1: (T, T),
+    c2: (T, T),
+    n1: (T, T),
+    m: (T, T),
+}
+
+impl<T: Real> RayOnMaster<T> {
+    fn re(&self) -> RayOnMaster<f64> {
+        let re = |p: (T, T)| (p.0.re(), p.1.re());
+        RayOnMaster { d: re(self.d), t: re(self.t), c1: re(self.c1), c2: re(self.c2), n1: re(self.n1), m: re(self.m) }
+    }
+
+    /// X(ξ) − x1 (`derivative` 0) or dX/dξ (1).
+    #[inline(always)]
+    fn point(&self, xi: T, derivative: usize) -> (T, T) {
+        let [_, h10, h01, h11] = hermite_basis(xi, derivative);
+        let (c1, t, c2) = (self.c1, self.t, self.c2);
+        (c1.0 * h10 + t.0 * h01 + c2.0 * h11, c1.1 * h10 + t.1 * h01 + c2.1 * h11)
+    }
+
+    /// f(ξ) = (d − X(ξ)) × ñ(ξ), zero where the gap vector is parallel to the normal field, and f'(ξ).
+    #[inline(always)]
+    fn residual(&self, xi: T) -> (T, T) {
+        let ((px, py), (qx, qy)) = (self.point(xi, 0), self.point(xi, 1));
+        let ((dx, dy), (n1x, n1y), (mx, my)) = (self.d, self.n1, self.m);
+        let f = (dx - px) * (n1y + my * xi) - (dy - py) * (n1x + mx * xi);
+        let df = -qx * (n1y + my * xi) + (dx - px) * my + qy * (n1x + mx * xi) - (dy - py) * mx;
+        (f, df)
+    }
+}
+
 /// The element for reference coordinates `x_ref` (slave, x0, x1, x2, x3) and displacements `u`
 /// (same order); `h.neighbours` says whether x0 and x3 exist (else they are ignored). `None` when
 /// the node is not in contact (p_N < 0). Differences are formed as (X_a − X_b) + (u_a − u_b):
@@ -122,26 +159,15 @@ pub fn nts_element<T: Real>(x_ref: [f64; NTS_COORDS], u: [T; NTS_COORDS], h: &Nt
     // The master point relative to x1, X(ξ) = h10·L·τ1 + h01·(x2 − x1) + h11·L·τ2 with τ the
     // unit tangents (−n_y, n_x) of the nodal normals; with τ1 = τ2 = t/L this is ξ·t, the chord.
     let (c1, c2) = if p.hermite_master { ((-n1.1 * l, n1.0 * l), (-n2.1 * l, n2.0 * l)) } else { ((tx, ty), (tx, ty)) };
-    let point = |xi: T, derivative: usize| {
-        let [_, h10, h01, h11] = hermite_basis(xi, derivative);
-        (c1.0 * h10 + tx * h01 + c2.0 * h11, c1.1 * h10 + ty * h01 + c2.1 * h11)
-    };
-    // f(ξ) = (d − X(ξ)) × ñ(ξ): zero where the gap vector is parallel to the normal field.
     let (mx, my) = (n2.0 - n1.0, n2.1 - n1.1);
-    let f = |xi: T| {
-        let (px, py) = point(xi, 0);
-        (dx - px) * (n1.1 + my * xi) - (dy - py) * (n1.0 + mx * xi)
-    };
-    let df = |xi: T| {
-        let ((px, py), (qx, qy)) = (point(xi, 0), point(xi, 1));
-        -qx * (n1.1 + my * xi) + (dx - px) * my + qy * (n1.0 + mx * xi) - (dy - py) * mx
-    };
+    let ray = RayOnMaster { d: (dx, dy), t: (tx, ty), c1, c2, n1, m: (mx, my) };
     // Newton on the real parts from the straight projection, then one correction in `T` that
     // carries the exact derivative of ξ (f has a simple root, f' ≈ −l).
+    let plain = ray.re();
     let mut xi_re = (dx.re() * tx.re() + dy.re() * ty.re()) / (l.re() * l.re());
     for _ in 0..30 {
-        let x = T::from(xi_re);
-        let step = f(x).re() / df(x).re();
+        let (f, df) = plain.residual(xi_re);
+        let step = f / df;
         xi_re -= step;
         if step.abs() <= 1e-15 * (1.0 + xi_re.abs()) {
             break;
@@ -150,13 +176,13 @@ pub fn nts_element<T: Real>(x_ref: [f64; NTS_COORDS], u: [T; NTS_COORDS], h: &Nt
     if !xi_re.is_finite() {
         return Ok(None);
     }
-    let x0 = T::from(xi_re);
-    let xi = x0 - f(x0) / df(x0);
+    let (f, df) = ray.residual(T::from(xi_re));
+    let xi = T::from(xi_re) - f / df;
     let (nx_s, ny_s) = (n1.0 + mx * xi, n1.1 + my * xi);
     let nl = (nx_s * nx_s + ny_s * ny_s).sqrt();
     let (nx, ny) = (nx_s / nl, ny_s / nl);
     let (ex, ey) = (-ny, nx);
-    let (px, py) = point(xi, 0);
+    let (px, py) = ray.point(xi, 0);
     let (gx, gy) = (dx - px, dy - py);
     let pen = -(gx * nx + gy * ny);
     // Touching (p_N = 0) counts as closed so that the penalty stiffness is there from the start.
