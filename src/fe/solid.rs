@@ -136,43 +136,59 @@ pub fn solid_q4(
         let p = update.first_piola;
         let dvol = geo.dvol[g];
 
-        // dF̄/du as a 4 x 8 matrix, rows (i, J) -> 2i + J.
-        let mut b = SMatrix::<f64, 4, 8>::zeros();
-        // P̄ : dF/du_m (dF/du_m has row k = ∇N_a).
+        // dF̄/du = s·G + vec(F) ⊗ ds, with G = dF/du (rows (i, J) -> 2i + J, column m = 2a + k
+        // holding ∇N_a in rows 2k, 2k + 1) and vec(F) row-major. P̄ : dF/du_m = (G^T P̄)_m.
+        let ga = geo.grad_n[g];
         let mut p_df = Vector8::zeros();
         for a in 0..4 {
-            let ga = geo.grad_n[g][a];
             for k in 0..2 {
-                let m = 2 * a + k;
-                b[(2 * k, m)] += s * ga.x;
-                b[(2 * k + 1, m)] += s * ga.y;
-                p_df[m] = p[(k, 0)] * ga.x + p[(k, 1)] * ga.y;
+                p_df[2 * a + k] = p[(k, 0)] * ga[a].x + p[(k, 1)] * ga[a].y;
             }
         }
         let p_f = p.component_mul(&f[g]).sum();
-        if mixed {
-            for m in 0..8 {
-                for r in 0..4 {
-                    b[(r, m)] += ds[m] * f[g][(r / 2, r % 2)];
-                }
-            }
-        }
         residual += (p_df * s + ds * p_f) * dvol;
 
         if with_tangent {
-            let db = update.tangent * b * dvol;
-            tangent += b.transpose() * db;
+            // dF̄ᵀ·D·dF̄ = s² GᵀDG + s (GᵀD·F) ⊗ ds + s ds ⊗ (GᵀDᵀ·F) + (F·D·F) ds ⊗ ds, with
+            // G's two entries per column used as such: DG is 4 x 8 from two columns of D each.
+            let d = update.tangent * dvol;
+            let mut dg = SMatrix::<f64, 4, 8>::zeros();
+            for b in 0..4 {
+                for l in 0..2 {
+                    let col = d.column(2 * l) * ga[b].x + d.column(2 * l + 1) * ga[b].y;
+                    dg.set_column(2 * b + l, &col);
+                }
+            }
+            let s2 = s * s;
+            for a in 0..4 {
+                for k in 0..2 {
+                    let row = (dg.row(2 * k) * ga[a].x + dg.row(2 * k + 1) * ga[a].y) * s2;
+                    let mut t = tangent.row_mut(2 * a + k);
+                    t += row;
+                }
+            }
             if mixed {
+                let fv = nalgebra::Vector4::new(f[g][(0, 0)], f[g][(0, 1)], f[g][(1, 0)], f[g][(1, 1)]);
+                let dfv = d * fv;
+                let mut gt_dfv = Vector8::zeros();
+                for a in 0..4 {
+                    for k in 0..2 {
+                        gt_dfv[2 * a + k] = dfv[2 * k] * ga[a].x + dfv[2 * k + 1] * ga[a].y;
+                    }
+                }
+                let gt_dtfv = dg.tr_mul(&fv);
+                let f_d_f = fv.dot(&dfv);
                 // P̄ : d²F̄ = ds_n P̄:F_m + ds_m P̄:F_n + d²s_mn P̄:F, with
                 // d²s = ½ (ds ⊗ w + s (d²θ/θ − dθ ⊗ dθ/θ² − d²J/J + dJ ⊗ dJ/J²)), as rank-one
-                // updates and the constant d²J (d²θ = Σ d²J_g dV_g / V) added after the loop.
+                // updates and the constant d²J (d²θ = Σ d²J_g dV_g / V) added after the loop;
+                // the material part's rank-one terms join them.
                 let (j, djg) = (jac[g], &dj[g]);
                 let (c, cs) = (p_f * dvol * 0.5, p_f * dvol * 0.5 * s);
                 theta_weight += cs;
                 hessian_weight[g] -= cs / j;
                 let pd = p_df * dvol;
-                tangent.ger(1.0, &pd, &ds, 1.0);
-                tangent.ger(1.0, &ds, &(pd + w * c), 1.0);
+                tangent.ger(1.0, &(pd + gt_dfv * s), &ds, 1.0);
+                tangent.ger(1.0, &ds, &(pd + w * c + gt_dtfv * s + ds * f_d_f), 1.0);
                 tangent.ger(cs / (j * j), djg, djg, 1.0);
             }
         }

@@ -130,12 +130,13 @@ impl J2Plasticity {
         let q_trial = (1.5f64).sqrt() * s_norm;
 
         // Plastic corrector: radial return with nonlinear hardening.
-        let (sigma_y_n, _) = self.hardening.evaluate(state.eps_p);
-        let (mut dgamma, mut slope, plastic) = (0.0, 0.0, q_trial - sigma_y_n > 0.0);
+        let committed_yield = self.hardening.evaluate(state.eps_p);
+        let (mut dgamma, mut slope, plastic) = (0.0, 0.0, q_trial - committed_yield.0 > 0.0);
         if plastic {
             let mut converged = false;
-            for _ in 0..RETURN_MAX_ITERATIONS {
-                let (sy, h) = self.hardening.evaluate(state.eps_p + dgamma);
+            for iteration in 0..RETURN_MAX_ITERATIONS {
+                // The first iterate is Δγ = 0, where the committed yield stress is already known.
+                let (sy, h) = if iteration == 0 { committed_yield } else { self.hardening.evaluate(state.eps_p + dgamma) };
                 let phi = q_trial - 3.0 * g * dgamma - sy;
                 slope = h;
                 if phi.abs() <= RETURN_TOLERANCE * q_trial {
@@ -158,13 +159,19 @@ impl J2Plasticity {
         let f_inv_t = f_inv.transpose();
         let first_piola = tau * f_inv_t;
 
-        // Updated history: be = exp(2 εe), Cp⁻¹ = F⁻¹·be·F⁻ᵀ (F33 = 1).
-        let be = eig.compose((2.0 * eps_e[0]).exp(), (2.0 * eps_e[1]).exp());
-        let cp_inv_new = f_inv * be * f_inv_t;
-        let new_state = PlasticState {
-            cp_inv: [cp_inv_new[(0, 0)], cp_inv_new[(0, 1)], cp_inv_new[(1, 0)], cp_inv_new[(1, 1)]],
-            cp_inv_33: (2.0 * eps_e[2]).exp(),
-            eps_p: state.eps_p + dgamma,
+        // Updated history: be = exp(2 εe), Cp⁻¹ = F⁻¹·be·F⁻ᵀ (F33 = 1). An elastic step leaves
+        // Fp, so Cp⁻¹, as committed: be = be_trial, and F⁻¹·be_trial·F⁻ᵀ would only return Cp⁻¹
+        // with the round-off of three exponentials and two products.
+        let new_state = if plastic {
+            let be = eig.compose((2.0 * eps_e[0]).exp(), (2.0 * eps_e[1]).exp());
+            let cp_inv_new = f_inv * be * f_inv_t;
+            PlasticState {
+                cp_inv: [cp_inv_new[(0, 0)], cp_inv_new[(0, 1)], cp_inv_new[(1, 0)], cp_inv_new[(1, 1)]],
+                cp_inv_33: (2.0 * eps_e[2]).exp(),
+                eps_p: state.eps_p + dgamma,
+            }
+        } else {
+            *state
         };
 
         // The tangent only if asked: its modulus, the divided difference (an atanh) and four
@@ -249,6 +256,26 @@ mod tests {
             st = m.update(&fi, &st).unwrap().state;
         }
         st
+    }
+
+    #[test]
+    fn an_elastic_step_leaves_the_committed_plastic_history_as_it_is() {
+        // Contract: Fp does not change in an elastic step, so neither does Cp⁻¹ (nor eps_p).
+        // From a plastic history (4 % stretch), a hundred elastic unload-reload steps commit
+        // exactly the history they started from (recomputing F⁻¹·be·F⁻ᵀ instead would add the
+        // round-off of three exponentials and two products at every step).
+        let m = J2Plasticity::default();
+        let f_plastic = Matrix2::new(1.04, 0.01, 0.0, 0.97);
+        let st = plastic_history(&m, &f_plastic);
+        assert!(st.eps_p > 0.0);
+        let mut committed = st;
+        for i in 0..100 {
+            let back = Matrix2::new(1.04 - 2e-5 * (1 + i % 7) as f64, 0.01, 0.0, 0.97 + 1e-5 * (i % 3) as f64);
+            let u = m.update(&back, &committed).unwrap();
+            assert!(!u.plastic, "step {i} should be elastic");
+            committed = u.state;
+        }
+        assert_eq!(committed, st);
     }
 
     #[test]
