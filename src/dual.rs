@@ -35,6 +35,15 @@ pub trait Scalar:
     fn compose(self, h: f64, dh: f64, d2h: f64) -> Self;
     /// Carries no derivatives (a plain number, or a dual number that is not seeded).
     fn is_constant(&self) -> bool;
+    /// |self|, with the derivatives of the branch its value is on.
+    #[inline(always)]
+    fn abs(self) -> Self {
+        if self.re() < 0.0 {
+            -self
+        } else {
+            self
+        }
+    }
 }
 
 impl Scalar for f64 {

@@ -169,7 +169,7 @@ impl FrictionLaw {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use num_dual::Dual64;
+    use crate::dual::{Dual, Scalar};
 
     fn linear(mu0: f64, c: f64, omega: f64) -> FrictionLaw {
         FrictionLaw { mu0, alpha_coefficients: [-c, 0.0, 0.0, 0.0, 0.0], omega, ..Default::default() }
@@ -250,8 +250,8 @@ mod tests {
         for omega in [0.0, 1.0] {
             let law = FrictionLaw { mu0: 0.12, alpha_coefficients: [-2e-3, 1e-5, 0.0, 0.0, 0.0], omega, ..Default::default() };
             let (t0, n0, alpha_n, eps_t) = (-5.0, 20.0, 3.0, 500.0);
-            let d_t = law.update(Dual64::new(t0, 1.0), Dual64::from(n0), alpha_n, eps_t, false, 0.0).unwrap().traction.eps;
-            let d_n = law.update(Dual64::from(t0), Dual64::new(n0, 1.0), alpha_n, eps_t, false, 0.0).unwrap().traction.eps;
+            let d_t = law.update(Dual::<1>::variable(t0, 0), <Dual<1> as Scalar>::from(n0), alpha_n, eps_t, false, 0.0).unwrap().traction.eps[0];
+            let d_n = law.update(<Dual<1> as Scalar>::from(t0), Dual::<1>::variable(n0, 0), alpha_n, eps_t, false, 0.0).unwrap().traction.eps[0];
             let f = |t: f64, n: f64| law.update(t, n, alpha_n, eps_t, false, 0.0).unwrap().traction;
             let h = 1e-4;
             let fd_t = (f(t0 + h, n0) - f(t0 - h, n0)) / (2.0 * h);

@@ -17,10 +17,10 @@ pub use pair::{ContactDiscretization, ContactPair, ContactParameters, ContactPoi
 pub use rigid::{profile_normals, FreeCoordinate, ProfilePiece, RigidMotion, RigidTool};
 pub use surface::{MasterSurface, NodeRef};
 
-/// Scalars the contact kinematics are written for: f64, or dual numbers whose derivative part
-/// carries the exact linearization (num-dual) used for the contact tangent.
-pub trait Real: num_dual::DualNum<Primitive = f64> + Copy {}
-impl<T: num_dual::DualNum<Primitive = f64> + Copy> Real for T {}
+/// Scalars the contact kinematics are written for: f64, or the dual numbers of `crate::dual`
+/// whose derivative part carries the exact linearization used for the contact tangent.
+pub trait Real: crate::dual::Scalar {}
+impl<T: crate::dual::Scalar> Real for T {}
 
 /// The cubic Hermite basis [h00, h10, h01, h11] at t (`derivative` 0), and its first and second
 /// derivatives in t (1, 2): the master curves of node to segment and of mortar.

@@ -15,8 +15,6 @@
 //! A uniform contact pressure passes between non-matching meshes exactly (the contact patch
 //! test), because every slave node weighs the gap over its whole support.
 
-use nalgebra::{Const, U1};
-use num_dual::DualSVec64;
 
 use crate::dual::{Dual, Dual2};
 
@@ -424,8 +422,8 @@ impl ContactPair {
                 let t_n = eps_n * -weighted_gap;
                 let t_trial = old.t_t + eps_t * s.slip[j] / area;
                 let round_off = 16.0 * f64::EPSILON * s.scale[j] * eps_t;
-                let fr = friction.update(DualSVec64::<2>::from_re(t_trial).derivative(0), DualSVec64::<2>::from_re(t_n).derivative(1), old.alpha, eps_t, old.status == ContactStatus::Slip, round_off)?;
-                let dt = fr.traction.eps.unwrap_generic(Const::<2>, U1);
+                let fr = friction.update(Dual::<2>::variable(t_trial, 0), Dual::<2>::variable(t_n, 1), old.alpha, eps_t, old.status == ContactStatus::Slip, round_off)?;
+                let dt = fr.traction.eps;
                 st.status = if fr.slip { ContactStatus::Slip } else { ContactStatus::Stick };
                 st.penetration = -weighted_gap;
                 st.t_n = t_n;

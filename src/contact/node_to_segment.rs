@@ -22,10 +22,9 @@
 //! The element is written once for any `Real`; evaluated with dual numbers over the ten
 //! coordinates it yields the exact (non-symmetric) tangent, neighbour terms included.
 
-use num_dual::DualSVec64;
-
 use super::friction::{FrictionError, FrictionLaw};
 use super::{hermite_basis, Real};
+use crate::dual::Dual;
 
 /// Coordinates of one element: slave, previous neighbour node x0, segment nodes x1 and x2,
 /// next neighbour node x3 (x and y of each).
@@ -222,15 +221,11 @@ pub fn nts_element<T: Real>(x_ref: [f64; NTS_COORDS], u: [T; NTS_COORDS], h: &Nt
 /// Forces and their exact Jacobian d forces / d x (row-major), via dual numbers.
 #[allow(clippy::type_complexity)]
 pub fn nts_element_with_tangent(x_ref: [f64; NTS_COORDS], u: [f64; NTS_COORDS], h: &NtsState, p: &NtsParameters<'_>) -> Result<Option<(NtsResult<f64>, [[f64; NTS_COORDS]; NTS_COORDS])>, FrictionError> {
-    let ud: [DualSVec64<NTS_COORDS>; NTS_COORDS] = std::array::from_fn(|i| DualSVec64::from_re(u[i]).derivative(i));
+    let ud: [Dual<NTS_COORDS>; NTS_COORDS] = std::array::from_fn(|i| Dual::variable(u[i], i));
     let Some(r) = nts_element(x_ref, ud, h, p)? else { return Ok(None) };
     let mut jac = [[0.0; NTS_COORDS]; NTS_COORDS];
     for (row, f) in r.forces.iter().enumerate() {
-        if let Some(d) = f.eps.0.as_ref() {
-            for col in 0..NTS_COORDS {
-                jac[row][col] = d[col];
-            }
-        }
+        jac[row] = f.eps;
     }
     let forces = r.forces.map(|f| f.re);
     Ok(Some((
