@@ -15,7 +15,6 @@
 //! A uniform contact pressure passes between non-matching meshes exactly (the contact patch
 //! test), because every slave node weighs the gap over its whole support.
 
-
 use crate::dual::{Dual, Dual2};
 
 use super::contribution::ContactBuffer;

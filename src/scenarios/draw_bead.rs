@@ -450,4 +450,41 @@ mod tests {
         assert!(hermite >= 8, "Hermite: the longest run of closed roller nodes is {hermite}");
         assert!(chords <= 2, "chords: a run of {chords} closed nodes; the test would not see the sag");
     }
+
+    /// F_D and F_C averaged over the last quarter of the draw (t = 1.75 to 2), each increment
+    /// weighted by its length, as `bench -- dbs` reports them.
+    fn steady_forces(config: &DrawBeadConfig) -> (f64, f64) {
+        let mut dbs = build(config).unwrap();
+        let (mut f_d, mut f_c, mut span) = (0.0, 0.0, 0.0);
+        dbs.run(|_, o, rec| {
+            if o.time > 1.75 {
+                let dt = rec.increment.min(o.time - 1.75);
+                (f_d, f_c, span) = (f_d + o.pulling_reaction * dt, f_c + o.clamping_force() * dt, span + dt);
+            }
+        })
+        .unwrap();
+        (f_d / span, f_c / span)
+    }
+
+    #[test]
+    fn free_rollers_draw_with_the_frictionless_force_within_2_percent() {
+        // The acceptance, the report's whole run on the default mesh: rollers that turn
+        // freely roll with the strip, so friction no longer adds to the drawing force, and the
+        // steady F_D with free rollers and mu0 = 0.144 lies within 2 % of the one with fixed
+        // rollers and mu = 0 (measured: 67.77 against 67.14 N/mm, 0.9 %; what is left is the
+        // rollers' rolling under a strip that bends and unbends on them). With fixed rollers
+        // friction adds about 30 N/mm; Nine's relation mu_N = (F_D,fixed − F_D,free)/(π·F_C)
+        // is printed, not asserted: it gives about 0.122 against 0.144, since π·F_C stands for
+        // the rollers' normal forces and overestimates them (docs/draw_bead.md).
+        let free = steady_forces(&DrawBeadConfig { rollers: RollerSupport::Free, ..Default::default() });
+        let mut frictionless = DrawBeadConfig::default();
+        frictionless.contact.friction.mu0 = 0.0;
+        let frictionless = steady_forces(&frictionless);
+        let fixed = steady_forces(&DrawBeadConfig::default());
+        let nine = (fixed.0 - free.0) / (std::f64::consts::PI * fixed.1);
+        println!("steady F_D: free rollers {:.3}, mu = 0 {:.3}, fixed {:.3} N/mm; F_C fixed {:.3} N/mm; Nine's mu {nine:.4}", free.0, frictionless.0, fixed.0, fixed.1);
+        let gap = (free.0 - frictionless.0) / frictionless.0;
+        assert!(gap.abs() < 0.02, "free rollers' F_D {:.3} against mu = 0 {:.3} N/mm: {:.2} %", free.0, frictionless.0, 100.0 * gap);
+        assert!(fixed.0 > free.0 + 10.0, "fixed rollers' friction should add to F_D: {:.3} against {:.3} N/mm", fixed.0, free.0);
+    }
 }
