@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="wearsim cutting test" guid="{f769b374-f1d8-3d46-eba4-d53f6f742537}" description="Report 3.4: a sheet sheared between a fixed die and a punch moving down, both rigid with sharp edges 0.05 mm apart, with mu(alpha) friction and Archard wear on both tools" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="wearsim cutting test" guid="{ae72a2eb-ea7b-7965-4b68-6456f30b2c02}" description="Report 3.4: a sheet sheared between a fixed die and a punch moving down, both rigid with sharp edges 0.05 mm apart, with mu(alpha) friction and Archard wear on both tools" generationTool="wearsim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Cutting" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/Pa">
@@ -2023,7 +2023,394 @@
     <ScalarVariable name="hold_down_pad" valueReference="664" description="no hold-down pad (the report), or the pad under the sheet&apos;s left part that blank_holder_force presses up: 0 (none), 1 (pad)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="threads" valueReference="665" description="threads of each step&apos;s element and contact kernels, 0 for all the cores the process may use; the answers are the same bit for bit for any number: set 1 where a study runs one FMU per core" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stroke" valueReference="665" description="stroke number: raising it starts a new workpiece in its initial state on the worn tools (their wear and alpha carried over); the other inputs then start again from zero" causality="input" variability="discrete">
+      <Integer min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="strokes_per_simulated_stroke" valueReference="666" description="strokes each simulated stroke stands for: its wear is multiplied by this (alpha, and so mu, is not)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="update_tool_geometry" valueReference="667" description="between strokes the rigid tools&apos; surfaces move inward by their wear depth along their normals, so that the pressure and the wear redistribute" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="strokes_done" valueReference="668" description="strokes finished on the tools: simulated strokes finished (by raising stroke) times strokes_per_simulated_stroke" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[1]" valueReference="669" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[2]" valueReference="670" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[3]" valueReference="671" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[4]" valueReference="672" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[5]" valueReference="673" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[6]" valueReference="674" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[7]" valueReference="675" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[8]" valueReference="676" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[9]" valueReference="677" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[10]" valueReference="678" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[11]" valueReference="679" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[12]" valueReference="680" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[13]" valueReference="681" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[14]" valueReference="682" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[15]" valueReference="683" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[16]" valueReference="684" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[17]" valueReference="685" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[18]" valueReference="686" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[19]" valueReference="687" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[20]" valueReference="688" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[21]" valueReference="689" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[22]" valueReference="690" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[23]" valueReference="691" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[24]" valueReference="692" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[25]" valueReference="693" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[26]" valueReference="694" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[27]" valueReference="695" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[28]" valueReference="696" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[29]" valueReference="697" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[30]" valueReference="698" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[31]" valueReference="699" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[32]" valueReference="700" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[33]" valueReference="701" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[34]" valueReference="702" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[35]" valueReference="703" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[36]" valueReference="704" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[37]" valueReference="705" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[38]" valueReference="706" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[39]" valueReference="707" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[40]" valueReference="708" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[41]" valueReference="709" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[42]" valueReference="710" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[43]" valueReference="711" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[44]" valueReference="712" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[45]" valueReference="713" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[46]" valueReference="714" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[47]" valueReference="715" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[48]" valueReference="716" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[49]" valueReference="717" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[50]" valueReference="718" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[51]" valueReference="719" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[52]" valueReference="720" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[53]" valueReference="721" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[54]" valueReference="722" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[55]" valueReference="723" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[56]" valueReference="724" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[57]" valueReference="725" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[58]" valueReference="726" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[59]" valueReference="727" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[60]" valueReference="728" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[61]" valueReference="729" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[62]" valueReference="730" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[63]" valueReference="731" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[64]" valueReference="732" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[65]" valueReference="733" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[66]" valueReference="734" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[67]" valueReference="735" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[68]" valueReference="736" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[69]" valueReference="737" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[70]" valueReference="738" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[71]" valueReference="739" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[72]" valueReference="740" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[73]" valueReference="741" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[74]" valueReference="742" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[75]" valueReference="743" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[76]" valueReference="744" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[77]" valueReference="745" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[78]" valueReference="746" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[79]" valueReference="747" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[80]" valueReference="748" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[81]" valueReference="749" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[82]" valueReference="750" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[83]" valueReference="751" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[84]" valueReference="752" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[85]" valueReference="753" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[86]" valueReference="754" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[87]" valueReference="755" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[88]" valueReference="756" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[89]" valueReference="757" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[90]" valueReference="758" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[91]" valueReference="759" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[92]" valueReference="760" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[93]" valueReference="761" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[94]" valueReference="762" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[95]" valueReference="763" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[96]" valueReference="764" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[97]" valueReference="765" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[98]" valueReference="766" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[99]" valueReference="767" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[100]" valueReference="768" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[101]" valueReference="769" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[102]" valueReference="770" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[103]" valueReference="771" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[104]" valueReference="772" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[105]" valueReference="773" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[106]" valueReference="774" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[107]" valueReference="775" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[108]" valueReference="776" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[109]" valueReference="777" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[110]" valueReference="778" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[111]" valueReference="779" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[112]" valueReference="780" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[113]" valueReference="781" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[114]" valueReference="782" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[115]" valueReference="783" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[116]" valueReference="784" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[117]" valueReference="785" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[118]" valueReference="786" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[119]" valueReference="787" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[120]" valueReference="788" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[121]" valueReference="789" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[122]" valueReference="790" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[123]" valueReference="791" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[124]" valueReference="792" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear_depth_last_stroke[125]" valueReference="793" description="wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="threads" valueReference="794" description="threads of each step&apos;s element and contact kernels, 0 for all the cores the process may use; the answers are the same bit for bit for any number: set 1 where a study runs one FMU per core" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="256" start="0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -2669,6 +3056,132 @@
       <Unknown index="640"/>
       <Unknown index="641"/>
       <Unknown index="642"/>
+      <Unknown index="669"/>
+      <Unknown index="670"/>
+      <Unknown index="671"/>
+      <Unknown index="672"/>
+      <Unknown index="673"/>
+      <Unknown index="674"/>
+      <Unknown index="675"/>
+      <Unknown index="676"/>
+      <Unknown index="677"/>
+      <Unknown index="678"/>
+      <Unknown index="679"/>
+      <Unknown index="680"/>
+      <Unknown index="681"/>
+      <Unknown index="682"/>
+      <Unknown index="683"/>
+      <Unknown index="684"/>
+      <Unknown index="685"/>
+      <Unknown index="686"/>
+      <Unknown index="687"/>
+      <Unknown index="688"/>
+      <Unknown index="689"/>
+      <Unknown index="690"/>
+      <Unknown index="691"/>
+      <Unknown index="692"/>
+      <Unknown index="693"/>
+      <Unknown index="694"/>
+      <Unknown index="695"/>
+      <Unknown index="696"/>
+      <Unknown index="697"/>
+      <Unknown index="698"/>
+      <Unknown index="699"/>
+      <Unknown index="700"/>
+      <Unknown index="701"/>
+      <Unknown index="702"/>
+      <Unknown index="703"/>
+      <Unknown index="704"/>
+      <Unknown index="705"/>
+      <Unknown index="706"/>
+      <Unknown index="707"/>
+      <Unknown index="708"/>
+      <Unknown index="709"/>
+      <Unknown index="710"/>
+      <Unknown index="711"/>
+      <Unknown index="712"/>
+      <Unknown index="713"/>
+      <Unknown index="714"/>
+      <Unknown index="715"/>
+      <Unknown index="716"/>
+      <Unknown index="717"/>
+      <Unknown index="718"/>
+      <Unknown index="719"/>
+      <Unknown index="720"/>
+      <Unknown index="721"/>
+      <Unknown index="722"/>
+      <Unknown index="723"/>
+      <Unknown index="724"/>
+      <Unknown index="725"/>
+      <Unknown index="726"/>
+      <Unknown index="727"/>
+      <Unknown index="728"/>
+      <Unknown index="729"/>
+      <Unknown index="730"/>
+      <Unknown index="731"/>
+      <Unknown index="732"/>
+      <Unknown index="733"/>
+      <Unknown index="734"/>
+      <Unknown index="735"/>
+      <Unknown index="736"/>
+      <Unknown index="737"/>
+      <Unknown index="738"/>
+      <Unknown index="739"/>
+      <Unknown index="740"/>
+      <Unknown index="741"/>
+      <Unknown index="742"/>
+      <Unknown index="743"/>
+      <Unknown index="744"/>
+      <Unknown index="745"/>
+      <Unknown index="746"/>
+      <Unknown index="747"/>
+      <Unknown index="748"/>
+      <Unknown index="749"/>
+      <Unknown index="750"/>
+      <Unknown index="751"/>
+      <Unknown index="752"/>
+      <Unknown index="753"/>
+      <Unknown index="754"/>
+      <Unknown index="755"/>
+      <Unknown index="756"/>
+      <Unknown index="757"/>
+      <Unknown index="758"/>
+      <Unknown index="759"/>
+      <Unknown index="760"/>
+      <Unknown index="761"/>
+      <Unknown index="762"/>
+      <Unknown index="763"/>
+      <Unknown index="764"/>
+      <Unknown index="765"/>
+      <Unknown index="766"/>
+      <Unknown index="767"/>
+      <Unknown index="768"/>
+      <Unknown index="769"/>
+      <Unknown index="770"/>
+      <Unknown index="771"/>
+      <Unknown index="772"/>
+      <Unknown index="773"/>
+      <Unknown index="774"/>
+      <Unknown index="775"/>
+      <Unknown index="776"/>
+      <Unknown index="777"/>
+      <Unknown index="778"/>
+      <Unknown index="779"/>
+      <Unknown index="780"/>
+      <Unknown index="781"/>
+      <Unknown index="782"/>
+      <Unknown index="783"/>
+      <Unknown index="784"/>
+      <Unknown index="785"/>
+      <Unknown index="786"/>
+      <Unknown index="787"/>
+      <Unknown index="788"/>
+      <Unknown index="789"/>
+      <Unknown index="790"/>
+      <Unknown index="791"/>
+      <Unknown index="792"/>
+      <Unknown index="793"/>
+      <Unknown index="794"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -3061,6 +3574,132 @@
       <Unknown index="640"/>
       <Unknown index="641"/>
       <Unknown index="642"/>
+      <Unknown index="669"/>
+      <Unknown index="670"/>
+      <Unknown index="671"/>
+      <Unknown index="672"/>
+      <Unknown index="673"/>
+      <Unknown index="674"/>
+      <Unknown index="675"/>
+      <Unknown index="676"/>
+      <Unknown index="677"/>
+      <Unknown index="678"/>
+      <Unknown index="679"/>
+      <Unknown index="680"/>
+      <Unknown index="681"/>
+      <Unknown index="682"/>
+      <Unknown index="683"/>
+      <Unknown index="684"/>
+      <Unknown index="685"/>
+      <Unknown index="686"/>
+      <Unknown index="687"/>
+      <Unknown index="688"/>
+      <Unknown index="689"/>
+      <Unknown index="690"/>
+      <Unknown index="691"/>
+      <Unknown index="692"/>
+      <Unknown index="693"/>
+      <Unknown index="694"/>
+      <Unknown index="695"/>
+      <Unknown index="696"/>
+      <Unknown index="697"/>
+      <Unknown index="698"/>
+      <Unknown index="699"/>
+      <Unknown index="700"/>
+      <Unknown index="701"/>
+      <Unknown index="702"/>
+      <Unknown index="703"/>
+      <Unknown index="704"/>
+      <Unknown index="705"/>
+      <Unknown index="706"/>
+      <Unknown index="707"/>
+      <Unknown index="708"/>
+      <Unknown index="709"/>
+      <Unknown index="710"/>
+      <Unknown index="711"/>
+      <Unknown index="712"/>
+      <Unknown index="713"/>
+      <Unknown index="714"/>
+      <Unknown index="715"/>
+      <Unknown index="716"/>
+      <Unknown index="717"/>
+      <Unknown index="718"/>
+      <Unknown index="719"/>
+      <Unknown index="720"/>
+      <Unknown index="721"/>
+      <Unknown index="722"/>
+      <Unknown index="723"/>
+      <Unknown index="724"/>
+      <Unknown index="725"/>
+      <Unknown index="726"/>
+      <Unknown index="727"/>
+      <Unknown index="728"/>
+      <Unknown index="729"/>
+      <Unknown index="730"/>
+      <Unknown index="731"/>
+      <Unknown index="732"/>
+      <Unknown index="733"/>
+      <Unknown index="734"/>
+      <Unknown index="735"/>
+      <Unknown index="736"/>
+      <Unknown index="737"/>
+      <Unknown index="738"/>
+      <Unknown index="739"/>
+      <Unknown index="740"/>
+      <Unknown index="741"/>
+      <Unknown index="742"/>
+      <Unknown index="743"/>
+      <Unknown index="744"/>
+      <Unknown index="745"/>
+      <Unknown index="746"/>
+      <Unknown index="747"/>
+      <Unknown index="748"/>
+      <Unknown index="749"/>
+      <Unknown index="750"/>
+      <Unknown index="751"/>
+      <Unknown index="752"/>
+      <Unknown index="753"/>
+      <Unknown index="754"/>
+      <Unknown index="755"/>
+      <Unknown index="756"/>
+      <Unknown index="757"/>
+      <Unknown index="758"/>
+      <Unknown index="759"/>
+      <Unknown index="760"/>
+      <Unknown index="761"/>
+      <Unknown index="762"/>
+      <Unknown index="763"/>
+      <Unknown index="764"/>
+      <Unknown index="765"/>
+      <Unknown index="766"/>
+      <Unknown index="767"/>
+      <Unknown index="768"/>
+      <Unknown index="769"/>
+      <Unknown index="770"/>
+      <Unknown index="771"/>
+      <Unknown index="772"/>
+      <Unknown index="773"/>
+      <Unknown index="774"/>
+      <Unknown index="775"/>
+      <Unknown index="776"/>
+      <Unknown index="777"/>
+      <Unknown index="778"/>
+      <Unknown index="779"/>
+      <Unknown index="780"/>
+      <Unknown index="781"/>
+      <Unknown index="782"/>
+      <Unknown index="783"/>
+      <Unknown index="784"/>
+      <Unknown index="785"/>
+      <Unknown index="786"/>
+      <Unknown index="787"/>
+      <Unknown index="788"/>
+      <Unknown index="789"/>
+      <Unknown index="790"/>
+      <Unknown index="791"/>
+      <Unknown index="792"/>
+      <Unknown index="793"/>
+      <Unknown index="794"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

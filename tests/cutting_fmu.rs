@@ -158,3 +158,43 @@ fn a_serialized_state_continues_bit_for_bit_in_a_fresh_instance() {
         }
     }
 }
+
+#[test]
+fn a_second_stroke_cuts_a_new_sheet_on_the_worn_tools_and_wears_them_as_much_again() {
+    // Strokes on the cutting rig with a constant mu (mu_a1 = 0): the new sheet starts flat and
+    // stress free at zero travel, the tools keep their wear. Same tools, same sheet: the punch
+    // force repeats the first stroke's and every station of both tools wears as much again, to
+    // the round-off of the drive times (the second stroke runs later in time; measured 8e-14 of
+    // the largest force and wear), within 1e-9 as on the BUT (tests/strokes.rs). What the last
+    // finished stroke added is the first stroke's wear exactly.
+    let mut fmu = CuttingFmu::new(&resource(RESOURCE_FILE)).unwrap();
+    fmu.set(vr(&fmu, "mu_a1"), 0.0).unwrap();
+    fmu.initialize(0.0).unwrap();
+    let run = |fmu: &mut CuttingFmu| -> Vec<f64> {
+        (1..=10).map(|k| {
+            step(fmu, k);
+            get(fmu, "pulling_reaction")
+        }).collect()
+    };
+    let wear = |fmu: &CuttingFmu| -> Vec<f64> { [stations(fmu, "wear_depth"), stations(fmu, "lower_tool_wear_depth")].concat() };
+    let first = run(&mut fmu);
+    let worn = wear(&fmu);
+    let largest = worn.iter().cloned().fold(0.0, f64::max);
+    assert!(largest > 0.0, "the first stroke wore nothing");
+    fmu.set(vr(&fmu, "stroke"), 1.0).unwrap();
+    let second = run(&mut fmu);
+    assert_eq!(get(&fmu, "strokes_done"), 1.0);
+    let again = wear(&fmu);
+    assert!(worn.iter().zip(&again).all(|(a, b)| b >= a), "wear lost");
+    let scale = first.iter().fold(0.0f64, |m, f| m.max(f.abs()));
+    let force_off = first.iter().zip(&second).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / scale;
+    let wear_off = worn.iter().zip(&again).map(|(a, b)| (b - 2.0 * a).abs()).fold(0.0, f64::max) / largest;
+    // What the last finished stroke added at the punch's stations: the first stroke's wear.
+    let last: Vec<f64> = stations(&fmu, "wear_depth_last_stroke");
+    let punch = stations(&fmu, "wear_depth").len();
+    let last_off = last.iter().zip(&worn[..punch]).map(|(l, w)| (l - w).abs()).fold(0.0, f64::max) / largest;
+    println!("second stroke against the first: punch force {force_off:.2e} of the largest, station wear {wear_off:.2e} of the largest; last stroke's wear {last_off:.2e}");
+    assert!(force_off <= 1e-9, "punch force off the first stroke's by {force_off:e} of the largest");
+    assert!(wear_off <= 1e-9, "station wear after two strokes off twice one stroke's by {wear_off:e} of the largest");
+    assert!(last_off == 0.0, "wear_depth_last_stroke is not the first stroke's wear: {last_off:e}");
+}

@@ -67,6 +67,10 @@ impl FmuScenario for CuttingScenario {
     /// The report's increment, 1 µm of punch travel (100 steps over 0.1 mm): coarser
     /// communication steps are cut to it, so that they give the answers of the report's steps.
     const MAX_TRAVEL_INCREMENT: f64 = 1e-6;
+    const STROKES: bool = true;
+    /// The punch thins the sheet's through-thickness lines by its travel (20 % at the end of the
+    /// report's stroke), past the necking limit: that is the cut, not a failing part.
+    const PROCESS_WINDOW: bool = false;
     const INPUTS: &'static [InputDecl] = &[
         InputDecl { name: "tool_displacement", kind: InputKind::Displacement, description: "travel of the punch (the upper tool) downward into the sheet" },
         InputDecl { name: "blank_holder_force", kind: InputKind::Force, description: "force of the hold-down pad under the sheet's left part, pressing it up against the punch (0: the report's free sheet)" },

@@ -48,6 +48,8 @@ pub struct ReferenceInfo<'a> {
     pub k_over_h: f64,
     /// The rig runs strokes on worn tools (`FmuScenario::STROKES`).
     pub strokes: bool,
+    /// It has the process window's outputs and necking warning (`FmuScenario::PROCESS_WINDOW`).
+    pub process_window: bool,
 }
 
 const STYLE: &str = "
@@ -357,6 +359,8 @@ pub fn fmu_reference_html<B: Clone>(info: &ReferenceInfo<'_>, vars: &VariableTab
     if info.strokes {
         h.el("h2", &[("id", "strokes")], "Strokes on worn tools")?;
         h.paragraphs(STROKES)?;
+    }
+    if info.process_window {
         h.el("h2", &[("id", "process-window")], "Process window")?;
         h.paragraphs(PROCESS_WINDOW)?;
     }

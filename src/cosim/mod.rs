@@ -163,6 +163,7 @@ fn scenario_reference<S: scenario_fmu::FmuScenario>(kind: &FmuKind, resource_jso
         max_cutbacks_in_row: S::MAX_CUTBACKS_IN_ROW,
         k_over_h: scenario_fmu::Parameters::from_config::<S>(&config).k_over_h,
         strokes: S::STROKES,
+        process_window: S::PROCESS_WINDOW,
     };
     fmu_reference::fmu_reference_html(&info, fmu.table(), S::model(&sim)).map_err(|e| e.to_string())
 }

@@ -99,9 +99,13 @@ pub trait FmuScenario: 'static {
     const MAX_TRAVEL_INCREMENT: f64 = 0.0;
     /// The rig's own switches (e.g. fixed or free rollers), in value-reference order.
     const SWITCHES: &'static [SwitchDecl] = &[];
-    /// A forming rig whose tools are the slave sides: it runs strokes on worn tools (the
-    /// Integer input `stroke` starts a new workpiece, the tools' history carried over).
+    /// A rig whose tools are the slave sides: it runs strokes on worn tools (the Integer input
+    /// `stroke` starts a new workpiece, the tools' history carried over).
     const STROKES: bool = false;
+    /// The forming rigs' process window: the workpiece's largest thinning and plastic strain as
+    /// outputs, and a warning once the thinning passes plane-strain necking. Off where the
+    /// process thins the workpiece by design (cutting).
+    const PROCESS_WINDOW: bool = Self::STROKES;
 
     fn parse(json: &str) -> Result<Self::Config, String>;
     fn material(c: &mut Self::Config) -> &mut J2Plasticity;
@@ -440,8 +444,10 @@ pub fn variables<S: FmuScenario>(base: &S::Config, defaults: &Parameters, wear_s
         t.push(integer("strokes_per_simulated_stroke", p.strokes_per_simulated_stroke as f64, 1.0, None, "strokes each simulated stroke stands for: its wear is multiplied by this (alpha, and so mu, is not)", Param::StrokesPerSimulatedStroke));
         t.push(Decl { min: None, max: None, ..decl("update_tool_geometry", Boolean, Parameter, Fixed, Some(p.update_tool_geometry as f64), None, None, "between strokes the rigid tools' surfaces move inward by their wear depth along their normals, so that the pressure and the wear redistribute", Binding::Param(Param::UpdateToolGeometry)) });
         t.push(decl("strokes_done", Integer, Output, Discrete, None, None, None, "strokes finished on the tools: simulated strokes finished (by raising stroke) times strokes_per_simulated_stroke", Binding::StrokesDone));
-        t.push(decl("max_thinning", Real, Output, Continuous, None, None, None, "largest thinning of the workpiece, 1 - current/initial length of its through-thickness material lines; past 1 - exp(-hardening_n) (plane-strain necking) a step logs a warning", Binding::MaxThinning));
-        t.push(decl("max_plastic_strain", Real, Output, Continuous, None, None, None, "largest equivalent plastic strain in the workpiece", Binding::MaxPlasticStrain));
+        if S::PROCESS_WINDOW {
+            t.push(decl("max_thinning", Real, Output, Continuous, None, None, None, "largest thinning of the workpiece, 1 - current/initial length of its through-thickness material lines; past 1 - exp(-hardening_n) (plane-strain necking) a step logs a warning", Binding::MaxThinning));
+            t.push(decl("max_plastic_strain", Real, Output, Continuous, None, None, None, "largest equivalent plastic strain in the workpiece", Binding::MaxPlasticStrain));
+        }
         for k in 0..wear_stations {
             t.push(decl(&format!("wear_depth_last_stroke[{}]", k + 1), Real, Output, Discrete, None, Some("m"), Some("mm"), "wear depth added at station wear_depth[i] by the last finished simulated stroke (strokes_per_simulated_stroke strokes)", Binding::LastStrokeWear(k)));
         }
@@ -565,7 +571,7 @@ impl<S: FmuScenario> ScenarioFmu<S> {
 
     fn build(&mut self) -> Result<(), String> {
         (self.sim, self.solver) = self.fresh_sim().map(|(sim, solver)| (Some(sim), solver))?;
-        self.lines = self.sim.as_ref().filter(|_| S::STROKES).map(|sim| ThicknessLines::new(S::model(sim), S::workpiece_elements(sim)));
+        self.lines = self.sim.as_ref().filter(|_| S::PROCESS_WINDOW).map(|sim| ThicknessLines::new(S::model(sim), S::workpiece_elements(sim)));
         Ok(())
     }
 
