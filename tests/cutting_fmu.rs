@@ -1,6 +1,6 @@
 //! The Cutting slave (the FMU's safe layer below the C ABI): the sheet's vertical balance and the
 //! rig's point symmetry from the FMU's outputs, bad inputs refused with the state unchanged, a
-//! serialized state continuing bit for bit in a fresh instance.
+//! serialized state continuing bit for bit in a fresh instance, a second stroke on worn tools.
 
 use wearsim::cosim::cutting_fmu::{CuttingFmu, RESOURCE_FILE};
 use wearsim::cosim::Slave;
