@@ -104,7 +104,8 @@ pub trait FmuScenario: 'static {
     const STROKES: bool = false;
     /// The forming rigs' process window: the workpiece's largest thinning and plastic strain as
     /// outputs, and a warning once the thinning passes plane-strain necking. Off where the
-    /// process thins the workpiece by design (cutting).
+    /// process thins the workpiece by design (cutting). Its outputs are declared with the
+    /// strokes', so it goes with `STROKES`.
     const PROCESS_WINDOW: bool = Self::STROKES;
 
     fn parse(json: &str) -> Result<Self::Config, String>;
