@@ -8,6 +8,7 @@ pub mod mortar;
 pub mod node_to_segment;
 pub mod mortar_pair;
 pub mod pair;
+mod plane;
 pub mod rigid;
 pub mod surface;
 

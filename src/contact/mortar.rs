@@ -34,6 +34,7 @@
 //! theorem (`implicit_root`).
 
 use super::surface::FREE_END_EXTENSION;
+use super::plane::{average, cross, outward, re};
 use crate::dual::Scalar;
 
 /// Coordinates of one mortar segment: slave nodes [previous, a, b, next], master nodes [c, d]
@@ -87,37 +88,12 @@ pub struct MortarIntegrals<T> {
 }
 
 #[inline(always)]
-fn cross<T: Scalar>(a: (T, T), b: (T, T)) -> T {
-    a.0 * b.1 - a.1 * b.0
-}
-
-/// Unit outward normal (t_y, −t_x)/|t| of a segment with its body on the left.
-#[inline(always)]
-fn outward<T: Scalar>(t: (T, T)) -> (T, T) {
-    let l = (t.0 * t.0 + t.1 * t.1).sqrt();
-    (t.1 / l, -t.0 / l)
-}
-
-#[inline(always)]
-fn average<T: Scalar>(a: (T, T), b: (T, T)) -> (T, T) {
-    let (x, y) = (a.0 + b.0, a.1 + b.1);
-    let l = (x * x + y * y).sqrt();
-    (x / l, y / l)
-}
-
-#[inline(always)]
 fn pick<T: Scalar>(take_first: bool, a: T, b: T) -> T {
     if take_first {
         a
     } else {
         b
     }
-}
-
-/// Real parts of a point.
-#[inline(always)]
-fn re<T: Scalar>(p: (T, T)) -> (f64, f64) {
-    (p.0.re(), p.1.re())
 }
 
 /// f(ξ) = (x − x_a − ξ·t) × (n_a + ξ·(n_b − n_a)) and its first and second derivatives in ξ:

@@ -23,6 +23,7 @@
 //! coordinates it yields the exact (non-symmetric) tangent, neighbour terms included.
 
 use super::friction::{FrictionError, FrictionLaw};
+use super::plane::{average, outward, re};
 use super::{hermite_basis, Real};
 use crate::dual::Dual;
 
@@ -91,19 +92,6 @@ pub fn project(xs: [f64; 2], x1: [f64; 2], x2: [f64; 2]) -> (f64, f64) {
     (-(dx * ey - dy * ex), (dx * ex + dy * ey) / l)
 }
 
-/// Unit outward normal (e_y, −e_x) of the chord a -> b given as a difference vector.
-fn unit_normal<T: Real>(tx: T, ty: T) -> (T, T) {
-    let l = (tx * tx + ty * ty).sqrt();
-    (ty / l, -tx / l)
-}
-
-/// Averaged unit normal of two adjacent segments.
-fn average<T: Real>(a: (T, T), b: (T, T)) -> (T, T) {
-    let (x, y) = (a.0 + b.0, a.1 + b.1);
-    let l = (x * x + y * y).sqrt();
-    (x / l, y / l)
-}
-
 /// The slave's offset d = x_s − x1 against the master point X(ξ) − x1 = h10·c1 + h01·t + h11·c2
 /// (c1 = c2 = t: the chord) and the normal field ñ(ξ) = n1 + ξ·m.
 #[derive(Clone, Copy)]
@@ -118,7 +106,6 @@ struct RayOnMaster<T> {
 
 impl<T: Real> RayOnMaster<T> {
     fn re(&self) -> RayOnMaster<f64> {
-        let re = |p: (T, T)| (p.0.re(), p.1.re());
         RayOnMaster { d: re(self.d), t: re(self.t), c1: re(self.c1), c2: re(self.c2), n1: re(self.n1), m: re(self.m) }
     }
 
@@ -151,9 +138,9 @@ pub fn nts_element<T: Real>(x_ref: [f64; NTS_COORDS], u: [T; NTS_COORDS], h: &Nt
     let diff = |a: usize, b: usize| u[a] - u[b] + (x_ref[a] - x_ref[b]);
     let (tx, ty) = (diff(6, 4), diff(7, 5));
     let l = (tx * tx + ty * ty).sqrt();
-    let n_seg = unit_normal(tx, ty);
-    let n1 = if neighbours[0] { average(unit_normal(diff(4, 2), diff(5, 3)), n_seg) } else { n_seg };
-    let n2 = if neighbours[1] { average(n_seg, unit_normal(diff(8, 6), diff(9, 7))) } else { n_seg };
+    let n_seg = outward((tx, ty));
+    let n1 = if neighbours[0] { average(outward((diff(4, 2), diff(5, 3))), n_seg) } else { n_seg };
+    let n2 = if neighbours[1] { average(n_seg, outward((diff(8, 6), diff(9, 7)))) } else { n_seg };
     let (dx, dy) = (diff(0, 4), diff(1, 5));
     // The master point relative to x1, X(ξ) = h10·L·τ1 + h01·(x2 − x1) + h11·L·τ2 with τ the
     // unit tangents (−n_y, n_x) of the nodal normals; with τ1 = τ2 = t/L this is ξ·t, the chord.
