@@ -81,12 +81,10 @@ fn run_strip_bending(dir: &std::path::Path) -> Result<(), String> {
     let params = StripBending::default();
     let (mut model, loaded) = strip_bending::build(&params).map_err(|e| e.to_string())?;
     let mut pvd = PvdSeries::new(dir, "strip").map_err(|e| e.to_string())?;
-    let mut csv = CsvHistory::create(&dir.join("history.csv"), &["time", "tip_displacement_mm", "reaction_N_per_mm", "newton_iterations", "max_eps_p"])
-        .map_err(|e| e.to_string())?;
+    let mut history = RunHistory::create(dir, &["time", "tip_displacement_mm", "reaction_N_per_mm", "newton_iterations", "max_eps_p"])?;
     let mut solver = NewtonSolver::new(NewtonSettings::default());
     let mut stepper = Stepper::new(StepControl { initial_increment: 0.05, max_increment: 0.05, ..Default::default() });
     let mut curve = vec![(0.0, 0.0)];
-    let mut failure = None;
     pvd.write_step(0.0, &model, &[]).map_err(|e| e.to_string())?;
     stepper
         .advance(&mut model, &mut solver, 1.0, |m, rec| {
@@ -94,23 +92,53 @@ fn run_strip_bending(dir: &std::path::Path) -> Result<(), String> {
             let force = -m.reaction(&loaded, 1);
             let max_ep = m.points().iter().flatten().map(|p| p.eps_p).fold(0.0, f64::max);
             curve.push((tip, force));
-            let written = csv
-                .push(&[rec.time, tip, force, rec.newton.iterations as f64, max_ep])
-                .and_then(|_| pvd.write_step(rec.time, m, &[]).map(|_| ()));
-            if let Err(e) = written {
-                failure.get_or_insert(e.to_string());
-            }
+            history.push(vec![rec.time, tip, force, rec.newton.iterations as f64, max_ep]);
+            history.check(pvd.write_step(rec.time, m, &[]));
             println!("t = {:.3}  tip {:6.3} mm  force {:9.3} N/mm  {} Newton iterations  max eps_p {:.4}", rec.time, tip, force, rec.newton.iterations, max_ep);
         })
         .map_err(|e| e.to_string())?;
-    if let Some(e) = failure {
-        return Err(e);
-    }
+    history.finish()?;
     let png = dir.join("force_displacement.png");
     line_plot(&png, "Cantilever strip, plastic bending", "tip displacement [mm]", "reaction [N/mm]", &[Series { label: "wearsim Q1/P0", points: &curve }], (800, 600))
         .map_err(|e| e.to_string())?;
     println!("wrote {}, {} and {}", dir.join("history.csv").display(), pvd.pvd_path().display(), png.display());
     Ok(())
+}
+
+/// A run's history: each increment's row into history.csv as it comes and kept for the plots,
+/// and the first error of any file written on the way, reported once the run is over (the
+/// solver's callback cannot fail).
+struct RunHistory {
+    csv: CsvHistory,
+    rows: Vec<Vec<f64>>,
+    failure: Option<String>,
+}
+
+impl RunHistory {
+    fn create(dir: &std::path::Path, header: &[&str]) -> Result<Self, String> {
+        Ok(RunHistory { csv: CsvHistory::create(&dir.join("history.csv"), header).map_err(|e| e.to_string())?, rows: Vec::new(), failure: None })
+    }
+
+    fn push(&mut self, row: Vec<f64>) {
+        let written = self.csv.push(&row);
+        self.check(written);
+        self.rows.push(row);
+    }
+
+    /// Keeps the first error of a file written during the run.
+    fn check<T, E: std::fmt::Display>(&mut self, written: Result<T, E>) {
+        if let Err(e) = written {
+            self.failure.get_or_insert(e.to_string());
+        }
+    }
+
+    /// The rows, or the first error.
+    fn finish(self) -> Result<Vec<Vec<f64>>, String> {
+        match self.failure {
+            Some(e) => Err(e),
+            None => Ok(self.rows),
+        }
+    }
 }
 
 /// A progress bar in 1000 ticks of the load parameter (drawn on a terminal only).
@@ -185,10 +213,8 @@ fn run_sliding_block(dir: &std::path::Path, overrides: &[String]) -> Result<(), 
     }
     let header_refs: Vec<&str> = header.iter().map(|s| s.as_str()).collect();
     let mut pvd = PvdSeries::new(dir, "sliding_block").map_err(|e| e.to_string())?;
-    let mut csv = CsvHistory::create(&dir.join("history.csv"), &header_refs).map_err(|e| e.to_string())?;
-    let mut rows = Vec::new();
+    let mut history = RunHistory::create(dir, &header_refs)?;
     let slave_nodes = sb.layout.slave_nodes.clone();
-    let mut failure = None;
     let bar = progress();
     let (mut increments, mut iterations) = (0, 0);
     sb.run(|m, o, rec| {
@@ -205,24 +231,17 @@ fn run_sliding_block(dir: &std::path::Path, overrides: &[String]) -> Result<(), 
         }
         let names = ["contact_pressure", "alpha", "slip", "wear", "contact_status"];
         let extra: Vec<NodalField> = names.iter().zip(&fields).map(|(name, v)| NodalField { name, components: 1, values: v }).collect();
-        if let Err(e) = pvd.write_step(o.time, m, &extra) {
-            failure.get_or_insert(e.to_string());
-        }
+        history.check(pvd.write_step(o.time, m, &extra));
         let mut row = vec![o.time, o.pull_displacement, o.pulling_reaction, o.normal_reaction, o.mu_avg, o.max_penetration, rec.newton.iterations as f64];
         row.extend(o.nodes.iter().map(|n| n.alpha));
         row.extend(o.nodes.iter().map(|n| n.slip));
         row.extend(o.nodes.iter().map(|n| n.wear));
         row.extend(o.nodes.iter().map(|n| n.status.code()));
-        rows.push(row);
+        history.push(row);
     })
     .map_err(|e| e.to_string())?;
     bar.finish();
-    if let Some(e) = failure {
-        return Err(e);
-    }
-    for row in &rows {
-        csv.push(row).map_err(|e| e.to_string())?;
-    }
+    let rows = history.finish()?;
     let curve = |col: usize| rows.iter().filter(|r| r[0] >= 1.0).map(|r| (r[1], r[col])).collect::<Vec<_>>();
     let png = dir.join("pulling_reaction.png");
     line_plot(&png, "Sliding block: pulling reaction", "pull displacement [mm]", "pulling reaction [N/mm]", &[Series { label: "wearsim", points: &curve(2) }], (800, 600))
@@ -245,7 +264,7 @@ fn run_bending_under_tension(dir: &std::path::Path, overrides: &[String]) -> Res
     let mut but = bending_under_tension::build(&config).map_err(|e| e.to_string())?;
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let header = ["time", "pull_mm", "pulling_reaction_N_per_mm", "back_tension_N_per_mm", "mu_avg", "blank_holder_normal_force_N_per_mm", "max_penetration_mm", "newton_iterations"];
-    let mut csv = CsvHistory::create(&dir.join("history.csv"), &header).map_err(|e| e.to_string())?;
+    let mut history = RunHistory::create(dir, &header)?;
     let mut pvd = PvdSeries::new(dir, "bending_under_tension").map_err(|e| e.to_string())?;
     let mut die_pvd = PvdSeries::new(dir, "die").map_err(|e| e.to_string())?;
     // The die's slave nodes are its tool nodes, in order.
@@ -261,17 +280,12 @@ fn run_bending_under_tension(dir: &std::path::Path, overrides: &[String]) -> Res
     }).collect();
     let bar = progress();
     let (mut increments, mut iterations) = (0usize, 0usize);
-    let mut rows: Vec<Vec<f64>> = Vec::new();
-    let mut failure = None;
     let result = but.run(|m, o, rec| {
         increments += 1;
         iterations += rec.newton.iterations;
         tick(&bar, 2.0, o.time, format!("increment {increments}, {iterations} Newton iterations, pull {:.2} mm, F2 {:.1} N/mm", o.pull_displacement, o.pulling_reaction));
         let row = vec![o.time, o.pull_displacement, o.pulling_reaction, o.back_tension, o.mu_avg, o.blank_holder_normal_force, o.max_penetration, rec.newton.iterations as f64];
-        if let Err(e) = csv.push(&row) {
-            failure.get_or_insert(e.to_string());
-        }
-        rows.push(row);
+        history.push(row);
         if increments % every == 0 || (o.time - 1.0).abs() < 1e-12 {
             // Blank holder contact pressure and wear on its nodes (the die is rigid).
             let n_nodes = m.mesh.nodes.len();
@@ -281,9 +295,7 @@ fn run_bending_under_tension(dir: &std::path::Path, overrides: &[String]) -> Res
                 wear[*n] = st.wear;
             }
             let extra = [NodalField { name: "contact_pressure", components: 1, values: &pressure }, NodalField { name: "wear", components: 1, values: &wear }];
-            if let Err(e) = pvd.write_step(o.time, m, &extra) {
-                failure.get_or_insert(e.to_string());
-            }
+            history.check(pvd.write_step(o.time, m, &extra));
             // The die surface with its contact pressure, slip and wear.
             let die = &m.rigid_tools[die_tool];
             let nodes: Vec<(f64, f64)> = (0..die.nodes.len()).map(|k| {
@@ -293,16 +305,12 @@ fn run_bending_under_tension(dir: &std::path::Path, overrides: &[String]) -> Res
             let field = |f: fn(&wearsim::contact::ContactPointState) -> f64| o.die.iter().map(f).collect::<Vec<f64>>();
             let (p, slip, w) = (field(|s| s.t_n), field(|s| s.slip), field(|s| s.wear));
             let die_fields = [NodalField { name: "contact_pressure", components: 1, values: &p }, NodalField { name: "slip", components: 1, values: &slip }, NodalField { name: "wear", components: 1, values: &w }];
-            if let Err(e) = die_pvd.write_polyline_step(o.time, &nodes, &die_fields) {
-                failure.get_or_insert(e.to_string());
-            }
+            history.check(die_pvd.write_polyline_step(o.time, &nodes, &die_fields));
         }
     });
     bar.finish();
     result.map_err(|e| e.to_string())?;
-    if let Some(e) = failure {
-        return Err(e);
-    }
+    let rows = history.finish()?;
     let o = but.outputs();
     let curve = |col: usize| rows.iter().filter(|r| r[0] > 1.0).map(|r| (r[1], r[col])).collect::<Vec<_>>();
     let png = dir.join("pulling_reaction.png");
@@ -339,39 +347,30 @@ fn run_draw_bead(dir: &std::path::Path, overrides: &[String]) -> Result<(), Stri
     let mut dbs = draw_bead::build(&config).map_err(|e| e.to_string())?;
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let header = ["time", "bead_mm", "draw_mm", "drawing_force_N_per_mm", "clamping_force_N_per_mm", "left_lower_fx", "left_lower_fy", "right_lower_fx", "right_lower_fy", "mu_avg", "max_penetration_mm", "newton_iterations"];
-    let mut csv = CsvHistory::create(&dir.join("history.csv"), &header).map_err(|e| e.to_string())?;
+    let mut history = RunHistory::create(dir, &header)?;
     let mut pvd = PvdSeries::new(dir, "draw_bead").map_err(|e| e.to_string())?;
     // Wear maps where the report shows them: end of phase 1, then every 50 of the draw steps.
     let snapshots: Vec<f64> = std::iter::once(1.0).chain([50, 100, 150, 200].iter().map(|k| 1.0 + *k as f64 / 200.0)).collect();
     let mut maps: Vec<(f64, [Vec<f64>; 3])> = Vec::new();
     let bar = progress();
     let (mut increments, mut iterations) = (0usize, 0usize);
-    let mut rows: Vec<Vec<f64>> = Vec::new();
-    let mut failure = None;
     let result = dbs.run(|m, o, rec| {
         increments += 1;
         iterations += rec.newton.iterations;
         tick(&bar, 2.0, o.time, format!("increment {increments}, {iterations} Newton iterations, bead {:.2} mm, draw {:.2} mm, F_D {:.1} N/mm", o.bead_displacement, o.draw_displacement, o.pulling_reaction));
         let [l, _, r] = o.roller_forces;
         let row = vec![o.time, o.bead_displacement, o.draw_displacement, o.pulling_reaction, o.clamping_force(), l.x, l.y, r.x, r.y, o.mu_avg, o.max_penetration, rec.newton.iterations as f64];
-        if let Err(e) = csv.push(&row) {
-            failure.get_or_insert(e.to_string());
-        }
-        rows.push(row);
+        history.push(row);
         if snapshots.iter().any(|t| (o.time - t).abs() < 1e-9) {
             maps.push((o.time, o.rollers.each_ref().map(|states| states.iter().map(|s| s.wear).collect())));
         }
         if increments % 10 == 0 {
-            if let Err(e) = pvd.write_step(o.time, m, &[]) {
-                failure.get_or_insert(e.to_string());
-            }
+            history.check(pvd.write_step(o.time, m, &[]));
         }
     });
     bar.finish();
     result.map_err(|e| e.to_string())?;
-    if let Some(e) = failure {
-        return Err(e);
-    }
+    let rows = history.finish()?;
     let o = dbs.outputs();
     let curve = |col: usize| rows.iter().filter(|r| r[0] > 1.0).map(|r| (r[2], r[col])).collect::<Vec<_>>();
     line_plot(&dir.join("forces.png"), "Draw bead: drawing and clamping force", "draw [mm]", "force [N/mm]", &[Series { label: "drawing force F_D", points: &curve(3) }, Series { label: "clamping force F_C", points: &curve(4) }], (800, 600)).map_err(|e| e.to_string())?;
@@ -409,12 +408,10 @@ fn run_cutting(dir: &std::path::Path, overrides: &[String]) -> Result<(), String
     let mut cut = cutting::build(&config).map_err(|e| e.to_string())?;
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let header = ["time", "punch_travel_mm", "punch_force_N_per_mm", "punch_lateral_force_N_per_mm", "shear_zone_eps_p", "shear_estimate_N_per_mm", "mu_avg", "max_penetration_mm", "min_jacobian_ratio", "newton_iterations", "hold_down_force_N_per_mm"];
-    let mut csv = CsvHistory::create(&dir.join("history.csv"), &header).map_err(|e| e.to_string())?;
+    let mut history = RunHistory::create(dir, &header)?;
     let mut pvd = PvdSeries::new(dir, "cutting").map_err(|e| e.to_string())?;
     let bar = progress();
     let (mut increments, mut iterations) = (0usize, 0usize);
-    let mut rows: Vec<Vec<f64>> = Vec::new();
-    let mut failure = None;
     let result = cut.run(|m, o, rec| {
         increments += 1;
         iterations += rec.newton.iterations;
@@ -422,21 +419,14 @@ fn run_cutting(dir: &std::path::Path, overrides: &[String]) -> Result<(), String
         let eps = cutting::shear_zone_plastic_strain(m, &config);
         let estimate = cutting::shear_estimate(&config, eps, o.punch_travel);
         let row = vec![o.time, o.punch_travel, o.punch_force, o.punch_lateral_force, eps, estimate, o.mu_avg, o.max_penetration, o.min_jacobian_ratio, rec.newton.iterations as f64, -o.pad_force.y];
-        if let Err(e) = csv.push(&row) {
-            failure.get_or_insert(e.to_string());
-        }
-        rows.push(row);
+        history.push(row);
         if increments % 10 == 0 {
-            if let Err(e) = pvd.write_step(o.time, m, &[]) {
-                failure.get_or_insert(e.to_string());
-            }
+            history.check(pvd.write_step(o.time, m, &[]));
         }
     });
     bar.finish();
     result.map_err(|e| e.to_string())?;
-    if let Some(e) = failure {
-        return Err(e);
-    }
+    let rows = history.finish()?;
     let o = cut.outputs();
     let curve = |col: usize| rows.iter().map(|r| (r[1], r[col])).collect::<Vec<_>>();
     line_plot(&dir.join("punch_force.png"), "Cutting: punch force", "punch travel [mm]", "force [N/mm]", &[Series { label: "punch force", points: &curve(2) }, Series { label: "shear estimate k (t - travel)", points: &curve(5) }, Series { label: "lateral force on the punch", points: &curve(3) }], (800, 600)).map_err(|e| e.to_string())?;
