@@ -471,7 +471,7 @@ fn output_sweep() {
 /// `debug_failed_increment`.
 fn draw_bead(args: &[String]) {
     use wearsim::contact::ContactDiscretization;
-    use wearsim::scenarios::draw_bead::{build, DrawBeadConfig};
+    use wearsim::scenarios::draw_bead::{build, DrawBeadConfig, SteadyForces};
     let mut config = DrawBeadConfig::default();
     let mut wear_csv: Option<String> = None;
     for a in args {
@@ -523,9 +523,7 @@ fn draw_bead(args: &[String]) {
     let t0 = Instant::now();
     let mut worst_balance = 0.0f64;
     let mut count = 0;
-    // F_D and F_C averaged over the last quarter of the draw (the steady state), weighted by
-    // each increment's length.
-    let mut steady = (0.0, 0.0, 0.0);
+    let mut steady = SteadyForces::default();
     let debug = std::env::var_os("DBS_DEBUG").is_some();
     let mut last_state = debug.then(|| dbs.model.state().clone());
     if let Ok(path) = std::env::var("DBS_DEBUG_LOAD") {
@@ -537,10 +535,7 @@ fn draw_bead(args: &[String]) {
         if debug {
             last_state = Some(m.state().clone());
         }
-        if o.time > 1.75 {
-            let dt = rec.increment.min(o.time - 1.75);
-            steady = (steady.0 + o.pulling_reaction * dt, steady.1 + o.clamping_force() * dt, steady.2 + dt);
-        }
+        steady.add(&o, rec.increment);
         let sum: nalgebra::Vector2<f64> = o.roller_forces.iter().sum::<nalgebra::Vector2<f64>>() + nalgebra::Vector2::new(0.0, o.guide_forces[0] + o.guide_forces[1]);
         // The strip's free body: the grip's reaction (x) against the rollers' forces on it.
         let scale = o.pulling_reaction.abs().max(o.clamping_force().abs());
@@ -627,8 +622,8 @@ fn draw_bead(args: &[String]) {
         }
         std::fs::write(&path, csv).expect("wear csv");
     }
-    let n = steady.2.max(1e-12);
-    println!("  last quarter of the draw: mean F_D {:.3} N/mm, mean F_C {:.3} N/mm; bead travel {:.3} mm, roller turns {:?} rad", steady.0 / n, steady.1 / n, o.bead_displacement, o.roller_rotations);
+    let (f_d, f_c) = steady.means().unwrap_or((f64::NAN, f64::NAN));
+    println!("  last quarter of the draw: mean F_D {f_d:.3} N/mm, mean F_C {f_c:.3} N/mm; bead travel {:.3} mm, roller turns {:?} rad", o.bead_displacement, o.roller_rotations);
 }
 
 /// DBS_DEBUG: Newton one iteration at a time from the last committed state over tiny

@@ -250,6 +250,35 @@ impl DrawBeadOutputs {
     }
 }
 
+/// F_D and F_C averaged over the last quarter of the draw (t = 1.75 to 2 of the load program,
+/// where the draw is steady), each increment weighted by the part of its length in it.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SteadyForces {
+    drawing: f64,
+    clamping: f64,
+    span: f64,
+}
+
+impl SteadyForces {
+    /// Where the last quarter of the draw begins, in the load program's time.
+    pub const FROM: f64 = 1.75;
+
+    /// Adds a committed increment of length `increment` that ended at `o.time`.
+    pub fn add(&mut self, o: &DrawBeadOutputs, increment: f64) {
+        if o.time > Self::FROM {
+            let dt = increment.min(o.time - Self::FROM);
+            self.drawing += o.pulling_reaction * dt;
+            self.clamping += o.clamping_force() * dt;
+            self.span += dt;
+        }
+    }
+
+    /// The mean F_D and F_C [N/mm], or None before the last quarter.
+    pub fn means(&self) -> Option<(f64, f64)> {
+        (self.span > 0.0).then(|| (self.drawing / self.span, self.clamping / self.span))
+    }
+}
+
 pub struct DrawBead {
     pub model: Model,
     pub layout: DrawBeadLayout,
@@ -451,19 +480,13 @@ mod tests {
         assert!(chords <= 2, "chords: a run of {chords} closed nodes; the test would not see the sag");
     }
 
-    /// F_D and F_C averaged over the last quarter of the draw (t = 1.75 to 2), each increment
-    /// weighted by its length, as `bench -- dbs` reports them.
+    /// F_D and F_C over the last quarter of the draw (`SteadyForces`), as `bench -- dbs`
+    /// reports them.
     fn steady_forces(config: &DrawBeadConfig) -> (f64, f64) {
         let mut dbs = build(config).unwrap();
-        let (mut f_d, mut f_c, mut span) = (0.0, 0.0, 0.0);
-        dbs.run(|_, o, rec| {
-            if o.time > 1.75 {
-                let dt = rec.increment.min(o.time - 1.75);
-                (f_d, f_c, span) = (f_d + o.pulling_reaction * dt, f_c + o.clamping_force() * dt, span + dt);
-            }
-        })
-        .unwrap();
-        (f_d / span, f_c / span)
+        let mut steady = SteadyForces::default();
+        dbs.run(|_, o, rec| steady.add(&o, rec.increment)).unwrap();
+        steady.means().expect("the run reaches the last quarter of the draw")
     }
 
     #[test]
