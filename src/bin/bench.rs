@@ -989,6 +989,9 @@ fn main() {
     if let Some(k) = which.iter().position(|w| w == "dbs") {
         draw_bead(&which[k + 1..]);
     }
+    if which.iter().any(|w| w == "dbs-lu") {
+        draw_bead_lu();
+    }
     if let Some(k) = which.iter().position(|w| w == "cutting") {
         cutting(&which[k + 1..]);
     }
@@ -1001,6 +1004,61 @@ fn main() {
     if all || which.iter().any(|w| w == "element") {
         element_kernel();
     }
+}
+
+/// `dbs-lu`: the draw bead's tangent at the end of the default run, factorized and solved 300
+/// times with faer's LU options (supernodal as the solver forces it, simplicial, faer's own
+/// choice) and with the solver's `SparseLu`: what one Newton iteration's linear work costs and
+/// which variant suits the strip.
+fn draw_bead_lu() {
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, LuSymbolicParams, NumericLu};
+    use faer::sparse::linalg::SupernodalThreshold;
+    use faer::sparse::SparseColMatRef;
+    use faer::{Conj, MatMut, Par};
+    use wearsim::solver::NonlinearProblem;
+    let config = wearsim::scenarios::draw_bead::DrawBeadConfig::default();
+    let mut dbs = wearsim::scenarios::draw_bead::build(&config).expect("model");
+    dbs.run(|_, _, _| {}).expect("the default run converges");
+    let x = dbs.model.state().displacement.clone();
+    let mut r = vec![0.0; x.len()];
+    dbs.model.evaluate(&x, &mut r, true).expect("tangent");
+    let tan = dbs.model.tangent();
+    let (n, nnz, border) = (tan.symbolic.ncols(), tan.symbolic.compute_nnz(), tan.border);
+    println!("DBS tangent at the end: {n} unknowns, {nnz} nonzeros, border {border}");
+    let rounds = 300;
+    let mut rhs = vec![0.0; n];
+    for (label, threshold) in [("supernodal (forced)", SupernodalThreshold::FORCE_SUPERNODAL), ("simplicial (forced)", SupernodalThreshold::FORCE_SIMPLICIAL), ("faer's choice", SupernodalThreshold::AUTO)] {
+        if border > 0 {
+            break;
+        }
+        let params = LuSymbolicParams { supernodal_flop_ratio_threshold: threshold, ..Default::default() };
+        let t0 = Instant::now();
+        let lu = factorize_symbolic_lu(tan.symbolic, params).expect("symbolic");
+        let symbolic = t0.elapsed().as_secs_f64() * 1e3;
+        let req = lu.factorize_numeric_lu_scratch::<f64>(Par::Seq, Default::default()).or(lu.solve_in_place_scratch::<f64>(1, Par::Seq));
+        let mut scratch = MemBuffer::new(req);
+        let mut numeric = NumericLu::new();
+        let mat = SparseColMatRef::new(tan.symbolic, tan.values);
+        let (mut factor, mut solve) = (0.0, 0.0);
+        for _ in 0..rounds {
+            let t0 = Instant::now();
+            lu.factorize_numeric_lu(&mut numeric, mat, Par::Seq, MemStack::new(&mut scratch), Default::default()).expect("numeric");
+            let t1 = Instant::now();
+            rhs.copy_from_slice(&r);
+            LuRef::new_unchecked(&lu, &numeric).solve_in_place_with_conj(Conj::No, MatMut::from_column_major_slice_mut(&mut rhs, n, 1), Par::Seq, MemStack::new(&mut scratch));
+            (factor, solve) = (factor + (t1 - t0).as_secs_f64(), solve + t1.elapsed().as_secs_f64());
+        }
+        println!("  {label:22} symbolic {symbolic:6.2} ms, factorize {:6.3} ms, solve {:6.3} ms", factor * 1e3 / rounds as f64, solve * 1e3 / rounds as f64);
+    }
+    let mut lu = wearsim::solver::SparseLu::default();
+    let t0 = Instant::now();
+    for _ in 0..rounds {
+        lu.factorize(tan.version, tan.symbolic, tan.values, tan.border).expect("factorize");
+        rhs.copy_from_slice(&r);
+        lu.solve_in_place(&mut rhs).expect("solve");
+    }
+    println!("  {:22} factorize + solve {:6.3} ms (the solver's, relaxed supernodes)", "SparseLu", t0.elapsed().as_secs_f64() * 1e3 / rounds as f64);
 }
 
 /// Cost of one mixed Q1/P0 element (4 Gauss points, finite-strain J2), elastic and plastic, with
