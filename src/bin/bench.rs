@@ -1007,9 +1007,9 @@ fn main() {
 }
 
 /// `dbs-lu`: the draw bead's tangent at the end of the default run, factorized and solved 300
-/// times with faer's LU options (supernodal as the solver forces it, simplicial, faer's own
-/// choice) and with the solver's `SparseLu`: what one Newton iteration's linear work costs and
-/// which variant suits the strip.
+/// times with faer's LU options (supernodal as the solver forces it but with faer's own
+/// relaxation, simplicial, faer's own choice) and with the solver's `SparseLu` (its relaxation):
+/// what one Newton iteration's linear work costs and which variant suits the strip.
 fn draw_bead_lu() {
     use faer::dyn_stack::{MemBuffer, MemStack};
     use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, LuSymbolicParams, NumericLu};
