@@ -480,6 +480,32 @@ mod tests {
         assert!(chords <= 2, "chords: a run of {chords} closed nodes; the test would not see the sag");
     }
 
+    #[test]
+    fn steady_forces_weigh_each_increment_by_its_part_in_the_last_quarter() {
+        // Closed form: F_D = 10 on an increment from 1.7 to 1.8 (0.05 of it in the last
+        // quarter), 20 from 1.8 to 2.0: (10·0.05 + 20·0.2)/0.25 = 18; F_C = 1 and 2: 1.8. An
+        // increment before t = 1.75 adds nothing.
+        let at = |time: f64, f_d: f64, f_c: f64| DrawBeadOutputs {
+            time,
+            draw_displacement: 0.0,
+            bead_displacement: 0.0,
+            roller_rotations: [0.0; 3],
+            pulling_reaction: f_d,
+            roller_forces: [Vector2::zeros(), Vector2::new(0.0, f_c), Vector2::zeros()],
+            guide_forces: [0.0; 2],
+            mu_avg: 0.0,
+            max_penetration: 0.0,
+            rollers: Default::default(),
+        };
+        let mut steady = SteadyForces::default();
+        steady.add(&at(1.7, 1e3, 1e3), 0.1);
+        assert_eq!(steady.means(), None);
+        steady.add(&at(1.8, 10.0, 1.0), 0.1);
+        steady.add(&at(2.0, 20.0, 2.0), 0.2);
+        let (f_d, f_c) = steady.means().unwrap();
+        assert!((f_d - 18.0).abs() < 1e-12 && (f_c - 1.8).abs() < 1e-12, "{f_d}, {f_c}");
+    }
+
     /// F_D and F_C over the last quarter of the draw (`SteadyForces`), as `bench -- dbs`
     /// reports them.
     fn steady_forces(config: &DrawBeadConfig) -> (f64, f64) {
