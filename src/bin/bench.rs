@@ -1028,10 +1028,9 @@ fn draw_bead_lu() {
     println!("DBS tangent at the end: {n} unknowns, {nnz} nonzeros, border {border}");
     let rounds = 300;
     let mut rhs = vec![0.0; n];
-    for (label, threshold) in [("supernodal (forced)", SupernodalThreshold::FORCE_SUPERNODAL), ("simplicial (forced)", SupernodalThreshold::FORCE_SIMPLICIAL), ("faer's choice", SupernodalThreshold::AUTO)] {
-        if border > 0 {
-            break;
-        }
+    // faer's LU alone has no Schur complement for a border (free rigid-tool coordinates).
+    let variants = if border == 0 { vec![("supernodal (forced)", SupernodalThreshold::FORCE_SUPERNODAL), ("simplicial (forced)", SupernodalThreshold::FORCE_SIMPLICIAL), ("faer's choice", SupernodalThreshold::AUTO)] } else { Vec::new() };
+    for (label, threshold) in variants {
         let params = LuSymbolicParams { supernodal_flop_ratio_threshold: threshold, ..Default::default() };
         let t0 = Instant::now();
         let lu = factorize_symbolic_lu(tan.symbolic, params).expect("symbolic");
